@@ -1,0 +1,40 @@
+# The library, one target per stage group. Each section is owned by one module; keep the
+# sections apart so that modules can grow independently.
+
+# --- core: typed geometry, image views, status (no heavy dependencies) ---------------------
+deck_add_library(core
+  SOURCES
+    src/core/ellipse.cpp
+    src/core/status.cpp
+)
+
+# --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------
+deck_add_library(detector
+  SOURCES
+    src/detector/detector.cpp
+  PUBLIC_DEPS deck::core
+  PRIVATE_DEPS opencv_core opencv_imgproc
+)
+
+# --- io + eval: dataset readers, image/video loading, matching rule, metrics ---------------
+deck_add_library(io
+  SOURCES
+    src/io/dataset.cpp
+    src/io/image_io.cpp
+    src/io/natural_sort.cpp
+    src/eval/matching.cpp
+    src/eval/metrics.cpp
+  PUBLIC_DEPS deck::core opencv_core
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio
+)
+
+# --- synth: deck pattern rendering and synthesized annotated sequences ----------------------
+# (section owned by the synth module)
+
+# --- track: temporal tracking (owned by the tracker module) ---------------------------------
+
+# --- refine: Ceres geometric refinement (owned by the refine module) ------------------------
+
+# --- servo + mission: IBVS, gimbal law, lasers, state machine (owned by the control module) -
+
+# --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------

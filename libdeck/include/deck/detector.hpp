@@ -1,0 +1,88 @@
+/// \file
+/// \brief `DeckDetector`: finds the MBZIRC landing deck in one grayscale frame.
+///
+/// The chain is image -> edges -> arcs -> ellipse candidates -> verified deck. The detector
+/// owns all of its working buffers: after the first frames of a given size, `Detect` does no
+/// heap allocation and throws nothing. One detector per thread; detectors are independent.
+///
+/// \code
+///   deck::DeckDetector detector;                       // MBZIRC defaults
+///   deck::DetectionStats stats;
+///   deck::DeckDetection d = detector.Detect(view, &stats);
+///   if (d.found) use(deck::ToAnnotation(d.ellipse));   // outer edge of the black ring
+/// \endcode
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "deck/core/ellipse.hpp"
+#include "deck/core/image_view.hpp"
+
+namespace deck {
+
+/// Parameters of the deck detector. Defaults are the MBZIRC deck seen by a 640x360 camera.
+struct DeckDetectorParams {
+  /// Smallest outer-ring semi-minor axis reported, px. Lower it for far decks (slower).
+  double min_semi_axis_px = 6.0;
+  /// Lowest verification confidence in [0, 1] for a deck to be reported.
+  double min_confidence = 0.5;
+
+  /// Checks every field; on failure names the field and the rule in *why.
+  bool IsValid(std::string* why) const;
+  /// Flat list of (name, value) for reports (e.g. the "detector" key of deckbench JSON).
+  std::vector<std::pair<std::string, double>> ToList() const;
+};
+
+/// One deck found in a frame.
+struct DeckDetection {
+  bool found = false;
+  /// Outer edge of the black ring, in image px (the edge the MBZIRC annotations use).
+  Ellipse ellipse;
+  /// Verification confidence in [0, 1].
+  double confidence = 0.0;
+};
+
+/// Per-frame counts and times of each stage.
+struct DetectionStats {
+  double total_ms = 0.0;
+  double edges_ms = 0.0;
+  double arcs_ms = 0.0;
+  double grouping_ms = 0.0;
+  double fitting_ms = 0.0;
+  double verify_ms = 0.0;
+  int edge_pixels = 0;
+  int chains = 0;
+  int arcs = 0;
+  int groups = 0;
+  int candidates = 0;
+  int verified = 0;
+};
+
+class DeckDetector {
+ public:
+  /// Params must be valid (DECK_ENSURE); check `IsValid` first on user input.
+  explicit DeckDetector(const DeckDetectorParams& params = DeckDetectorParams());
+  ~DeckDetector();
+  DeckDetector(DeckDetector&&) noexcept;
+  DeckDetector& operator=(DeckDetector&&) noexcept;
+  DeckDetector(const DeckDetector&) = delete;
+  DeckDetector& operator=(const DeckDetector&) = delete;
+
+  /// Full-frame detection. An empty or too small image gives `found == false`.
+  DeckDetection Detect(const ImageView& image, DetectionStats* stats = nullptr) noexcept;
+  /// Detection restricted to a region of interest (clipped to the image); the ellipse is in
+  /// full-image coordinates. Used by the tracker.
+  DeckDetection Detect(const ImageView& image, const RectI& roi,
+                       DetectionStats* stats = nullptr) noexcept;
+
+  const DeckDetectorParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace deck

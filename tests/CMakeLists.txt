@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One setting for the real data: DECK_DATASET_DIR (environment at test time, or this cache
+# variable at configure time). Default: ../shared/datasets/mbzirc next to the repo root.
+if(DEFINED ENV{DECK_DATASET_DIR})
+  set(_deck_dataset_default "$ENV{DECK_DATASET_DIR}")
+else()
+  get_filename_component(_deck_dataset_default "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc"
+                         ABSOLUTE)
+endif()
+set(DECK_DATASET_DIR "${_deck_dataset_default}" CACHE PATH "MBZIRC annotated frames")
+
+add_library(deck_test_support STATIC support/test_support.cpp)
+target_include_directories(deck_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(deck_test_support PUBLIC GTest::gtest)
+target_compile_definitions(deck_test_support PRIVATE
+  DECK_DEFAULT_DATASET_DIR="${DECK_DATASET_DIR}"
+  DECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- foundation ----------------------------------------------------------------------------
+deck_test(ellipse LIBS deck::core)
+deck_test(natural_sort LIBS deck::io)
+deck_test(dataset LIBS deck::io)
+deck_test(matching LIBS deck::io)
+deck_test(metrics LIBS deck::io)
+deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
+
+# --- detector (owned by the detector module) -----------------------------------------------
+
+# --- synth ---------------------------------------------------------------------------------
+
+# --- track / refine -----------------------------------------------------------------------
+
+# --- servo / mission -----------------------------------------------------------------------
+
+# --- end-to-end: deckbench and the installed package ---------------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
