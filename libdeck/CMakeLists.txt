@@ -34,6 +34,14 @@ deck_add_library(io
 # --- track: temporal tracking (owned by the tracker module) ---------------------------------
 
 # --- refine: Ceres geometric refinement (owned by the refine module) ------------------------
+find_package(Ceres REQUIRED)
+deck_add_library(refine
+  SOURCES
+    src/refine/ellipse_refiner.cpp
+  PUBLIC_DEPS deck::core
+  PRIVATE_DEPS Ceres::ceres
+)
+set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependency(Ceres)")
 
 # --- servo + mission: IBVS, gimbal law, lasers, state machine (owned by the control module) -
 

@@ -31,6 +31,9 @@ deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
 # --- synth ---------------------------------------------------------------------------------
 
 # --- track / refine -----------------------------------------------------------------------
+deck_test(ellipse_refiner LIBS deck::refine Ceres::ceres)
+# The Jacobian test reaches the (uninstalled) cost function in libdeck/src/refine.
+target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 
 # --- servo / mission -----------------------------------------------------------------------
 
