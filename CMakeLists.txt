@@ -34,6 +34,9 @@ include(DeckHelpers)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Found here, once, so that their imported targets are visible to every folder.
+find_package(Ceres REQUIRED)
+find_package(VISP REQUIRED)
 
 add_subdirectory(libdeck)
 if(DECK_BUILD_TOOLS)

@@ -16,15 +16,15 @@ std::string SourceDir();
 
 }  // namespace deck::test
 
-#define DECK_REQUIRE_DATASET()                                                        \
-  do {                                                                                \
-    if (!::deck::test::HaveDataset()) {                                               \
-      if (std::getenv("CI") != nullptr) {                                             \
-        FAIL() << "real frames not found at " << ::deck::test::DatasetDir()           \
-               << " (set DECK_DATASET_DIR); they are required in CI";                 \
-      } else {                                                                        \
-        GTEST_SKIP() << "real frames not found at " << ::deck::test::DatasetDir()     \
+#define DECK_REQUIRE_DATASET()                                                           \
+  do {                                                                                   \
+    if (!::deck::test::HaveDataset()) {                                                  \
+      if (std::getenv("CI") != nullptr) {                                                \
+        FAIL() << "real frames not found at " << ::deck::test::DatasetDir()              \
+               << " (set DECK_DATASET_DIR); they are required in CI";                    \
+      } else {                                                                           \
+        GTEST_SKIP() << "real frames not found at " << ::deck::test::DatasetDir()        \
                      << " (set DECK_DATASET_DIR to the MBZIRC folder to run this test)"; \
-      }                                                                               \
-    }                                                                                 \
+      }                                                                                  \
+    }                                                                                    \
   } while (0)

@@ -8,11 +8,11 @@ namespace deckbench {
 
 /// Exit codes of deckbench, documented in `deckbench --help`.
 enum ExitCode : int {
-  kExitOk = 0,          ///< success
-  kExitUsage = 1,       ///< bad command line or parameter value
-  kExitInput = 2,       ///< no usable input (missing folder, unreadable annotations, ...)
-  kExitOutput = 3,      ///< an output file or folder could not be written
-  kExitThreshold = 4,   ///< a requested quality threshold (e.g. --min-f1) was not met
+  kExitOk = 0,         ///< success
+  kExitUsage = 1,      ///< bad command line or parameter value
+  kExitInput = 2,      ///< no usable input (missing folder, unreadable annotations, ...)
+  kExitOutput = 3,     ///< an output file or folder could not be written
+  kExitThreshold = 4,  ///< a requested quality threshold (e.g. --min-f1) was not met
 };
 
 void AddEvalCommand(CLI::App& app, int* exit_code);

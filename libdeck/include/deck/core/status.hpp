@@ -36,7 +36,7 @@ void EnsureFailed(const char* expr, const char* file, int line, const char* msg)
 
 }  // namespace deck
 
-#define DECK_ENSURE(expr, msg)                                  \
-  do {                                                          \
+#define DECK_ENSURE(expr, msg)                                         \
+  do {                                                                 \
     if (!(expr)) ::deck::EnsureFailed(#expr, __FILE__, __LINE__, msg); \
   } while (0)

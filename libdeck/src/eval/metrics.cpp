@@ -1,0 +1,136 @@
+#include "deck/eval/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace deck {
+
+OutcomeKind Classify(const FrameOutcome& o) {
+  if (o.failed) return OutcomeKind::kUnscored;
+  switch (o.truth) {
+    case Truth::kPositive:
+      if (!o.detected) return OutcomeKind::kFN;
+      return o.match.match ? OutcomeKind::kTP : OutcomeKind::kFPandFN;
+    case Truth::kNegative:
+      return o.detected ? OutcomeKind::kFP : OutcomeKind::kTN;
+    case Truth::kUnannotated:
+      return OutcomeKind::kUnannotated;
+    case Truth::kNone:
+      break;
+  }
+  return OutcomeKind::kUnscored;
+}
+
+const char* ToString(OutcomeKind k) {
+  switch (k) {
+    case OutcomeKind::kTP:
+      return "TP";
+    case OutcomeKind::kFN:
+      return "FN";
+    case OutcomeKind::kFPandFN:
+      return "FP+FN";
+    case OutcomeKind::kFP:
+      return "FP";
+    case OutcomeKind::kTN:
+      return "TN";
+    case OutcomeKind::kUnannotated:
+      return "unannotated";
+    case OutcomeKind::kUnscored:
+      return "unscored";
+  }
+  return "?";
+}
+
+namespace {
+double Quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double pos = q * static_cast<double>(sorted.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(lo + 1, sorted.size() - 1);
+  const double f = pos - static_cast<double>(lo);
+  return sorted[lo] * (1.0 - f) + sorted[hi] * f;
+}
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return Quantile(v, 0.5);
+}
+double Ratio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; }
+}  // namespace
+
+LatencySummary SummarizeLatency(std::vector<double> s) {
+  LatencySummary l;
+  if (s.empty()) return l;
+  std::sort(s.begin(), s.end());
+  l.median = Quantile(s, 0.5);
+  l.p95 = Quantile(s, 0.95);
+  l.p99 = Quantile(s, 0.99);
+  l.max = s.back();
+  return l;
+}
+
+void MetricsAccumulator::Merge(const MetricsAccumulator& other) {
+  outcomes_.insert(outcomes_.end(), other.outcomes_.begin(), other.outcomes_.end());
+}
+
+Metrics MetricsAccumulator::Compute() const {
+  Metrics m;
+  std::vector<double> center_err, axis_err, latency;
+  int fp_negatives = 0;
+  for (const FrameOutcome& o : outcomes_) {
+    if (o.failed) {
+      ++m.frames_failed;
+      continue;
+    }
+    latency.push_back(o.latency_ms);
+    const OutcomeKind k = Classify(o);
+    switch (k) {
+      case OutcomeKind::kTP:
+        ++m.tp;
+        center_err.push_back(o.match.center_error_px);
+        axis_err.push_back(o.match.axis_error_pct);
+        break;
+      case OutcomeKind::kFN:
+        ++m.fn;
+        break;
+      case OutcomeKind::kFPandFN:
+        ++m.fp;
+        ++m.fn;
+        break;
+      case OutcomeKind::kFP:
+        ++m.fp;
+        ++fp_negatives;
+        break;
+      case OutcomeKind::kTN:
+        ++m.tn;
+        break;
+      case OutcomeKind::kUnannotated:
+        ++m.frames_unannotated;
+        if (o.detected) ++m.detected_unannotated;
+        break;
+      case OutcomeKind::kUnscored:
+        break;
+    }
+    if (o.truth == Truth::kPositive) {
+      ++m.positives;
+      if (o.border_cut) {
+        ++m.frames_border_cut;
+        if (k == OutcomeKind::kTP) ++m.tp_border_cut;
+      }
+    } else if (o.truth == Truth::kNegative) {
+      ++m.negatives;
+    }
+  }
+  m.frames = m.positives + m.negatives;
+  // With nothing to detect and nothing detected there is nothing wrong: 1, not 0.
+  m.precision = (m.tp + m.fp) > 0 ? Ratio(m.tp, m.tp + m.fp) : 1.0;
+  m.recall = (m.tp + m.fn) > 0 ? Ratio(m.tp, m.tp + m.fn) : 1.0;
+  m.f1 = (m.precision + m.recall) > 0 ? 2 * m.precision * m.recall / (m.precision + m.recall) : 0;
+  m.fp_rate_no_target = Ratio(fp_negatives, m.negatives);
+  m.recall_border_cut = Ratio(m.tp_border_cut, m.frames_border_cut);
+  m.center_error_px_median = Median(center_err);
+  m.axis_error_pct_median = Median(axis_err);
+  m.latency_ms = SummarizeLatency(latency);
+  return m;
+}
+
+}  // namespace deck

@@ -1,0 +1,316 @@
+// deckbench eval: run the detector over annotated sequences and score it with the authors' rule.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "deck/detector.hpp"
+#include "deck/eval/matching.hpp"
+#include "deck/eval/metrics.hpp"
+#include "deck/io/dataset.hpp"
+#include "deck/io/image_io.hpp"
+
+namespace deckbench {
+namespace {
+namespace fs = std::filesystem;
+
+struct EvalOptions {
+  std::vector<std::string> paths;
+  std::string json_path, csv_path, overlays_dir;
+  int jobs = 1;
+  double min_f1 = -1.0;
+  bool quiet = false;
+};
+
+struct FrameResult {
+  deck::FrameOutcome outcome;
+  deck::DeckDetection detection;
+  std::string error;  // set when the frame could not be read
+  cv::Mat thumb;      // for the contact sheet, with --overlays
+};
+
+std::string Fmt(double v, int digits = 3) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+void PrintTable(const std::vector<std::string>& names, const std::vector<deck::Metrics>& rows,
+                const deck::Metrics& overall) {
+  std::printf("%-30s %6s %5s %4s %4s %4s %6s %6s %6s %6s %12s %7s %7s %9s %7s %7s\n", "sequence",
+              "frames", "TP", "FP", "FN", "TN", "prec", "recall", "F1", "FPR0", "border-cut",
+              "ctr_px", "axis_%", "unannot", "ms_med", "ms_p99");
+  auto line = [](const std::string& name, const deck::Metrics& m) {
+    const std::string bc =
+        Fmt(m.recall_border_cut, 2) + " (" + std::to_string(m.frames_border_cut) + ")";
+    const std::string un =
+        std::to_string(m.detected_unannotated) + "/" + std::to_string(m.frames_unannotated);
+    std::printf(
+        "%-30.30s %6d %5d %4d %4d %4d %6.3f %6.3f %6.3f %6.3f %12s %7.2f %7.2f %9s %7.2f %7.2f\n",
+        name.c_str(), m.frames, m.tp, m.fp, m.fn, m.tn, m.precision, m.recall, m.f1,
+        m.fp_rate_no_target, bc.c_str(), m.center_error_px_median, m.axis_error_pct_median,
+        un.c_str(), m.latency_ms.median, m.latency_ms.p99);
+  };
+  for (size_t i = 0; i < rows.size(); ++i) line(names[i], rows[i]);
+  std::printf("%s\n", std::string(150, '-').c_str());
+  line("overall", overall);
+  std::printf("border-cut frames (truth not wholly inside the image): %d, recall %.3f (%d found)\n",
+              overall.frames_border_cut, overall.recall_border_cut, overall.tp_border_cut);
+  std::printf("never-annotated frames (left out of the metrics): %d, with a detection: %d\n",
+              overall.frames_unannotated, overall.detected_unannotated);
+  if (overall.frames_failed > 0)
+    std::printf("frames that could not be read (not scored): %d\n", overall.frames_failed);
+}
+
+int RunEval(const EvalOptions& opt) {
+  std::string err;
+  if (!opt.json_path.empty() && !CheckWritable(opt.json_path, &err)) {
+    std::cerr << "deckbench eval: " << err << "\n";
+    return kExitOutput;
+  }
+  if (!opt.csv_path.empty() && !CheckWritable(opt.csv_path, &err)) {
+    std::cerr << "deckbench eval: " << err << "\n";
+    return kExitOutput;
+  }
+  if (!opt.overlays_dir.empty() && !MakeDirs(opt.overlays_dir, &err)) {
+    std::cerr << "deckbench eval: " << err << "\n";
+    return kExitOutput;
+  }
+  deck::Dataset data;
+  const deck::Status s = deck::LoadDataset(opt.paths, &data);
+  if (!s.ok()) {
+    std::cerr << "deckbench eval: " << s.message() << "\n";
+    return kExitInput;
+  }
+  for (const auto& p : data.problems) std::cerr << "warning: " << p.ToString() << "\n";
+  struct Item {
+    size_t seq, frame;
+  };
+  std::vector<Item> items;
+  for (size_t si = 0; si < data.sequences.size(); ++si) {
+    if (!data.sequences[si].annotated)
+      std::cerr << "warning: " << data.sequences[si].dir << ": no " << deck::kAnnotationFile
+                << "; its frames are run but not scored\n";
+    for (size_t fi = 0; fi < data.sequences[si].frames.size(); ++fi) items.push_back({si, fi});
+  }
+  if (items.empty()) {
+    std::cerr << "deckbench eval: no frames to evaluate\n";
+    return kExitInput;
+  }
+  if (!opt.overlays_dir.empty())
+    for (const auto& seq : data.sequences)
+      if (!MakeDirs((fs::path(opt.overlays_dir) / seq.name).string(), &err)) {
+        std::cerr << "deckbench eval: " << err << "\n";
+        return kExitOutput;
+      }
+
+  const deck::DeckDetectorParams params;
+  std::vector<FrameResult> results(items.size());
+  std::atomic<size_t> next{0}, done{0};
+  Progress progress("eval", items.size());
+  auto worker = [&]() {
+    deck::DeckDetector detector(params);
+    cv::Mat gray, bgr;
+    for (size_t k = next++; k < items.size(); k = next++) {
+      const deck::Sequence& seq = data.sequences[items[k].seq];
+      const deck::FrameEntry& f = seq.frames[items[k].frame];
+      FrameResult& r = results[k];
+      r.outcome.truth = f.truth;
+      const deck::Status ls = deck::LoadGray(f.path, &gray);
+      if (!ls.ok()) {
+        r.error = ls.message();
+        r.outcome.failed = true;
+        ++done;
+        continue;
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      r.detection = detector.Detect(deck::ViewOf(gray));
+      r.outcome.latency_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      r.outcome.detected = r.detection.found;
+      if (f.truth == deck::Truth::kPositive) {
+        r.outcome.border_cut =
+            !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+        if (r.detection.found)
+          r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+      }
+      if (!opt.overlays_dir.empty()) {
+        cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+        if (f.truth == deck::Truth::kPositive)
+          DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+        if (r.detection.found) DrawEllipse(&bgr, r.detection.ellipse, kDetectionColor, 1);
+        const std::string label =
+            f.name + "  " + deck::ToString(deck::Classify(r.outcome)) +
+            (r.detection.found ? "  conf " + Fmt(r.detection.confidence, 2) : "");
+        cv::putText(bgr, label, cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                    cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
+        const std::string out =
+            (fs::path(opt.overlays_dir) / seq.name / (fs::path(f.name).stem().string() + ".jpg"))
+                .string();
+        if (!cv::imwrite(out, bgr)) r.error = out + ": cannot write overlay";
+        cv::resize(bgr, r.thumb, cv::Size(192, 108), 0, 0, cv::INTER_AREA);
+      }
+      const size_t d = ++done;
+      if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
+    }
+  };
+  const int jobs = std::max(1, opt.jobs);
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  progress.Finish();
+
+  // Per-sequence and overall metrics, in input order (deterministic whatever --jobs is).
+  std::vector<deck::MetricsAccumulator> per_seq(data.sequences.size());
+  deck::MetricsAccumulator all;
+  for (size_t k = 0; k < items.size(); ++k) {
+    const FrameResult& r = results[k];
+    if (!r.error.empty()) std::cerr << "warning: " << r.error << "\n";
+    per_seq[items[k].seq].Add(r.outcome);
+    all.Add(r.outcome);
+  }
+  std::vector<std::string> names;
+  std::vector<deck::Metrics> rows;
+  for (size_t si = 0; si < data.sequences.size(); ++si) {
+    if (!data.sequences[si].annotated) continue;
+    names.push_back(data.sequences[si].name);
+    rows.push_back(per_seq[si].Compute());
+  }
+  const deck::Metrics overall = all.Compute();
+  PrintTable(names, rows, overall);
+  if (jobs > 1)
+    std::printf("note: latency measured with %d jobs in parallel; use --jobs 1 for timing\n", jobs);
+
+  if (!opt.overlays_dir.empty()) {
+    for (size_t si = 0; si < data.sequences.size(); ++si) {
+      std::vector<cv::Mat> thumbs;
+      std::vector<cv::Scalar> colors;
+      for (size_t k = 0; k < items.size(); ++k) {
+        if (items[k].seq != si || results[k].thumb.empty()) continue;
+        thumbs.push_back(results[k].thumb);
+        switch (deck::Classify(results[k].outcome)) {
+          case deck::OutcomeKind::kTP:
+          case deck::OutcomeKind::kTN:
+            colors.emplace_back(0, 160, 0);
+            break;
+          case deck::OutcomeKind::kUnannotated:
+            colors.emplace_back(200, 120, 0);
+            break;
+          default:
+            colors.emplace_back(0, 0, 255);
+        }
+      }
+      if (thumbs.empty()) continue;
+      const std::string sheet =
+          (fs::path(opt.overlays_dir) / (data.sequences[si].name + "_sheet.png")).string();
+      if (!cv::imwrite(sheet, ContactSheet(thumbs, colors, 16))) {
+        std::cerr << "deckbench eval: " << sheet << ": cannot write contact sheet\n";
+        return kExitOutput;
+      }
+    }
+    std::printf(
+        "overlays: %s (green frame = correct, red = miss or false detection, "
+        "orange = never annotated)\n",
+        opt.overlays_dir.c_str());
+  }
+
+  if (!opt.json_path.empty()) {
+    nlohmann::json j;
+    j["version"] = DECK_VERSION;
+    j["overall"] = MetricsToJson(overall);
+    j["sequences"] = nlohmann::json::object();
+    for (size_t i = 0; i < names.size(); ++i) j["sequences"][names[i]] = MetricsToJson(rows[i]);
+    j["detector"] = ParamsToJson(params);
+    j["jobs"] = jobs;
+    if (!WriteTextFile(opt.json_path, j.dump(2) + "\n", &err)) {
+      std::cerr << "deckbench eval: " << err << "\n";
+      return kExitOutput;
+    }
+  }
+  if (!opt.csv_path.empty()) {
+    std::ostringstream csv;
+    csv << "sequence,file,truth,border_cut,found,cx,cy,width,height,angle_deg,confidence,"
+           "outcome,center_error_px,axis_error_pct,ms\n";
+    for (size_t k = 0; k < items.size(); ++k) {
+      const deck::Sequence& seq = data.sequences[items[k].seq];
+      const deck::FrameEntry& f = seq.frames[items[k].frame];
+      const FrameResult& r = results[k];
+      const deck::AnnotatedEllipse a = deck::ToAnnotation(r.detection.ellipse);
+      csv << seq.name << ',' << f.name << ',' << deck::ToString(f.truth) << ','
+          << (r.outcome.border_cut ? 1 : 0) << ',' << (r.detection.found ? 1 : 0) << ',';
+      if (r.detection.found)
+        csv << Fmt(a.cx) << ',' << Fmt(a.cy) << ',' << Fmt(a.width) << ',' << Fmt(a.height) << ','
+            << Fmt(a.angle_deg) << ',' << Fmt(r.detection.confidence) << ',';
+      else
+        csv << ",,,,,,";
+      csv << deck::ToString(deck::Classify(r.outcome)) << ',';
+      if (r.detection.found && f.truth == deck::Truth::kPositive)
+        csv << Fmt(r.outcome.match.center_error_px) << ',' << Fmt(r.outcome.match.axis_error_pct);
+      else
+        csv << ',';
+      csv << ',' << Fmt(r.outcome.latency_ms, 4) << '\n';
+    }
+    if (!WriteTextFile(opt.csv_path, csv.str(), &err)) {
+      std::cerr << "deckbench eval: " << err << "\n";
+      return kExitOutput;
+    }
+  }
+  if (opt.min_f1 >= 0 && !(overall.f1 >= opt.min_f1)) {
+    std::fprintf(stderr, "deckbench eval: overall F1 %.4f is below the required %.4f\n", overall.f1,
+                 opt.min_f1);
+    return kExitThreshold;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app, int* exit_code) {
+  auto opt = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval",
+      "Detect the deck on annotated sequences and score it with the authors' rule (centre within "
+      "0.1*min(W,H), width and height within 10%). PATH is a sequence folder (frames + "
+      "ground_truth.txt) or a folder of sequences; default: $DECK_DATASET_DIR.");
+  cmd->add_option("paths", opt->paths, "sequence folders or folders of sequences");
+  cmd->add_option("--json", opt->json_path,
+                  "write {overall, sequences, detector, version} metrics as JSON");
+  cmd->add_option("--csv", opt->csv_path, "write one row per frame as CSV");
+  cmd->add_option("--overlays", opt->overlays_dir,
+                  "write each frame with truth (green) and detection (red), and a contact sheet "
+                  "per sequence");
+  cmd->add_option("--jobs", opt->jobs,
+                  "frames processed in parallel (latency is only "
+                  "meaningful with 1)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--min-f1", opt->min_f1, "exit with code 4 when the overall F1 is lower")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--quiet", opt->quiet, "no progress bar");
+  cmd->callback([opt, exit_code]() {
+    if (opt->paths.empty()) {
+      const std::string env = deck::DatasetDirFromEnv("");
+      if (env.empty()) {
+        std::cerr << "deckbench eval: give a PATH or set DECK_DATASET_DIR\n";
+        *exit_code = kExitUsage;
+        return;
+      }
+      opt->paths.push_back(env);
+    }
+    *exit_code = RunEval(*opt);
+  });
+}
+
+}  // namespace deckbench
