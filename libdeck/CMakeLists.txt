@@ -44,5 +44,24 @@ deck_add_library(refine
 set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependency(Ceres)")
 
 # --- servo + mission: IBVS, gimbal law, lasers, state machine (owned by the control module) -
+# deck::servo links ViSP (GPL-2.0-or-later); ViSP types stay out of its public headers.
+find_package(VISP REQUIRED)
+deck_add_library(servo
+  SOURCES
+    src/servo/frames.cpp
+    src/servo/ibvs.cpp
+    src/servo/gimbal.cpp
+  PUBLIC_DEPS deck::core
+  PRIVATE_DEPS visp_vs visp_visual_features visp_core Eigen3::Eigen
+)
+target_include_directories(deck_servo SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependency(VISP)")
+# deck::mission: passing-vehicle sensing and the landing state machine (no ViSP).
+deck_add_library(mission
+  SOURCES
+    src/mission/lasers.cpp
+    src/mission/mission.cpp
+  PUBLIC_DEPS deck::core
+)
 
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------

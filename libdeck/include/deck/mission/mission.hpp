@@ -1,0 +1,188 @@
+/// \file
+/// \brief Landing mission state machine and velocity multiplexer (paper Sections 3.1-3.5,
+/// Fig. 2 and the "Mission Control" + "Mux" blocks of Fig. 6). No ViSP, no clock: time is
+/// injected with every step, so a run is deterministic and testable.
+///
+///   HOVER --laser/vision--> TRIGGERED --(next step)--> CATCH_UP
+///   CATCH_UP --re-detection or t >= t_a--> SERVO
+///   SERVO --deck lost and nadir range < blind_height_m--> BLIND --deck seen--> SERVO
+///   SERVO/BLIND --nadir range < touchdown_height_m--> TOUCHDOWN --contact/timeout--> DONE
+///   any active state --prolonged loss, unsafe altitude, divergence, timeout--> ABORT
+///
+/// The multiplexer picks the command source from the state: hover (zero velocity),
+/// catch-up (vehicle direction at vehicle speed + extra), servo (IBVS command, which carries
+/// its own feed-forward), hold-vehicle (vehicle velocity; short losses and BLIND),
+/// touchdown (vehicle velocity + fast descent), motors-off, abort-climb.
+/// Velocities are in the levelled body frame (x forward, y right, z down; see
+/// deck/servo/frames.hpp), m/s.
+///
+/// \code
+///   deck::Mission mission(deck::MissionParams{});
+///   deck::MissionInput in;
+///   in.t_s = now_s;  in.laser_triggered = laser_event.triggered;
+///   in.nadir_range_m = lasers[1];  in.altitude_m = odom_z_up;
+///   in.deck_detected = track.ok;  in.servo_ok = cmd.ok();  in.servo_v_body_m_s = ...;
+///   in.v_vehicle_body_m_s = truck_velocity_in_body;
+///   deck::MissionOutput out = mission.Step(in);
+///   send_velocity(out.v_body_m_s, out.yaw_rate_rad_s);
+///   if (out.motors_off) stop_motors();
+/// \endcode
+#pragma once
+
+#include <array>
+#include <limits>
+#include <string>
+
+namespace deck {
+
+enum class MissionState { kHover, kTriggered, kCatchUp, kServo, kBlind, kTouchdown, kDone, kAbort };
+enum class TriggerSource { kNone, kLaser, kVision };
+enum class AbortReason {
+  kNone,
+  kTargetLost,      ///< deck lost longer than loss_timeout_s away from the deck
+  kBlindTimeout,    ///< BLIND for more than blind_periods without touchdown
+  kCatchUpTimeout,  ///< no re-detection within max_catch_up_s
+  kUnsafeHeight,    ///< altitude outside [min_altitude_m, max_altitude_m]
+  kDivergence,      ///< servo error grew for divergence_frames frames
+  kCommanded,       ///< RequestAbort()
+};
+enum class CommandSource {
+  kHover,
+  kCatchUp,
+  kServo,
+  kHoldVehicle,
+  kTouchdown,
+  kMotorsOff,
+  kAbortClimb
+};
+/// How CATCH_UP hands over to SERVO (paper Section 3.4).
+enum class CatchUpSwitch {
+  kVision,  ///< when the deck is re-detected (redetect_frames valid servo commands)
+  kTimed,   ///< after the computed t_a
+  kFirst,   ///< whichever comes first (default)
+};
+
+const char* ToString(MissionState s);
+const char* ToString(AbortReason r);
+const char* ToString(CommandSource s);
+
+struct MissionParams {
+  // --- trigger ---
+  bool laser_trigger = true;      ///< HOVER -> TRIGGERED on the laser detector
+  bool vision_trigger = true;     ///< HOVER -> TRIGGERED on deck detection
+  int vision_trigger_frames = 2;  ///< consecutive detections for the vision trigger, >= 1
+  // --- catch-up (Section 3.4) ---
+  CatchUpSwitch catch_up_switch = CatchUpSwitch::kFirst;
+  double catch_up_extra_speed_m_s = 1.0;  ///< catch-up speed = vehicle speed + this, > 0
+  double sensing_delay_s = 0.1;           ///< vehicle passage to trigger, s, >= 0
+  double command_delay_s = 0.2;           ///< trigger to the UAV starting to move, s, >= 0
+  double accel_m_s2 = 2.5;                ///< UAV acceleration to the catch-up speed, m/s^2, > 0
+  /// Deck centre's distance ahead of the UAV along the travel direction when the vehicle is
+  /// sensed, m (negative: the deck is still behind, e.g. the laser saw the cab).
+  double deck_ahead_at_trigger_m = 0.0;
+  double t_a_margin_s = 0.0;     ///< added to the computed t_a, s, >= 0
+  int redetect_frames = 2;       ///< consecutive valid servo commands to switch, >= 1
+  double max_catch_up_s = 10.0;  ///< CATCH_UP longer than this aborts, s, > 0
+  // --- servo / blind (Section 3.5) ---
+  double loss_timeout_s = 0.5;        ///< deck loss longer than this (not BLIND) aborts, s, > 0
+  double blind_height_m = 1.0;        ///< nadir range under which a loss means BLIND, m, > 0
+  int blind_periods = 3;              ///< frames held in BLIND before aborting, >= 1
+  double divergence_ratio = 3.0;      ///< error > ratio * best error counts as diverging, > 1
+  double divergence_min_error = 0.3;  ///< ... and error above this (normalised units), >= 0
+  int divergence_frames = 10;         ///< consecutive diverging frames to abort, >= 1
+  // --- touchdown ---
+  double touchdown_height_m = 0.35;    ///< nadir range under which TOUCHDOWN starts, m, > 0
+  double touchdown_descent_m_s = 1.0;  ///< extra descent speed in TOUCHDOWN, m/s, > 0
+  double contact_height_m = 0.12;      ///< nadir range meaning contact -> DONE, m, >= 0
+  double touchdown_max_s = 1.0;        ///< TOUCHDOWN lasts at most this, then DONE, s, > 0
+  // --- safety ---
+  double min_altitude_m = 1.0;       ///< altitude (odometry, above ground) floor, m
+  double max_altitude_m = 30.0;      ///< altitude ceiling, m, > min_altitude_m
+  double abort_climb_m_s = 1.0;      ///< climb speed in ABORT, m/s, > 0
+  double max_horizontal_m_s = 17.0;  ///< output limits (paper Table 1), m/s, > 0
+  double max_vertical_m_s = 4.0;
+  double max_yaw_rate_rad_s = 1.7453292519943295;
+  bool IsValid(std::string* why) const;
+};
+
+/// One step of input. Time must be finite and non-decreasing; NaN marks a missing reading.
+struct MissionInput {
+  double t_s = 0.0;              ///< injected monotonic time, s
+  bool laser_triggered = false;  ///< PassingVehicleDetector latched event
+  double nadir_range_m = std::numeric_limits<double>::quiet_NaN();  ///< nadir laser, m
+  double altitude_m = std::numeric_limits<double>::quiet_NaN();     ///< above ground, m
+  bool deck_detected = false;  ///< the tracker has the deck this frame
+  bool servo_ok = false;       ///< the servo produced a command this frame
+  std::array<double, 3> servo_v_body_m_s{0.0, 0.0, 0.0};
+  double servo_yaw_rate_rad_s = 0.0;
+  double servo_error_norm = 0.0;
+  /// The ground vehicle's velocity in the body frame (known/estimated), m/s.
+  std::array<double, 3> v_vehicle_body_m_s{0.0, 0.0, 0.0};
+};
+
+struct MissionOutput {
+  MissionState state = MissionState::kHover;
+  MissionState previous = MissionState::kHover;
+  bool transitioned = false;    ///< state changed at this step
+  bool input_rejected = false;  ///< bad time/velocity: previous command repeated
+  CommandSource source = CommandSource::kHover;
+  std::array<double, 3> v_body_m_s{0.0, 0.0, 0.0};
+  double yaw_rate_rad_s = 0.0;
+  bool motors_off = false;
+  AbortReason abort_reason = AbortReason::kNone;
+  TriggerSource trigger = TriggerSource::kNone;
+  double t_trigger_s = 0.0;
+  double t_a_s = 0.0;  ///< catch-up time computed at the trigger, s
+  double time_in_state_s = 0.0;
+};
+
+/// Time t_a (s after the trigger) at which the UAV, starting at rest after command_delay_s
+/// and accelerating at accel_m_s2 to vehicle_speed + catch_up_extra_speed_m_s, is level
+/// with the deck, plus t_a_margin_s. Returns a negative value for invalid input.
+double ComputeCatchUpTime(const MissionParams& p, double vehicle_speed_m_s);
+
+/// Command candidates, one per source.
+struct CommandCandidates {
+  std::array<double, 3> servo_v_body_m_s{0.0, 0.0, 0.0};
+  double servo_yaw_rate_rad_s = 0.0;
+  std::array<double, 3> v_vehicle_body_m_s{0.0, 0.0, 0.0};
+  double blind_vz_m_s = 0.0;  ///< vertical speed kept in BLIND (last servo vz)
+};
+
+/// The velocity multiplexer: source for a state (servo_ok selects servo vs hold in SERVO).
+CommandSource SourceFor(MissionState s, bool servo_ok);
+/// Fills v and yaw rate for `source` from the candidates and params, then saturates.
+void Multiplex(const MissionParams& p, CommandSource source, const CommandCandidates& c,
+               MissionOutput* out);
+
+/// The state machine. Not thread-safe; no allocation.
+class Mission {
+ public:
+  /// Params must be valid (DECK_ENSURE).
+  explicit Mission(const MissionParams& params);
+  MissionOutput Step(const MissionInput& in);
+  /// Abort at the next Step (reason kCommanded).
+  void RequestAbort() { abort_requested_ = true; }
+  void Reset();
+  MissionState state() const { return out_.state; }
+  const MissionOutput& last() const { return out_; }
+  const MissionParams& params() const { return p_; }
+
+ private:
+  void Enter(MissionState s, double t_s);
+  MissionParams p_;
+  MissionOutput out_;
+  bool started_ = false;
+  bool abort_requested_ = false;
+  double last_t_s_ = 0.0;
+  double t_enter_s_ = 0.0;
+  double t_last_servo_ok_s_ = 0.0;
+  int detect_run_ = 0;
+  int servo_run_ = 0;
+  int blind_frames_ = 0;
+  int diverge_run_ = 0;
+  double best_error_ = 0.0;
+  double last_servo_vz_m_s_ = 0.0;
+};
+
+}  // namespace deck
