@@ -30,6 +30,13 @@ deck_add_library(io
 
 # --- synth: deck pattern rendering and synthesized annotated sequences ----------------------
 # (section owned by the synth module)
+deck_add_library(synth
+  SOURCES
+    src/synth/deck_pattern_render.cpp
+    src/synth/synthesizer.cpp
+  PUBLIC_DEPS deck::core opencv_core
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs
+)
 
 # --- track: temporal tracking (owned by the tracker module) ---------------------------------
 

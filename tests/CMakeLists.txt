@@ -29,6 +29,8 @@ deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
 # --- detector (owned by the detector module) -----------------------------------------------
 
 # --- synth ---------------------------------------------------------------------------------
+deck_test(deck_pattern_render LIBS deck::synth)
+deck_test(synthesizer LIBS deck::synth opencv_imgproc)
 
 # --- track / refine -----------------------------------------------------------------------
 deck_test(ellipse_refiner LIBS deck::refine Ceres::ceres)

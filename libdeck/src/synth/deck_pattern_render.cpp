@@ -1,0 +1,244 @@
+#include "deck/synth/deck_pattern_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace deck::synth {
+namespace {
+
+bool Fail(std::string* why, const char* msg) {
+  if (why) *why = msg;
+  return false;
+}
+
+bool Invert3(const Homography& m, Homography* inv) {
+  const double a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7],
+               i = m[8];
+  const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+  const double det = a * A + b * B + c * C;
+  if (!std::isfinite(det) || std::abs(det) < 1e-300) return false;
+  const double s = 1.0 / det;
+  *inv = {A * s, -(b * i - c * h) * s, (b * f - c * e) * s,
+          B * s, (a * i - c * g) * s,  -(a * f - c * d) * s,
+          C * s, -(a * h - b * g) * s, (a * e - b * d) * s};
+  return true;
+}
+
+}  // namespace
+
+DeckPatternSpec DeckPatternSpec::Thin() {
+  DeckPatternSpec s;
+  s.ring_inner_ratio = 0.955;
+  s.cross_arm_width_m = 0.06;
+  s.cross_half_length_m = 0.42;
+  return s;
+}
+
+bool DeckPatternSpec::IsValid(std::string* why) const {
+  if (!(square_side_m > 0) || !std::isfinite(square_side_m))
+    return Fail(why, "square_side_m must be > 0");
+  if (!(ring_outer_radius_m > 0) || !(ring_outer_radius_m <= 0.5 * square_side_m))
+    return Fail(why, "ring_outer_radius_m must be in (0, square_side_m / 2]");
+  if (!(ring_inner_ratio > 0) || !(ring_inner_ratio < 1))
+    return Fail(why, "ring_inner_ratio must be in (0, 1)");
+  if (!(cross_arm_width_m > 0) || !(cross_arm_width_m < 2 * RingInnerRadius()))
+    return Fail(why, "cross_arm_width_m must be in (0, 2 * inner radius)");
+  if (!(cross_half_length_m >= 0.5 * cross_arm_width_m) ||
+      !(cross_half_length_m <= RingInnerRadius()))
+    return Fail(why, "cross_half_length_m must be in [cross_arm_width_m / 2, inner radius]");
+  if (!std::isfinite(cross_angle_rad)) return Fail(why, "cross_angle_rad must be finite");
+  if (!(border_width_m >= 0) || !std::isfinite(border_width_m))
+    return Fail(why, "border_width_m must be >= 0");
+  if (!(center_square_side_m >= 0) || !(center_square_side_m <= 2 * cross_half_length_m))
+    return Fail(why, "center_square_side_m must be in [0, 2 * cross_half_length_m]");
+  return true;
+}
+
+bool DeckShading::IsValid(std::string* why) const {
+  for (double v : {white_level, black_level, border_level, marker_level})
+    if (!(v >= 0 && v <= 255))
+      return Fail(why, "levels (white/black/border/marker) must be in [0, 255]");
+  if (supersample < 1 || supersample > 16) return Fail(why, "supersample must be in [1, 16]");
+  return true;
+}
+
+DeckPaint PaintAt(const DeckPatternSpec& s, double x, double y) {
+  const double half = 0.5 * s.square_side_m;
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (ax > half || ay > half) {
+    const double outer = half + s.border_width_m;
+    return (ax <= outer && ay <= outer) ? DeckPaint::kBorder : DeckPaint::kNone;
+  }
+  if (s.center_square_side_m > 0) {
+    const double h = 0.5 * s.center_square_side_m;
+    if (ax < h && ay < h) return DeckPaint::kMarker;
+  }
+  const double r2 = x * x + y * y;
+  const double ro = s.ring_outer_radius_m, ri = s.RingInnerRadius();
+  if (r2 <= ro * ro && r2 >= ri * ri) return DeckPaint::kBlack;
+  const double c = std::cos(s.cross_angle_rad), sn = std::sin(s.cross_angle_rad);
+  const double u = std::abs(c * x + sn * y), v = std::abs(-sn * x + c * y);
+  const double hw = 0.5 * s.cross_arm_width_m, hl = s.cross_half_length_m;
+  if ((u <= hl && v <= hw) || (v <= hl && u <= hw)) return DeckPaint::kBlack;
+  return DeckPaint::kWhite;
+}
+
+bool ProjectPoint(const Homography& H, double x, double y, double* u, double* v) {
+  const double w = H[6] * x + H[7] * y + H[8];
+  if (!(w > 0)) return false;
+  *u = (H[0] * x + H[1] * y + H[2]) / w;
+  *v = (H[3] * x + H[4] * y + H[5]) / w;
+  return true;
+}
+
+bool ProjectCircle(const Homography& H, double radius_m, deck::Ellipse* out) {
+  if (!(radius_m > 0)) return false;
+  // Every circle point must be in front: min depth = h33 - r * |(h31, h32)|.
+  if (!(H[8] - radius_m * std::hypot(H[6], H[7]) > 0)) return false;
+  Homography Hi;
+  if (!Invert3(H, &Hi)) return false;
+  // Circle x^2 + y^2 - r^2 = 0 as a symmetric matrix Q = diag(1, 1, -r^2); Q' = Hi^T Q Hi.
+  const double q[3] = {1.0, 1.0, -radius_m * radius_m};
+  double M[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double acc = 0;
+      for (int k = 0; k < 3; ++k) acc += Hi[k * 3 + r] * q[k] * Hi[k * 3 + c];
+      M[r][c] = acc;
+    }
+  // Normalise the scale for numerical comfort (the conic is homogeneous).
+  double norm = 0;
+  for (auto& row : M)
+    for (double v : row) norm = std::max(norm, std::abs(v));
+  if (!(norm > 0) || !std::isfinite(norm)) return false;
+  deck::Conic cq;
+  cq.A = M[0][0] / norm;
+  cq.B = 2 * M[0][1] / norm;
+  cq.C = M[1][1] / norm;
+  cq.D = 2 * M[0][2] / norm;
+  cq.E = 2 * M[1][2] / norm;
+  cq.F = M[2][2] / norm;
+  return deck::FromConic(cq, out);
+}
+
+Homography HomographyFromPose(double fx, double fy, double cx, double cy,
+                              const std::array<double, 3>& r1, const std::array<double, 3>& r2,
+                              const std::array<double, 3>& t) {
+  // K * [r1 r2 t] with K = [fx 0 cx; 0 fy cy; 0 0 1].
+  return {fx * r1[0] + cx * r1[2],
+          fx * r2[0] + cx * r2[2],
+          fx * t[0] + cx * t[2],
+          fy * r1[1] + cy * r1[2],
+          fy * r2[1] + cy * r2[2],
+          fy * t[1] + cy * t[2],
+          r1[2],
+          r2[2],
+          t[2]};
+}
+
+bool RenderDeck(const DeckPatternSpec& spec, const Homography& H, const DeckShading& shading,
+                cv::Mat* image, cv::Mat* coverage) {
+  if (image == nullptr || image->empty()) return false;
+  if (image->type() != CV_8UC1 && image->type() != CV_32FC1) return false;
+  if (!spec.IsValid(nullptr) || !shading.IsValid(nullptr)) return false;
+  Homography Hi;
+  if (!Invert3(H, &Hi)) return false;
+  const int W = image->cols, Ht = image->rows;
+  if (coverage) coverage->create(Ht, W, CV_8UC1), coverage->setTo(0);
+
+  // Pixel region to visit: the projected outer square when it is wholly in front.
+  const double hs = spec.OuterHalfSide();
+  int x0 = 0, y0 = 0, x1 = W - 1, y1 = Ht - 1;
+  {
+    double minu = 1e300, minv = 1e300, maxu = -1e300, maxv = -1e300;
+    bool all_front = true;
+    for (int k = 0; k < 4; ++k) {
+      double u, v;
+      if (!ProjectPoint(H, (k & 1) ? hs : -hs, (k & 2) ? hs : -hs, &u, &v)) {
+        all_front = false;
+        break;
+      }
+      minu = std::min(minu, u), maxu = std::max(maxu, u);
+      minv = std::min(minv, v), maxv = std::max(maxv, v);
+    }
+    if (all_front) {
+      if (maxu < -1 || maxv < -1 || minu > W || minv > Ht) return true;  // out of view
+      x0 = std::max(0, static_cast<int>(std::floor(minu)) - 1);
+      y0 = std::max(0, static_cast<int>(std::floor(minv)) - 1);
+      x1 = std::min(W - 1, static_cast<int>(std::ceil(maxu)) + 1);
+      y1 = std::min(Ht - 1, static_cast<int>(std::ceil(maxv)) + 1);
+    }
+  }
+
+  const int ss = shading.supersample;
+  const double inv_n = 1.0 / (ss * ss);
+  std::vector<double> offs(ss);
+  for (int i = 0; i < ss; ++i) offs[i] = (i + 0.5) / ss - 0.5;
+  const double csq = spec.center_square_side_m;
+  const bool is8u = image->type() == CV_8UC1;
+
+  for (int y = y0; y <= y1; ++y) {
+    std::uint8_t* row8 = is8u ? image->ptr<std::uint8_t>(y) : nullptr;
+    float* rowf = is8u ? nullptr : image->ptr<float>(y);
+    std::uint8_t* cov = coverage ? coverage->ptr<std::uint8_t>(y) : nullptr;
+    for (int x = x0; x <= x1; ++x) {
+      int hits = 0;
+      double sum = 0;
+      for (int j = 0; j < ss; ++j) {
+        const double v = y + offs[j];
+        for (int i = 0; i < ss; ++i) {
+          const double u = x + offs[i];
+          const double w = Hi[6] * u + Hi[7] * v + Hi[8];
+          if (!(w > 0)) continue;  // ray meets the plane behind the camera
+          const double X = (Hi[0] * u + Hi[1] * v + Hi[2]) / w;
+          const double Y = (Hi[3] * u + Hi[4] * v + Hi[5]) / w;
+          const DeckPaint p = PaintAt(spec, X, Y);
+          switch (p) {
+            case DeckPaint::kNone:
+              continue;
+            case DeckPaint::kWhite:
+              sum += shading.white_level;
+              break;
+            case DeckPaint::kBlack:
+              sum += shading.black_level;
+              break;
+            case DeckPaint::kBorder:
+              sum += shading.border_level;
+              break;
+            case DeckPaint::kMarker:
+              sum += shading.center_marker ? shading.center_marker(X / csq + 0.5, Y / csq + 0.5)
+                                           : shading.marker_level;
+              break;
+          }
+          ++hits;
+        }
+      }
+      if (hits == 0) continue;
+      const double bg = is8u ? row8[x] : rowf[x];
+      const double val = (sum + (ss * ss - hits) * bg) * inv_n;
+      if (is8u)
+        row8[x] = cv::saturate_cast<std::uint8_t>(val);
+      else
+        rowf[x] = static_cast<float>(val);
+      if (cov) cov[x] = cv::saturate_cast<std::uint8_t>(255.0 * hits * inv_n);
+    }
+  }
+  return true;
+}
+
+cv::Mat RenderDeckPattern(const DeckPatternSpec& spec, int size_px, const DeckShading& shading,
+                          double background) {
+  if (size_px <= 0 || !spec.IsValid(nullptr) || !shading.IsValid(nullptr)) return {};
+  cv::Mat canvas(size_px, size_px, CV_8UC1, cv::Scalar(std::clamp(background, 0.0, 255.0)));
+  // Pixel edges at 0 and size_px map to -hs and +hs: x_m = (u + 0.5) * s - hs.
+  const double hs = spec.OuterHalfSide();
+  const double s = 2 * hs / size_px;  // metres per pixel
+  const double k = 1.0 / s;
+  // u = k * x + (hs * k - 0.5), v likewise; affine, depth 1.
+  const Homography H = {k, 0, hs * k - 0.5, 0, k, hs * k - 0.5, 0, 0, 1};
+  if (!RenderDeck(spec, H, shading, &canvas)) return {};
+  return canvas;
+}
+
+}  // namespace deck::synth
