@@ -20,6 +20,8 @@
 
 #include "deck/core/ellipse.hpp"
 #include "deck/core/image_view.hpp"
+#include "deck/ellipses/ellipse_detector.hpp"
+#include "deck/verify/deck_pattern.hpp"
 
 namespace deck {
 
@@ -29,6 +31,14 @@ struct DeckDetectorParams {
   double min_semi_axis_px = 6.0;
   /// Lowest verification confidence in [0, 1] for a deck to be reported.
   double min_confidence = 0.5;
+  /// Candidates (best support first) passed to the pattern verifier per frame. Range >= 1.
+  int max_verified = 8;
+  /// The ellipse stages. `ellipses.min_semi_minor_px` is overridden by min_semi_axis_px and
+  /// `ellipses.polarity` by kDarkInside (the outer ring edge has the dark side inside).
+  EllipseDetectorParams ellipses;
+  /// The landing pattern (default MBZIRC; the thin gascola variant passes too).
+  DeckPattern pattern;
+  VerifyParams verify;
 
   /// Checks every field; on failure names the field and the rule in *why.
   bool IsValid(std::string* why) const;
@@ -43,6 +53,10 @@ struct DeckDetection {
   Ellipse ellipse;
   /// Verification confidence in [0, 1].
   double confidence = 0.0;
+  /// Edge support of the ellipse (fraction of its visible part), in [0, 1].
+  double support = 0.0;
+  /// True when the ellipse is not wholly inside the image.
+  bool border_cut = false;
 };
 
 /// Per-frame counts and times of each stage.
@@ -53,6 +67,7 @@ struct DetectionStats {
   double grouping_ms = 0.0;
   double fitting_ms = 0.0;
   double verify_ms = 0.0;
+  double validation_ms = 0.0;  ///< ellipse support validation, refit and merging
   int edge_pixels = 0;
   int chains = 0;
   int arcs = 0;

@@ -1,11 +1,9 @@
-// Baseline deck detector: Canny + contours + cv::fitEllipseAMS, largest plausible ellipse.
-// It is the placeholder the evaluation harness runs until the arc-based detector lands.
+// Deck detector: general ellipse detector (dark-inside ellipses) + deck pattern verification.
 #include "deck/detector.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "deck/core/status.hpp"
 
@@ -19,23 +17,56 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
   if (!(min_semi_axis_px >= 1.0)) return fail("min_semi_axis_px must be >= 1");
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
     return fail("min_confidence must be in [0, 1]");
-  return true;
+  if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
+  EllipseDetectorParams e = ellipses;
+  e.min_semi_minor_px = min_semi_axis_px;
+  e.polarity = kDarkInside;
+  if (!e.IsValid(why)) return false;
+  if (!pattern.IsValid(why)) return false;
+  return verify.IsValid(why);
 }
 
 std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
-  return {{"min_semi_axis_px", min_semi_axis_px}, {"min_confidence", min_confidence}};
+  return {{"min_semi_axis_px", min_semi_axis_px},
+          {"min_confidence", min_confidence},
+          {"max_verified", max_verified},
+          {"edges.low_threshold", ellipses.edges.low_threshold},
+          {"edges.high_threshold", ellipses.edges.high_threshold},
+          {"edges.min_chain_pixels", ellipses.edges.min_chain_pixels},
+          {"arcs.polyline_tolerance_px", ellipses.arcs.polyline_tolerance_px},
+          {"arcs.max_turn_rad", ellipses.arcs.max_turn_rad},
+          {"arcs.min_length_px", ellipses.arcs.min_length_px},
+          {"grouping.max_arcs", ellipses.grouping.max_arcs},
+          {"grouping.max_groups", ellipses.grouping.max_groups},
+          {"fit.max_rms_residual_px", ellipses.fit.max_rms_residual_px},
+          {"validation.min_support", ellipses.validation.min_support},
+          {"validation.min_coverage", ellipses.validation.min_coverage},
+          {"pattern.ring_inner_ratio", pattern.ring_inner_ratio},
+          {"verify.min_ring_fraction", verify.min_ring_fraction},
+          {"verify.min_cross_score", verify.min_cross_score}};
 }
+
+namespace {
+EllipseDetectorParams StageParams(const DeckDetectorParams& p) {
+  EllipseDetectorParams e = p.ellipses;
+  e.min_semi_minor_px = p.min_semi_axis_px;
+  e.polarity = kDarkInside;
+  return e;
+}
+}  // namespace
 
 struct DeckDetector::Impl {
   DeckDetectorParams params;
-  cv::Mat edges;
-  std::vector<std::vector<cv::Point>> contours;
+  EllipseDetector ellipses;
+  DeckVerifier verifier;
+  explicit Impl(const DeckDetectorParams& p)
+      : params(p), ellipses(StageParams(p)), verifier(p.pattern, p.verify) {}
 };
 
-DeckDetector::DeckDetector(const DeckDetectorParams& params) : impl_(new Impl) {
+DeckDetector::DeckDetector(const DeckDetectorParams& params) {
   std::string why;
   DECK_ENSURE(params.IsValid(&why), why.c_str());
-  impl_->params = params;
+  impl_.reset(new Impl(params));
 }
 DeckDetector::~DeckDetector() = default;
 DeckDetector::DeckDetector(DeckDetector&&) noexcept = default;
@@ -47,38 +78,47 @@ DeckDetection DeckDetector::Detect(const ImageView& image, DetectionStats* stats
   return Detect(image, RectI{0, 0, image.width, image.height}, stats);
 }
 
-DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi_in,
+DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
                                    DetectionStats* stats) noexcept {
   const auto t0 = std::chrono::steady_clock::now();
   DeckDetection best;
+  if (stats) *stats = DetectionStats();
   if (image.empty() || image.width < 8 || image.height < 8) return best;
-  const int x0 = std::max(0, roi_in.x), y0 = std::max(0, roi_in.y);
-  const int x1 = std::min(image.width, roi_in.x + roi_in.width);
-  const int y1 = std::min(image.height, roi_in.y + roi_in.height);
-  if (x1 - x0 < 8 || y1 - y0 < 8) return best;
-  const cv::Mat full(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data),
-                     static_cast<size_t>(image.stride_bytes));
-  const cv::Mat roi = full(cv::Rect(x0, y0, x1 - x0, y1 - y0));
-  cv::Canny(roi, impl_->edges, 50, 150);
-  cv::findContours(impl_->edges, impl_->contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-  double best_area = 0;
-  for (const auto& c : impl_->contours) {
-    if (c.size() < 20) continue;
-    const cv::RotatedRect r = cv::fitEllipseAMS(c);
-    const double a = r.size.width / 2, b = r.size.height / 2;
-    if (!(std::min(a, b) >= impl_->params.min_semi_axis_px)) continue;
-    if (std::min(a, b) / std::max(a, b) < 0.3) continue;
-    const double area = a * b;
-    if (area > best_area) {
-      best_area = area;
+  EllipseDetectorStats es;
+  const std::vector<ScoredEllipse>& cands = impl_->ellipses.Detect(image, roi, &es);
+  const auto tv = std::chrono::steady_clock::now();
+  double best_rank = -1;
+  int verified = 0;
+  const int nv = std::min(static_cast<int>(cands.size()), impl_->params.max_verified);
+  for (int i = 0; i < nv; ++i) {
+    const ScoredEllipse& c = cands[i];
+    const DeckVerification v = impl_->verifier.Verify(image, c.ellipse);
+    if (!v.accepted || v.confidence < impl_->params.min_confidence) continue;
+    ++verified;
+    const double rank = v.confidence * c.score;
+    if (rank > best_rank) {
+      best_rank = rank;
       best.found = true;
-      best.ellipse = Ellipse{r.center.x + x0, r.center.y + y0, a, b, r.angle * M_PI / 180.0};
-      best.confidence = 0.5;
+      best.ellipse = c.ellipse;
+      best.confidence = v.confidence;
+      best.support = c.support;
     }
   }
+  if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
   if (stats) {
-    *stats = DetectionStats();
-    stats->chains = static_cast<int>(impl_->contours.size());
+    stats->edges_ms = es.edges.ms;
+    stats->arcs_ms = es.arcs.ms;
+    stats->grouping_ms = es.grouping.ms;
+    stats->fitting_ms = es.fitting_ms;
+    stats->validation_ms = es.validation_ms;
+    stats->verify_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+    stats->edge_pixels = es.edges.edge_pixels;
+    stats->chains = es.edges.chains;
+    stats->arcs = es.arcs.arcs;
+    stats->groups = es.grouping.groups;
+    stats->candidates = es.candidates;
+    stats->verified = verified;
     stats->total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }

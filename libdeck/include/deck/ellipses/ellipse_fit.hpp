@@ -1,0 +1,52 @@
+/// \file
+/// \brief Fitting stage: numerically stable direct least-squares ellipse fit.
+///
+/// The fit is Fitzgibbon's ellipse-specific algebraic fit in the stable partitioned form of
+/// Halir and Flusser, computed on coordinates normalised to zero mean and unit RMS radius (so
+/// it is invariant to where the points sit in the image). It works on partial arcs: points of
+/// only the visible part of an ellipse (cut by the image border or occluded) are enough when
+/// they span a sufficient angle. No allocation; fixed-size linear algebra only.
+///
+/// \code
+///   std::vector<deck::Point2f> pts = ...;                 // points on (part of) an ellipse
+///   deck::Ellipse e;
+///   if (deck::FitEllipse(pts.data(), static_cast<int>(pts.size()), &e)) use(e);
+///   double d = deck::SampsonDistance(deck::ToConic(e), x, y);   // ~ geometric distance, px
+/// \endcode
+#pragma once
+
+#include <string>
+
+#include "deck/core/ellipse.hpp"
+
+namespace deck {
+
+/// A 2-D point, px.
+struct Point2f {
+  float x = 0.f, y = 0.f;
+};
+
+/// Parameters of the fitting stage (used by EllipseDetector).
+struct FitParams {
+  /// Fewest points accepted by a fit. Range >= 5 (5 points define a conic).
+  int min_points = 8;
+  /// Largest RMS Sampson distance (px) of the fitted points for a candidate to be kept.
+  double max_rms_residual_px = 1.5;
+  /// Smallest accepted ratio of semi-minor to semi-major axis. Range (0, 1].
+  double min_axis_ratio = 0.2;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// Direct least-squares ellipse fit of n points. Returns false when the points do not determine
+/// an ellipse (fewer than 5, collinear, or the best conic is not an ellipse). `out` is canonical
+/// (a >= b, theta in [0, pi)).
+bool FitEllipse(const Point2f* pts, int n, Ellipse* out) noexcept;
+
+/// First-order (Sampson) approximation of the distance from (x, y) to the conic, px.
+double SampsonDistance(const Conic& q, double x, double y) noexcept;
+
+/// RMS Sampson distance of n points to the ellipse, px.
+double RmsResidual(const Ellipse& e, const Point2f* pts, int n) noexcept;
+
+}  // namespace deck

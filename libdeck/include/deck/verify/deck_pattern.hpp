@@ -1,0 +1,101 @@
+/// \file
+/// \brief Deck pattern and its verifier: is this ellipse the outer edge of the deck's black ring?
+///
+/// The verifier samples the image in the ellipse's affine-normalised frame (the ellipse maps to
+/// the unit circle). Along rays it expects a dark ring just inside radius 1 with bright paint on
+/// both sides (white surround outside, white disc inside); on circles inside the ring it expects
+/// two dark lines through the centre (the cross). Every test is local and relative (contrast
+/// of a ray against its own white), so glare and shadows only cost the rays they cover, and
+/// samples outside the image are skipped, so partial views are verified on their visible part.
+///
+/// \code
+///   deck::DeckVerifier verifier(deck::DeckPattern::Mbzirc());
+///   deck::DeckVerification v = verifier.Verify(view, candidate);
+///   if (v.accepted) use(v.confidence);
+/// \endcode
+#pragma once
+
+#include <string>
+
+#include "deck/core/ellipse.hpp"
+#include "deck/core/image_view.hpp"
+
+namespace deck {
+
+/// Geometry of the landing pattern, in units of the outer radius of the black ring.
+struct DeckPattern {
+  /// Inner edge of the black ring / outer edge. MBZIRC: 0.81 (0.78-0.84 seen). The verifier
+  /// looks for the dark band between ring_inner_ratio and 1, so a thinner ring (larger ratio)
+  /// still passes with the default; set it to describe the pattern more tightly.
+  double ring_inner_ratio = 0.81;
+  /// Width of one cross arm / outer radius. MBZIRC ~0.12; thin variant ~0.03. Informative:
+  /// the cross test adapts to the arm width it sees.
+  double cross_arm_width_ratio = 0.12;
+  /// The white surround extends at least this far (outer radii) on every side. Range (1, 2].
+  double surround_ratio = 1.12;
+  /// Smallest angle between the two cross lines in the normalised frame, rad (90 deg ideal,
+  /// perspective changes it). Range (0, pi/2].
+  double min_cross_angle_rad = 0.8;
+
+  bool IsValid(std::string* why) const;
+  /// The MBZIRC 2017 deck (default).
+  static DeckPattern Mbzirc() { return DeckPattern(); }
+  /// The thinner variant (gascola_target): ring 0.94-0.97, thin cross. Verified by the default
+  /// too; this preset tightens the geometry.
+  static DeckPattern ThinRing() {
+    DeckPattern p;
+    p.ring_inner_ratio = 0.94;
+    p.cross_arm_width_ratio = 0.03;
+    return p;
+  }
+};
+
+/// Thresholds of the verifier.
+struct VerifyParams {
+  /// Rays sampled around the ring. Range [16, 512].
+  int rays = 64;
+  /// Angles sampled on each circle of the cross test. Range [32, 1024].
+  int cross_angles = 128;
+  /// Smallest contrast (grey levels) between a ray's white and its ring sample. Range >= 0.
+  double min_contrast = 12.0;
+  /// ... and relative to the ray's white level. Range [0, 1).
+  double min_relative_contrast = 0.15;
+  /// Smallest fraction of the visible rays showing the ring. Range (0, 1].
+  double min_ring_fraction = 0.55;
+  /// Smallest fraction of the rays inside the image. Range (0, 1].
+  double min_visible_fraction = 0.25;
+  /// Smallest cross score (darkness of the weaker cross line relative to half the ring
+  /// contrast, clamped to [0, 1]). Range [0, 1].
+  double min_cross_score = 0.5;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// Result of verifying one candidate.
+struct DeckVerification {
+  bool accepted = false;
+  double confidence = 0.0;       ///< in [0, 1]: mean of ring and cross scores
+  double ring_score = 0.0;       ///< fraction of visible rays showing the dark ring
+  double cross_score = 0.0;      ///< [0, 1]
+  double ring_contrast = 0.0;    ///< median white - ring over passing rays, grey levels
+  double cross_angle_rad = 0.0;  ///< direction of the strongest cross line, normalised frame
+  int visible_rays = 0;
+};
+
+class DeckVerifier {
+ public:
+  explicit DeckVerifier(const DeckPattern& pattern = DeckPattern(),
+                        const VerifyParams& params = VerifyParams());
+  /// `outer` is the candidate outer edge of the black ring, full-image px. Never throws,
+  /// never allocates.
+  DeckVerification Verify(const ImageView& image, const Ellipse& outer) const noexcept;
+
+  const DeckPattern& pattern() const { return pattern_; }
+  const VerifyParams& params() const { return params_; }
+
+ private:
+  DeckPattern pattern_;
+  VerifyParams params_;
+};
+
+}  // namespace deck
