@@ -9,11 +9,18 @@ deck_add_library(core
 )
 
 # --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------
+# Hand-written stages (no OpenCV at run time): Eigen for the 3x3 eigenproblem of the fit.
 deck_add_library(detector
   SOURCES
+    src/edges/edge_extractor.cpp
+    src/arcs/arc_extractor.cpp
+    src/arcs/arc_grouper.cpp
+    src/ellipses/ellipse_fit.cpp
+    src/ellipses/ellipse_detector.cpp
+    src/verify/deck_pattern.cpp
     src/detector/detector.cpp
   PUBLIC_DEPS deck::core
-  PRIVATE_DEPS opencv_core opencv_imgproc
+  PRIVATE_DEPS Eigen3::Eigen
 )
 
 # --- io + eval: dataset readers, image/video loading, matching rule, metrics ---------------
