@@ -171,3 +171,24 @@ TEST(RenderDeck, CenterMarkerHookIsCalled) {
   EXPECT_LT(c.at<std::uint8_t>(150, 140), 30);
   EXPECT_GT(c.at<std::uint8_t>(150, 160), 225);
 }
+
+TEST(RenderDeck, AdaptiveSamplingGivesTheSameBytesAsFullSupersampling) {
+  ds::DeckPatternSpec thin = ds::DeckPatternSpec::Thin();
+  thin.border_width_m = 0.08;
+  thin.center_square_side_m = 0.15;
+  for (const ds::DeckPatternSpec& spec : {ds::DeckPatternSpec{}, thin}) {
+    for (double tilt : {0.0, 0.7, 1.2}) {
+      for (double d : {0.9, 3.0, 12.0}) {
+        const ds::Homography H = TiltedView(tilt, 0.4, d, 0.1);
+        ds::DeckShading fast, full;
+        fast.white_level = full.white_level = 213.37;
+        full.adaptive = false;
+        cv::Mat a(360, 640, CV_8UC1, cv::Scalar(77)), b = a.clone(), ca, cb;
+        ASSERT_TRUE(ds::RenderDeck(spec, H, fast, &a, &ca));
+        ASSERT_TRUE(ds::RenderDeck(spec, H, full, &b, &cb));
+        EXPECT_EQ(cv::countNonZero(a != b), 0) << tilt << " " << d;
+        EXPECT_EQ(cv::countNonZero(ca != cb), 0) << tilt << " " << d;
+      }
+    }
+  }
+}

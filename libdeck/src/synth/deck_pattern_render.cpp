@@ -63,6 +63,28 @@ bool DeckShading::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+// Distance from (x, y) to the nearest edge line of the pattern, m. Edges are taken as whole
+// lines or circles, so the value never exceeds the true distance to the nearest edge.
+double EdgeClearance(const DeckPatternSpec& s, double cos_a, double sin_a, double x, double y) {
+  const double half = 0.5 * s.square_side_m, outer = half + s.border_width_m;
+  const double ax = std::abs(x), ay = std::abs(y);
+  double d = std::min(std::abs(ax - half), std::abs(ay - half));
+  if (s.border_width_m > 0) d = std::min({d, std::abs(ax - outer), std::abs(ay - outer)});
+  if (s.center_square_side_m > 0) {
+    const double h = 0.5 * s.center_square_side_m;
+    d = std::min({d, std::abs(ax - h), std::abs(ay - h)});
+  }
+  const double r = std::sqrt(x * x + y * y);
+  d = std::min({d, std::abs(r - s.ring_outer_radius_m), std::abs(r - s.RingInnerRadius())});
+  const double u = std::abs(cos_a * x + sin_a * y), v = std::abs(-sin_a * x + cos_a * y);
+  const double hw = 0.5 * s.cross_arm_width_m, hl = s.cross_half_length_m;
+  return std::min({d, std::abs(u - hl), std::abs(u - hw), std::abs(v - hl), std::abs(v - hw)});
+}
+
+}  // namespace
+
 DeckPaint PaintAt(const DeckPatternSpec& s, double x, double y) {
   const double half = 0.5 * s.square_side_m;
   const double ax = std::abs(x), ay = std::abs(y);
@@ -177,6 +199,7 @@ bool RenderDeck(const DeckPatternSpec& spec, const Homography& H, const DeckShad
   for (int i = 0; i < ss; ++i) offs[i] = (i + 0.5) / ss - 0.5;
   const double csq = spec.center_square_side_m;
   const bool is8u = image->type() == CV_8UC1;
+  const double cos_a = std::cos(spec.cross_angle_rad), sin_a = std::sin(spec.cross_angle_rad);
 
   for (int y = y0; y <= y1; ++y) {
     std::uint8_t* row8 = is8u ? image->ptr<std::uint8_t>(y) : nullptr;
@@ -185,6 +208,38 @@ bool RenderDeck(const DeckPatternSpec& spec, const Homography& H, const DeckShad
     for (int x = x0; x <= x1; ++x) {
       int hits = 0;
       double sum = 0;
+      if (shading.adaptive) {
+        // Deck point under the pixel centre and the Jacobian of pixels -> deck metres there.
+        const double w = Hi[6] * x + Hi[7] * y + Hi[8];
+        const double dw = 0.5 * (std::abs(Hi[6]) + std::abs(Hi[7]));
+        if (w > 0 && dw < 0.05 * w) {
+          const double X = (Hi[0] * x + Hi[1] * y + Hi[2]) / w;
+          const double Y = (Hi[3] * x + Hi[4] * y + Hi[5]) / w;
+          const double j00 = (Hi[0] - X * Hi[6]) / w, j01 = (Hi[1] - X * Hi[7]) / w;
+          const double j10 = (Hi[3] - Y * Hi[6]) / w, j11 = (Hi[4] - Y * Hi[7]) / w;
+          // Samples lie within 0.71 px of the centre; 1.25 covers the Jacobian's variation.
+          const double reach =
+              1.25 * 0.7072 * std::sqrt(j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11);
+          if (EdgeClearance(spec, cos_a, sin_a, X, Y) > reach) {
+            const DeckPaint p = PaintAt(spec, X, Y);
+            if (p == DeckPaint::kNone) continue;
+            if (p != DeckPaint::kMarker || !shading.center_marker) {
+              const double level = p == DeckPaint::kWhite    ? shading.white_level
+                                   : p == DeckPaint::kBlack  ? shading.black_level
+                                   : p == DeckPaint::kBorder ? shading.border_level
+                                                             : shading.marker_level;
+              // Same arithmetic as the full path with every sample on this paint.
+              const double val = (level * (ss * ss)) * inv_n;
+              if (is8u)
+                row8[x] = cv::saturate_cast<std::uint8_t>(val);
+              else
+                rowf[x] = static_cast<float>(val);
+              if (cov) cov[x] = 255;
+              continue;
+            }
+          }
+        }
+      }
       for (int j = 0; j < ss; ++j) {
         const double v = y + offs[j];
         for (int i = 0; i < ss; ++i) {

@@ -85,6 +85,10 @@ struct DeckShading {
   double marker_level = 128.0;  ///< central placeholder when no CenterMarkerFn is given
   /// Samples per pixel along each axis, 1..16. 4 gives 16 samples: smooth edges.
   int supersample = 4;
+  /// Skip the supersampling of pixels whose footprint in the deck plane stays clear of every
+  /// edge of the pattern (same output, several times faster on large decks). Turn off only to
+  /// check that claim.
+  bool adaptive = true;
   CenterMarkerFn center_marker;  ///< optional, see CenterMarkerFn
 
   bool IsValid(std::string* why) const;
