@@ -30,7 +30,7 @@ deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)
-deck_test(synthesizer LIBS deck::synth opencv_imgproc)
+deck_test(synthesizer LIBS deck::synth deck::io opencv_imgproc)
 
 # --- track / refine -----------------------------------------------------------------------
 deck_test(ellipse_refiner LIBS deck::refine Ceres::ceres)
@@ -38,6 +38,11 @@ deck_test(ellipse_refiner LIBS deck::refine Ceres::ceres)
 target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 
 # --- servo / mission -----------------------------------------------------------------------
+deck_test(frames LIBS deck::servo Eigen3::Eigen)
+deck_test(ibvs LIBS deck::servo Eigen3::Eigen)
+deck_test(gimbal LIBS deck::servo)
+deck_test(lasers LIBS deck::mission)
+deck_test(mission LIBS deck::mission)
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)

@@ -11,6 +11,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "deck/io/dataset.hpp"
+
 namespace ds = deck::synth;
 
 namespace {
@@ -238,4 +240,37 @@ TEST(WriteSynthSet, UnwritableFolderIsNamed) {
   EXPECT_FALSE(st.ok());
   EXPECT_NE(st.message().find(bad), std::string::npos) << st.message();
   fs::remove(file);
+}
+
+// What WriteSynthSet writes is what deck::io reads back, row for row.
+TEST(WriteSynthSet, RoundTripsThroughTheDatasetReader) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "deck_synth_test_roundtrip";
+  fs::remove_all(dir);
+  ds::SynthParams p;
+  p.seed = 21;
+  p.frames = 12;
+  ASSERT_TRUE(ds::WriteSynthSet(p, dir.string()).ok());
+  deck::Sequence seq;
+  std::vector<deck::Problem> problems;
+  ASSERT_TRUE(deck::LoadSequence(dir.string(), &seq, &problems).ok());
+  for (const auto& pr : problems) ADD_FAILURE() << pr.ToString();
+  ASSERT_EQ(seq.frames.size(), 12u);
+  ds::Synthesizer s(p);
+  ds::SynthFrame f;
+  for (int i = 0; i < p.frames; ++i) {
+    ASSERT_TRUE(s.Render(i, &f));
+    const deck::FrameEntry& e = seq.frames[i];
+    if (!f.truth.has_target) {
+      EXPECT_EQ(e.truth, deck::Truth::kNegative) << e.name;
+      continue;
+    }
+    ASSERT_EQ(e.truth, deck::Truth::kPositive) << e.name;
+    EXPECT_NEAR(e.ellipse.cx, f.truth.annotation.cx, 6e-4);
+    EXPECT_NEAR(e.ellipse.cy, f.truth.annotation.cy, 6e-4);
+    EXPECT_NEAR(e.ellipse.width, f.truth.annotation.width, 6e-4);
+    EXPECT_NEAR(e.ellipse.height, f.truth.annotation.height, 6e-4);
+    EXPECT_NEAR(e.ellipse.angle_deg, f.truth.annotation.angle_deg, 6e-4);
+  }
+  fs::remove_all(dir);
 }
