@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what deck needs on a Debian machine (only what is missing) and builds it.
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+#   scripts/setup.sh [build-dir]      (default: build)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$root/build}"
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config python3 python3-venv python3-dev
+  libopencv-dev libvisp-dev libceres-dev libeigen3-dev libapriltag-dev libbenchmark-dev
+  libgtest-dev pybind11-dev libcli11-dev nlohmann-json3-dev clang-format
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" -j"$(nproc)"
