@@ -48,6 +48,16 @@ ls "$work/ov/"*_sheet.png >/dev/null || fail "no contact sheet"
 "$deckbench" run "$work/a" --quiet --csv "$work/r.csv" >/dev/null
 head -1 "$work/r.csv" | grep -q "^file,found,cx,cy,width,height,angle_deg,confidence,ms" || fail "run csv"
 
+# run writes an annotated video; run reads it back frame by frame.
+"$deckbench" run "$work/a" --quiet --video "$work/a.avi" >/dev/null
+[ -s "$work/a.avi" ] || fail "no video written"
+"$deckbench" run "$work/a.avi" --quiet --csv "$work/v.csv" >/dev/null
+[ "$(wc -l <"$work/v.csv")" -eq 25 ] || fail "video frames read back: $(($(wc -l <"$work/v.csv") - 1))"
+# A video cut short is read up to the cut, reported, and not a crash.
+head -c $(($(stat -c %s "$work/a.avi") / 2)) "$work/a.avi" >"$work/short.avi"
+"$deckbench" run "$work/short.avi" --quiet --csv "$work/s.csv" >/dev/null 2>"$work/err.txt" || true
+[ -f "$work/s.csv" ] || fail "no csv for the short video"
+
 # Exit codes: 1 usage, 2 no usable input, 3 output not writable.
 expect_rc 1 "$deckbench" eval --no-such-flag
 expect_rc 1 "$deckbench" eval "$work/a" --jobs 0
