@@ -136,7 +136,14 @@ void DrawGround(Rng& rng, int W, int H, cv::Mat* out) {
       cv::line(img, c - d * static_cast<float>(diag), c + d * static_cast<float>(diag),
                cv::Scalar(base * 0.6), 1, cv::LINE_AA);
     }
-  } else {  // stains
+  } else {  // stones and stains
+    const int stones = kind == 0 ? rng.Int(300, 1500) : (kind == 2 ? rng.Int(100, 800) : 0);
+    for (int i = 0; i < stones; ++i) {
+      const cv::Point2f c = RandPoint(rng, W, H, 0);
+      const double level = std::clamp(base + rng.Uniform(-50, 40), 0.0, 255.0);
+      cv::circle(img, cv::Point(cvRound(c.x), cvRound(c.y)), rng.Int(0, 1), cv::Scalar(level), -1,
+                 cv::LINE_8);
+    }
     const int n = rng.Int(0, 4);
     for (int i = 0; i < n; ++i) {
       const cv::Point2f c = RandPoint(rng, W, H, 20);
@@ -321,9 +328,9 @@ void DrawOccluders(Rng& rng, const Ellipse& ring, cv::Mat* img, cv::Mat* mask) {
   }
 }
 
-// Degradations in float: shadow, glare, brightness/contrast, blur, noise. Marks shadow and
-// glare in `mask`.
-void Degrade(Rng& rng, const SynthParams& p, cv::Mat* f, cv::Mat* mask) {
+// Degradations in float: shadow, glare, brightness/contrast, blur (drawn from `rng`), then
+// noise (from `noise_rng`). Marks shadow and glare in `mask`.
+void Degrade(Rng& rng, Rng& noise_rng, const SynthParams& p, cv::Mat* f, cv::Mat* mask) {
   const int W = f->cols, H = f->rows;
   if (rng.Chance(p.shadow_probability)) {
     cv::Mat shade(H, W, CV_32F, cv::Scalar(1.0));
@@ -388,7 +395,7 @@ void Degrade(Rng& rng, const SynthParams& p, cv::Mat* f, cv::Mat* mask) {
   if (ns > 0)
     for (int y = 0; y < H; ++y) {
       float* row = f->ptr<float>(y);
-      for (int x = 0; x < W; ++x) row[x] += static_cast<float>(ns * rng.Normal());
+      for (int x = 0; x < W; ++x) row[x] += static_cast<float>(ns * noise_rng.Normal());
     }
 }
 
@@ -550,7 +557,14 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
   }
 
   img.convertTo(layer_, CV_32F);
-  Degrade(rng, p, &layer_, &out->occlusion_mask);
+  if (!p.close_range) {
+    Degrade(rng, rng, p, &layer_, &out->occlusion_mask);
+  } else {
+    // A sequence keeps its lighting, blur, shadow and glare (fixed in the image, like the
+    // drone's own shadow or a lens flare); only the noise changes from frame to frame.
+    Rng look(Mix(p.seed, 0x11647ULL));
+    Degrade(look, rng, p, &layer_, &out->occlusion_mask);
+  }
   layer_.convertTo(out->image, CV_8U);
   if (out->truth.has_target) {
     cv::Mat over;
