@@ -46,6 +46,16 @@ deck_add_library(synth
 )
 
 # --- track: temporal tracking (owned by the tracker module) ---------------------------------
+# Kalman filter from OpenCV's video module; AprilTag for the optional close-range fiducial.
+find_package(apriltag REQUIRED)
+deck_add_library(track
+  SOURCES
+    src/track/ellipse_filter.cpp
+    src/track/deck_tracker.cpp
+  PUBLIC_DEPS deck::detector deck::refine deck::core
+  PRIVATE_DEPS opencv_video opencv_core
+)
+set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependency(apriltag)")
 
 # --- refine: Ceres geometric refinement (owned by the refine module) ------------------------
 find_package(Ceres REQUIRED)

@@ -1,0 +1,260 @@
+#include "deck/track/deck_tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "deck/core/status.hpp"
+
+namespace deck {
+namespace {
+
+bool Finite(double v) { return std::isfinite(v); }
+
+// The default source: a DeckDetector.
+class DetectorSource final : public DeckDetectionSource {
+ public:
+  explicit DetectorSource(const DeckDetectorParams& p) : detector_(p) {}
+  DeckDetection Detect(const ImageView& image, const RectI* roi) noexcept override {
+    return roi ? detector_.Detect(image, *roi) : detector_.Detect(image);
+  }
+
+ private:
+  DeckDetector detector_;
+};
+
+}  // namespace
+
+const char* ToString(TrackStatus s) {
+  switch (s) {
+    case TrackStatus::kDetected:
+      return "detected";
+    case TrackStatus::kPredicted:
+      return "predicted";
+    case TrackStatus::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+bool DeckTrackerParams::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  std::string sub;
+  if (!detector.IsValid(&sub)) return fail("detector." + sub);
+  if (!filter.IsValid(&sub)) return fail("filter." + sub);
+  if (refine && !refiner.IsValid(&sub)) return fail("refiner." + sub);
+  if (!(Finite(gate_mahalanobis_sq) && gate_mahalanobis_sq > 0))
+    return fail("gate_mahalanobis_sq must be > 0");
+  if (max_coast_frames < 0 || max_coast_frames > 1000)
+    return fail("max_coast_frames must be in [0, 1000]");
+  if (reacquire_after_outliers < 0 || reacquire_after_outliers > 100)
+    return fail("reacquire_after_outliers must be in [0, 100]");
+  if (!(Finite(roi_scale) && roi_scale >= 1.0)) return fail("roi_scale must be >= 1");
+  if (!(Finite(roi_margin_px) && roi_margin_px >= 0)) return fail("roi_margin_px must be >= 0");
+  if (!(Finite(roi_sigmas) && roi_sigmas >= 0)) return fail("roi_sigmas must be >= 0");
+  if (!(Finite(roi_max_area_fraction) && roi_max_area_fraction > 0 && roi_max_area_fraction <= 1))
+    return fail("roi_max_area_fraction must be in (0, 1]");
+  if (!(Finite(refine_max_shift_px) && refine_max_shift_px > 0))
+    return fail("refine_max_shift_px must be > 0");
+  return true;
+}
+
+struct DeckTracker::Impl {
+  DeckTrackerParams p;
+  std::unique_ptr<DetectorSource> own_source;
+  DeckDetectionSource* source = nullptr;
+  EllipseFilter filter;
+  EllipseRefiner refiner;
+  RefineSummary refine_summary;  // reused: keeps its message buffer
+  bool tracking = false;
+  int age = 0, missed = 0, outliers = 0;
+  TrackerCounters counters;
+
+  explicit Impl(const DeckTrackerParams& params)
+      : p(params), filter(params.filter), refiner(params.refiner) {}
+
+  RectI RoiFor(const Ellipse& e, const EllipseCovariance& cov, int w, int h) const {
+    const double sigma = std::sqrt(std::max(cov[0], cov[6]));
+    const double half = std::max(e.a, e.b) * p.roi_scale + p.roi_margin_px + p.roi_sigmas * sigma;
+    const double x0 = std::max(0.0, std::floor(e.cx - half));
+    const double y0 = std::max(0.0, std::floor(e.cy - half));
+    const double x1 = std::min(static_cast<double>(w), std::ceil(e.cx + half));
+    const double y1 = std::min(static_cast<double>(h), std::ceil(e.cy + half));
+    RectI r;
+    if (!(x1 > x0 && y1 > y0)) return r;  // prediction left the image: empty ROI
+    r.x = static_cast<int>(x0);
+    r.y = static_cast<int>(y0);
+    r.width = static_cast<int>(x1 - x0);
+    r.height = static_cast<int>(y1 - y0);
+    return r;
+  }
+
+  // Refines when enabled; returns the ellipse to feed the filter.
+  Ellipse MaybeRefine(const ImageView& image, const Ellipse& e, bool* refined) {
+    *refined = false;
+    if (!p.refine) return e;
+    Ellipse r;
+    if (!refiner.RefineOnImage(image, e, &r, &refine_summary)) return e;
+    if (std::hypot(r.cx - e.cx, r.cy - e.cy) > p.refine_max_shift_px) return e;
+    *refined = true;
+    return r;
+  }
+};
+
+DeckTracker::DeckTracker(const DeckTrackerParams& params) {
+  std::string why;
+  DECK_ENSURE(params.IsValid(&why), why.c_str());
+  impl_ = std::make_unique<Impl>(params);
+  impl_->own_source = std::make_unique<DetectorSource>(params.detector);
+  impl_->source = impl_->own_source.get();
+}
+
+DeckTracker::DeckTracker(const DeckTrackerParams& params, DeckDetectionSource* source) {
+  std::string why;
+  DECK_ENSURE(params.IsValid(&why), why.c_str());
+  DECK_ENSURE(source != nullptr, "DeckTracker: source must not be null");
+  impl_ = std::make_unique<Impl>(params);
+  impl_->source = source;
+}
+
+DeckTracker::~DeckTracker() = default;
+DeckTracker::DeckTracker(DeckTracker&&) noexcept = default;
+DeckTracker& DeckTracker::operator=(DeckTracker&&) noexcept = default;
+
+void DeckTracker::Reset() noexcept {
+  impl_->tracking = false;
+  impl_->age = impl_->missed = impl_->outliers = 0;
+  impl_->counters = TrackerCounters();
+}
+
+const TrackerCounters& DeckTracker::counters() const noexcept { return impl_->counters; }
+const DeckTrackerParams& DeckTracker::params() const noexcept { return impl_->p; }
+
+TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  TrackedDeck out;
+  ++m.counters.frames;
+  const bool valid_image = !image.empty();
+
+  bool accepted = false;
+  Ellipse accepted_ellipse;
+  if (m.tracking) {
+    m.filter.Predict(t_s);
+    if (valid_image) {
+      const Ellipse pred = m.filter.ellipse();
+      const RectI roi = m.RoiFor(pred, m.filter.covariance(), image.width, image.height);
+      const double image_area = static_cast<double>(image.width) * image.height;
+      // 1. ROI around the prediction.
+      if (!roi.empty() &&
+          static_cast<double>(roi.width) * roi.height <= m.p.roi_max_area_fraction * image_area) {
+        out.roi_searched = true;
+        out.roi = roi;
+        ++m.counters.roi_searches;
+        const DeckDetection d = m.source->Detect(image, &roi);
+        if (d.found && d.ellipse.IsValid()) {
+          const double d2 = m.filter.MahalanobisSq(d.ellipse);
+          out.innovation_mahalanobis_sq = d2;
+          if (d2 <= m.p.gate_mahalanobis_sq) {
+            accepted = true;
+            out.detection = d;
+          } else {
+            ++m.counters.gate_rejections;
+          }
+        }
+      }
+      // 2. Full frame when the ROI gave nothing acceptable.
+      if (!accepted) {
+        out.full_frame_searched = true;
+        ++m.counters.full_searches;
+        const DeckDetection d = m.source->Detect(image, nullptr);
+        if (d.found && d.ellipse.IsValid()) {
+          const double d2 = m.filter.MahalanobisSq(d.ellipse);
+          out.innovation_mahalanobis_sq = d2;
+          if (d2 <= m.p.gate_mahalanobis_sq) {
+            accepted = true;
+            out.detection = d;
+          } else {
+            ++m.counters.gate_rejections;
+            if (++m.outliers > m.p.reacquire_after_outliers) {
+              // The deck keeps showing up away from the prediction: restart the track there.
+              bool refined = false;
+              const Ellipse e = m.MaybeRefine(image, d.ellipse, &refined);
+              m.filter.Init(t_s, e);
+              m.age = 0;
+              m.missed = 0;
+              m.outliers = 0;
+              out.reacquired = true;
+              out.refined = refined;
+              out.detection = d;
+              ++m.counters.acquisitions;
+              accepted = true;
+            }
+          }
+        }
+      }
+      if (accepted && !out.reacquired) {
+        bool refined = false;
+        accepted_ellipse = m.MaybeRefine(image, out.detection.ellipse, &refined);
+        out.refined = refined;
+        m.filter.Correct(accepted_ellipse);
+        m.outliers = 0;
+      }
+    }
+  } else if (valid_image) {
+    out.full_frame_searched = true;
+    ++m.counters.full_searches;
+    const DeckDetection d = m.source->Detect(image, nullptr);
+    if (d.found && d.ellipse.IsValid()) {
+      bool refined = false;
+      const Ellipse e = m.MaybeRefine(image, d.ellipse, &refined);
+      m.filter.Init(t_s, e);
+      m.tracking = true;
+      m.age = 0;
+      m.missed = 0;
+      m.outliers = 0;
+      out.reacquired = true;
+      out.refined = refined;
+      out.detection = d;
+      ++m.counters.acquisitions;
+      accepted = true;
+    }
+  }
+
+  if (m.tracking) {
+    if (accepted) {
+      m.missed = 0;
+      out.status = TrackStatus::kDetected;
+      ++m.counters.detected;
+    } else if (++m.missed > m.p.max_coast_frames) {
+      m.tracking = false;
+      m.outliers = 0;
+      ++m.counters.track_losses;
+    } else {
+      out.status = TrackStatus::kPredicted;
+      ++m.counters.predicted;
+    }
+  }
+  if (m.tracking) {
+    ++m.age;
+    out.ellipse = m.filter.ellipse();
+    out.covariance = m.filter.covariance();
+    out.age_frames = m.age;
+    out.missed_frames = m.missed;
+  } else {
+    out.status = TrackStatus::kLost;
+    out.detection = DeckDetection();
+    out.missed_frames = m.missed;
+    m.age = 0;
+    ++m.counters.lost;
+  }
+  if (!out.detection.found) out.detection = DeckDetection();
+  out.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace deck

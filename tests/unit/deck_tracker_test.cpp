@@ -1,0 +1,290 @@
+#include "deck/track/deck_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
+
+#include "deck/eval/matching.hpp"
+#include "deck/io/dataset.hpp"
+#include "test_support.hpp"
+
+namespace deck {
+namespace {
+
+// A scripted detection source: frame k's deck (if any) is reported by a full-frame search, and
+// by an ROI search only when its centre lies inside the ROI. Records the calls.
+class ScriptedSource : public DeckDetectionSource {
+ public:
+  std::vector<DeckDetection> script;  // one entry per frame
+  int frame = 0;
+  int roi_calls = 0, full_calls = 0;
+  bool last_call_roi = false;
+
+  DeckDetection Detect(const ImageView&, const RectI* roi) noexcept override {
+    const DeckDetection d =
+        frame < static_cast<int>(script.size()) ? script[frame] : DeckDetection();
+    last_call_roi = roi != nullptr;
+    if (roi) {
+      ++roi_calls;
+      if (!d.found) return d;
+      const bool inside = d.ellipse.cx >= roi->x && d.ellipse.cx < roi->x + roi->width &&
+                          d.ellipse.cy >= roi->y && d.ellipse.cy < roi->y + roi->height;
+      return inside ? d : DeckDetection();
+    }
+    ++full_calls;
+    return d;
+  }
+};
+
+DeckDetection Det(double cx, double cy, double a = 50, double b = 35, double th = 0.4) {
+  DeckDetection d;
+  d.found = true;
+  d.ellipse = Ellipse{cx, cy, a, b, th};
+  d.confidence = 0.9;
+  return d;
+}
+
+// A small gray image: the scripted source ignores pixels, the tracker only needs its size.
+struct Blank {
+  std::vector<std::uint8_t> px = std::vector<std::uint8_t>(640 * 360, 128);
+  ImageView view() const { return ImageView(px.data(), 640, 360, 640); }
+};
+
+constexpr double kDt = 1.0 / 30.0;
+
+TEST(DeckTrackerParams, DefaultsValidAndBadFieldNamed) {
+  std::string why;
+  EXPECT_TRUE(DeckTrackerParams().IsValid(&why)) << why;
+  DeckTrackerParams p;
+  p.max_coast_frames = -1;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("max_coast_frames"), std::string::npos);
+  p = DeckTrackerParams();
+  p.filter.axis_sigma_px = -1;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("filter.axis_sigma_px"), std::string::npos);
+  p = DeckTrackerParams();
+  p.roi_scale = 0.5;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("roi_scale"), std::string::npos);
+}
+
+TEST(DeckTracker, AcquiresThenSearchesRoiFirst) {
+  ScriptedSource src;
+  for (int k = 0; k < 10; ++k) src.script.push_back(Det(200 + 3 * k, 150 + 1 * k));
+  DeckTracker tracker(DeckTrackerParams(), &src);
+  Blank img;
+  TrackedDeck t = tracker.Track(img.view(), 0.0);
+  EXPECT_EQ(t.status, TrackStatus::kDetected);
+  EXPECT_TRUE(t.reacquired);
+  EXPECT_TRUE(t.full_frame_searched);
+  EXPECT_FALSE(t.roi_searched);
+  EXPECT_EQ(t.age_frames, 1);
+  for (int k = 1; k < 10; ++k) {
+    src.frame = k;
+    const int full_before = src.full_calls;
+    t = tracker.Track(img.view(), k * kDt);
+    EXPECT_EQ(t.status, TrackStatus::kDetected) << k;
+    EXPECT_TRUE(t.roi_searched) << k;
+    EXPECT_FALSE(t.full_frame_searched) << k;  // the ROI was enough
+    EXPECT_EQ(src.full_calls, full_before);
+    EXPECT_EQ(t.age_frames, k + 1);
+    EXPECT_NEAR(t.ellipse.cx, 200 + 3 * k, 3.0);
+  }
+  EXPECT_EQ(tracker.counters().acquisitions, 1);
+}
+
+TEST(DeckTracker, GateRejectsAnOutlier) {
+  ScriptedSource src;
+  for (int k = 0; k < 12; ++k) src.script.push_back(Det(300 + 2 * k, 180));
+  src.script[8] = Det(80, 60, 20, 15, 1.2);  // a false detection far away
+  DeckTrackerParams p;
+  p.reacquire_after_outliers = 1;  // do not jump on a single out-of-gate detection
+  DeckTracker tracker(p, &src);
+  Blank img;
+  for (int k = 0; k < 12; ++k) {
+    src.frame = k;
+    const TrackedDeck t = tracker.Track(img.view(), k * kDt);
+    if (k == 8) {
+      EXPECT_EQ(t.status, TrackStatus::kPredicted);
+      EXPECT_TRUE(t.full_frame_searched);
+      EXPECT_GT(t.innovation_mahalanobis_sq, p.gate_mahalanobis_sq);
+      EXPECT_NEAR(t.ellipse.cx, 316, 3.0);  // kept on the prediction
+      EXPECT_FALSE(t.detection.found);
+    } else {
+      EXPECT_EQ(t.status, TrackStatus::kDetected) << k;
+    }
+  }
+  EXPECT_EQ(tracker.counters().gate_rejections, 1);
+  EXPECT_EQ(tracker.counters().acquisitions, 1);
+}
+
+TEST(DeckTracker, JumpsToPersistentDetectionElsewhere) {
+  ScriptedSource src;
+  for (int k = 0; k < 5; ++k) src.script.push_back(Det(300, 180));
+  for (int k = 5; k < 8; ++k) src.script.push_back(Det(100, 80));  // large motion
+  DeckTrackerParams p;
+  p.reacquire_after_outliers = 1;
+  DeckTracker tracker(p, &src);
+  Blank img;
+  TrackedDeck t;
+  for (int k = 0; k < 8; ++k) {
+    src.frame = k;
+    t = tracker.Track(img.view(), k * kDt);
+    if (k == 5) {
+      EXPECT_EQ(t.status, TrackStatus::kPredicted);
+    }
+    if (k == 6) {
+      EXPECT_EQ(t.status, TrackStatus::kDetected);
+      EXPECT_TRUE(t.reacquired);
+    }
+  }
+  EXPECT_NEAR(t.ellipse.cx, 100, 2.0);
+  EXPECT_EQ(tracker.counters().acquisitions, 2);
+  // With the default (0), the track jumps on the first such frame.
+  ScriptedSource src2 = src;
+  src2.frame = 0;
+  DeckTracker t0(DeckTrackerParams(), &src2);
+  for (int k = 0; k < 6; ++k) {
+    src2.frame = k;
+    t = t0.Track(img.view(), k * kDt);
+  }
+  EXPECT_EQ(t.status, TrackStatus::kDetected);
+  EXPECT_TRUE(t.reacquired);
+}
+
+TEST(DeckTracker, CoastsThenLostAfterNThenReacquires) {
+  ScriptedSource src;
+  for (int k = 0; k < 6; ++k) src.script.push_back(Det(200 + 4 * k, 150));
+  for (int k = 0; k < 6; ++k) src.script.push_back(DeckDetection());  // 6 misses
+  src.script.push_back(Det(260, 170));
+  DeckTrackerParams p;
+  p.max_coast_frames = 4;
+  DeckTracker tracker(p, &src);
+  Blank img;
+  double last_var = 0;
+  for (int k = 0; k < 13; ++k) {
+    src.frame = k;
+    const TrackedDeck t = tracker.Track(img.view(), k * kDt);
+    if (k < 6) {
+      EXPECT_EQ(t.status, TrackStatus::kDetected);
+      last_var = t.covariance[0];
+    } else if (k < 10) {  // coasting frames 1..4
+      EXPECT_EQ(t.status, TrackStatus::kPredicted) << k;
+      EXPECT_EQ(t.missed_frames, k - 5);
+      EXPECT_GT(t.covariance[0], last_var) << k;  // growing uncertainty
+      last_var = t.covariance[0];
+      // Constant-velocity prediction continues the motion (about 4 px per frame).
+      EXPECT_NEAR(t.ellipse.cx, 200 + 4 * k, 4.0) << k;
+    } else if (k < 12) {
+      EXPECT_EQ(t.status, TrackStatus::kLost) << k;
+      EXPECT_EQ(t.age_frames, 0);
+    } else {
+      EXPECT_EQ(t.status, TrackStatus::kDetected);
+      EXPECT_TRUE(t.reacquired);
+      EXPECT_EQ(t.age_frames, 1);
+      EXPECT_NEAR(t.ellipse.cx, 260, 1e-9);
+    }
+  }
+  EXPECT_EQ(tracker.counters().track_losses, 1);
+  EXPECT_EQ(tracker.counters().acquisitions, 2);
+}
+
+TEST(DeckTracker, DeterministicOutput) {
+  auto run = []() {
+    ScriptedSource src;
+    for (int k = 0; k < 30; ++k)
+      src.script.push_back(k % 7 == 3 ? DeckDetection()
+                                      : Det(100 + 5 * k + (k % 3), 100 + 2 * k, 40 + 0.3 * k));
+    DeckTracker tracker(DeckTrackerParams(), &src);
+    Blank img;
+    std::vector<double> v;
+    for (int k = 0; k < 30; ++k) {
+      src.frame = k;
+      const TrackedDeck t = tracker.Track(img.view(), k * kDt);
+      v.push_back(static_cast<double>(t.status));
+      v.push_back(t.ellipse.cx);
+      v.push_back(t.ellipse.a);
+      v.push_back(t.ellipse.theta_rad);
+      v.push_back(t.covariance[0]);
+    }
+    return v;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(DeckTracker, EmptyImageGivesLostWithoutCrash) {
+  DeckTracker tracker;
+  const TrackedDeck t = tracker.Track(ImageView(), 0.0);
+  EXPECT_EQ(t.status, TrackStatus::kLost);
+}
+
+// ---- sequence regression on the real frames ---------------------------------------------
+
+struct SeqScore {
+  int positives = 0, tp_detect = 0, tp_track = 0, fp_detect = 0, fp_track = 0;
+  int miss_detect = 0, miss_track = 0;  // positive frames with no output at all
+};
+
+SeqScore ScoreSequence(const Sequence& seq, bool refine) {
+  DeckDetector detector;
+  DeckTrackerParams p;
+  p.refine = refine;
+  DeckTracker tracker(p);
+  SeqScore s;
+  int k = 0;
+  for (const FrameEntry& f : seq.frames) {
+    const cv::Mat gray = cv::imread(f.path, cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
+    const ImageView v(gray.data, gray.cols, gray.rows, gray.step);
+    const DeckDetection d = detector.Detect(v);
+    const TrackedDeck t = tracker.Track(v, 0.1 * k++);
+    const bool tracked = t.status != TrackStatus::kLost;
+    if (f.truth == Truth::kPositive) {
+      ++s.positives;
+      const bool md = d.found && MatchEllipses(ToAnnotation(d.ellipse), f.ellipse).match;
+      const bool mt = tracked && MatchEllipses(ToAnnotation(t.ellipse), f.ellipse).match;
+      s.tp_detect += md;
+      s.tp_track += mt;
+      s.fp_detect += d.found && !md;
+      s.fp_track += tracked && !mt;
+      s.miss_detect += !d.found;
+      s.miss_track += !tracked;
+    } else if (f.truth == Truth::kNegative) {
+      s.fp_detect += d.found;
+      s.fp_track += tracked;
+    }
+  }
+  return s;
+}
+
+double F1(int tp, int fp, int positives) {
+  const int fn = positives - tp;
+  return tp == 0 ? 0.0 : 2.0 * tp / (2.0 * tp + fp + fn);
+}
+
+TEST(DeckTrackerData, TrackingNotWorseThanPerFrameDetection) {
+  DECK_REQUIRE_DATASET();
+  // Two short sequences with gaps in the per-frame detections.
+  for (const char* name : {"dji_2017-03-14-04-45-03_0-01", "dji_2017-02-28-17-42-26"}) {
+    const std::string dir = (std::filesystem::path(test::DatasetDir()) / name).string();
+    Sequence seq;
+    std::vector<Problem> problems;
+    ASSERT_TRUE(LoadSequence(dir, &seq, &problems).ok()) << dir;
+    const SeqScore s = ScoreSequence(seq, false);
+    ASSERT_GT(s.positives, 0);
+    const double f1_d = F1(s.tp_detect, s.fp_detect, s.positives);
+    const double f1_t = F1(s.tp_track, s.fp_track, s.positives);
+    std::printf("%s: positives %d, F1 detect %.3f track %.3f, misses detect %d track %d\n", name,
+                s.positives, f1_d, f1_t, s.miss_detect, s.miss_track);
+    EXPECT_GE(f1_t, f1_d - 1e-9) << name;
+    EXPECT_LE(s.miss_track, s.miss_detect) << name;
+  }
+}
+
+}  // namespace
+}  // namespace deck
