@@ -18,6 +18,7 @@
 #include "deck/eval/metrics.hpp"
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
+#include "deck/track/deck_tracker.hpp"
 
 namespace deckbench {
 namespace {
@@ -29,6 +30,8 @@ struct EvalOptions {
   int jobs = 1;
   double min_f1 = -1.0;
   bool quiet = false;
+  bool track = false;       // --track: one DeckTracker per sequence, frames in order
+  double track_dt_s = 0.1;  // --track-dt: time between consecutive frames, s
 };
 
 struct FrameResult {
@@ -36,6 +39,14 @@ struct FrameResult {
   deck::DeckDetection detection;
   std::string error;  // set when the frame could not be read
   cv::Mat thumb;      // for the contact sheet, with --overlays
+  deck::TrackStatus track_status = deck::TrackStatus::kLost;  // with --track
+};
+
+// --track: per-sequence tracker counters, for the table and the JSON.
+struct TrackSeqResult {
+  deck::TrackerCounters counters;
+  int positives = 0, positives_covered = 0;  // positive frames with a detected/predicted deck
+  std::vector<double> latency_ms;
 };
 
 std::string Fmt(double v, int digits = 3) {
@@ -163,12 +174,70 @@ int RunEval(const EvalOptions& opt) {
       if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
     }
   };
+  // --track: each worker takes whole sequences and runs them in frame order with one tracker
+  // (a predicted ellipse counts as a detection for the per-frame scores).
+  std::vector<size_t> seq_begin(data.sequences.size() + 1, 0);
+  for (size_t si = 0; si < data.sequences.size(); ++si)
+    seq_begin[si + 1] = seq_begin[si] + data.sequences[si].frames.size();
+  std::vector<TrackSeqResult> track_results(data.sequences.size());
+  std::atomic<size_t> next_seq{0};
+  auto track_worker = [&]() {
+    deck::DeckTrackerParams tparams;
+    tparams.detector = params;
+    cv::Mat gray;
+    for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
+      deck::DeckTracker tracker(tparams);
+      TrackSeqResult& tr = track_results[si];
+      const deck::Sequence& seq = data.sequences[si];
+      for (size_t fi = 0; fi < seq.frames.size(); ++fi) {
+        const deck::FrameEntry& f = seq.frames[fi];
+        FrameResult& r = results[seq_begin[si] + fi];
+        r.outcome.truth = f.truth;
+        const deck::Status ls = deck::LoadGray(f.path, &gray);
+        if (!ls.ok()) {
+          r.error = ls.message();
+          r.outcome.failed = true;
+          ++done;
+          continue;
+        }
+        const deck::TrackedDeck t =
+            tracker.Track(deck::ViewOf(gray), static_cast<double>(fi) * opt.track_dt_s);
+        r.track_status = t.status;
+        r.outcome.latency_ms = t.time_ms;
+        tr.latency_ms.push_back(t.time_ms);
+        r.detection.found = t.status != deck::TrackStatus::kLost;
+        r.detection.ellipse = t.ellipse;
+        r.detection.confidence = t.detection.confidence;
+        r.outcome.detected = r.detection.found;
+        if (f.truth == deck::Truth::kPositive) {
+          ++tr.positives;
+          tr.positives_covered += r.detection.found ? 1 : 0;
+          r.outcome.border_cut =
+              !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+          if (r.detection.found)
+            r.outcome.match =
+                deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+        }
+        const size_t d = ++done;
+        if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
+      }
+      tr.counters = tracker.counters();
+    }
+  };
   const int jobs = std::max(1, opt.jobs);
   if (jobs == 1) {
-    worker();
+    if (opt.track)
+      track_worker();
+    else
+      worker();
   } else {
     std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (int j = 0; j < jobs; ++j) {
+      if (opt.track)
+        pool.emplace_back(track_worker);
+      else
+        pool.emplace_back(worker);
+    }
     for (auto& t : pool) t.join();
   }
   progress.Finish();
@@ -193,6 +262,55 @@ int RunEval(const EvalOptions& opt) {
   PrintTable(names, rows, overall);
   if (jobs > 1)
     std::printf("note: latency measured with %d jobs in parallel; use --jobs 1 for timing\n", jobs);
+  nlohmann::json track_json;
+  if (opt.track) {
+    // Tracking summary: coverage = positive frames with a detected or predicted deck.
+    std::printf("\ntracking (frames in order, dt %.3f s): status counts, losses and latency\n",
+                opt.track_dt_s);
+    std::printf("%-30s %6s %6s %6s %6s %8s %6s %6s %7s %7s %7s\n", "sequence", "det", "pred",
+                "lost", "cover", "losses", "acq", "gate", "ms_med", "ms_p95", "ms_p99");
+    deck::TrackerCounters tot;
+    int pos = 0, cov = 0;
+    std::vector<double> all_ms;
+    auto track_line = [&](const std::string& name, const deck::TrackerCounters& c, int p, int cv,
+                          const std::vector<double>& ms) {
+      const deck::LatencySummary l = deck::SummarizeLatency(ms);
+      const double coverage = p > 0 ? static_cast<double>(cv) / p : 1.0;
+      std::printf("%-30.30s %6d %6d %6d %6.3f %8d %6d %6d %7.3f %7.3f %7.3f\n", name.c_str(),
+                  c.detected, c.predicted, c.lost, coverage, c.track_losses, c.acquisitions,
+                  c.gate_rejections, l.median, l.p95, l.p99);
+      nlohmann::json j;
+      j["detected"] = c.detected;
+      j["predicted"] = c.predicted;
+      j["lost"] = c.lost;
+      j["recall_detected_or_predicted"] = coverage;
+      j["track_losses"] = c.track_losses;
+      j["acquisitions"] = c.acquisitions;
+      j["gate_rejections"] = c.gate_rejections;
+      j["roi_searches"] = c.roi_searches;
+      j["full_searches"] = c.full_searches;
+      j["latency_ms"] = {{"median", l.median}, {"p95", l.p95}, {"p99", l.p99}, {"max", l.max}};
+      return j;
+    };
+    track_json["dt_s"] = opt.track_dt_s;
+    for (size_t si = 0; si < data.sequences.size(); ++si) {
+      const TrackSeqResult& tr = track_results[si];
+      track_json["sequences"][data.sequences[si].name] = track_line(
+          data.sequences[si].name, tr.counters, tr.positives, tr.positives_covered, tr.latency_ms);
+      tot.detected += tr.counters.detected;
+      tot.predicted += tr.counters.predicted;
+      tot.lost += tr.counters.lost;
+      tot.track_losses += tr.counters.track_losses;
+      tot.acquisitions += tr.counters.acquisitions;
+      tot.gate_rejections += tr.counters.gate_rejections;
+      tot.roi_searches += tr.counters.roi_searches;
+      tot.full_searches += tr.counters.full_searches;
+      pos += tr.positives;
+      cov += tr.positives_covered;
+      all_ms.insert(all_ms.end(), tr.latency_ms.begin(), tr.latency_ms.end());
+    }
+    track_json["overall"] = track_line("overall", tot, pos, cov, all_ms);
+  }
 
   if (!opt.overlays_dir.empty()) {
     for (size_t si = 0; si < data.sequences.size(); ++si) {
@@ -235,6 +353,7 @@ int RunEval(const EvalOptions& opt) {
     for (size_t i = 0; i < names.size(); ++i) j["sequences"][names[i]] = MetricsToJson(rows[i]);
     j["detector"] = ParamsToJson(params);
     j["jobs"] = jobs;
+    if (opt.track) j["track"] = track_json;
     if (!WriteTextFile(opt.json_path, j.dump(2) + "\n", &err)) {
       std::cerr << "deckbench eval: " << err << "\n";
       return kExitOutput;
@@ -243,7 +362,8 @@ int RunEval(const EvalOptions& opt) {
   if (!opt.csv_path.empty()) {
     std::ostringstream csv;
     csv << "sequence,file,truth,border_cut,found,cx,cy,width,height,angle_deg,confidence,"
-           "outcome,center_error_px,axis_error_pct,ms\n";
+           "outcome,center_error_px,axis_error_pct,ms"
+        << (opt.track ? ",track_status\n" : "\n");
     for (size_t k = 0; k < items.size(); ++k) {
       const deck::Sequence& seq = data.sequences[items[k].seq];
       const deck::FrameEntry& f = seq.frames[items[k].frame];
@@ -261,7 +381,9 @@ int RunEval(const EvalOptions& opt) {
         csv << Fmt(r.outcome.match.center_error_px) << ',' << Fmt(r.outcome.match.axis_error_pct);
       else
         csv << ',';
-      csv << ',' << Fmt(r.outcome.latency_ms, 4) << '\n';
+      csv << ',' << Fmt(r.outcome.latency_ms, 4);
+      if (opt.track) csv << ',' << deck::ToString(r.track_status);
+      csv << '\n';
     }
     if (!WriteTextFile(opt.csv_path, csv.str(), &err)) {
       std::cerr << "deckbench eval: " << err << "\n";
@@ -299,6 +421,12 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--min-f1", opt->min_f1, "exit with code 4 when the overall F1 is lower")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet", opt->quiet, "no progress bar");
+  cmd->add_flag("--track", opt->track,
+                "track: one DeckTracker per sequence over its frames in order (jobs run "
+                "sequences in parallel); a predicted ellipse counts as a detection; adds "
+                "coverage, track losses and latency to the table and a \"track\" JSON key");
+  cmd->add_option("--track-dt", opt->track_dt_s, "time between consecutive frames with --track, s")
+      ->check(CLI::Range(1e-4, 10.0));
   cmd->callback([opt, exit_code]() {
     if (opt->paths.empty()) {
       const std::string env = deck::DatasetDirFromEnv("");
