@@ -20,6 +20,8 @@ bool ArcParams::IsValid(std::string* why) const {
   if (!(max_turn_rad > 0 && max_turn_rad < 3.14159))
     return fail("ArcParams.max_turn_rad must be in (0, pi)");
   if (!(corner_sagitta_factor > 0)) return fail("ArcParams.corner_sagitta_factor must be > 0");
+  if (!(min_corner_turn_rad >= 0 && min_corner_turn_rad <= max_turn_rad))
+    return fail("ArcParams.min_corner_turn_rad must be in [0, max_turn_rad]");
   if (!(inflection_min_turn_rad >= 0 && inflection_min_turn_rad <= 0.5))
     return fail("ArcParams.inflection_min_turn_rad must be in [0, 0.5]");
   if (!(min_length_px >= 3)) return fail("ArcParams.min_length_px must be >= 3");
@@ -167,13 +169,14 @@ void ArcExtractor::SplitChain(const std::vector<EdgePoint>& all, const EdgeChain
   const float max_turn = static_cast<float>(params_.max_turn_rad);
   const float infl = static_cast<float>(params_.inflection_min_turn_rad);
   const float corner_sag = static_cast<float>(params_.corner_sagitta_factor) * eps;
+  const float min_corner = static_cast<float>(params_.min_corner_turn_rad);
   int start = 0;
   int sign = 0;
   for (int k = 1; k + 1 < m; ++k) {
     const float t = turn_[k];
     const float at = std::abs(t);
     const float lmax = std::max(seg_len_[k - 1], seg_len_[k]);
-    const bool corner = at > max_turn || lmax * at * 0.125f > corner_sag;
+    const bool corner = at > max_turn || (at > min_corner && lmax * at * 0.125f > corner_sag);
     const int ts = at > infl ? (t > 0 ? 1 : -1) : 0;
     const bool inflection = sign != 0 && ts != 0 && ts != sign;
     const bool flip = keep_cos_[k - 1] * keep_cos_[k] < 0 && std::abs(keep_cos_[k - 1]) > 0.3f &&

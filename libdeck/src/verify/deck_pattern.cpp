@@ -77,6 +77,8 @@ bool VerifyParams::IsValid(std::string* why) const {
   if (!(min_contrast >= 0)) return fail("VerifyParams.min_contrast must be >= 0");
   if (!(min_relative_contrast >= 0 && min_relative_contrast < 1))
     return fail("VerifyParams.min_relative_contrast must be in [0, 1)");
+  if (!(min_ring_only_fraction > 0 && min_ring_only_fraction <= 1))
+    return fail("VerifyParams.min_ring_only_fraction must be in (0, 1]");
   if (!(min_ring_fraction > 0 && min_ring_fraction <= 1))
     return fail("VerifyParams.min_ring_fraction must be in (0, 1]");
   if (!(min_visible_fraction > 0 && min_visible_fraction <= 1))
@@ -112,6 +114,7 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
 
   const int nr = params_.rays;
   float contrast[kMaxRays];
+  float whites[kMaxRays];
   int visible = 0, pass = 0;
   for (int k = 0; k < nr; ++k) {
     const double phi = 2 * kPi * k / nr;
@@ -132,6 +135,7 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
     if (in < 0) continue;
     const float ou = std::max(f.At(im, 1.0 + o1, cp, sp), f.At(im, 1.0 + o2, cp, sp));
     const float white = ou >= 0 ? std::min(ou, in) : in;
+    whites[visible] = in;
     ++visible;
     const float c = white - ring;
     if (c >= std::max(static_cast<float>(params_.min_contrast),
@@ -142,41 +146,55 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
   if (visible < params_.min_visible_fraction * nr || visible == 0) return out;
   out.ring_score = static_cast<double>(pass) / visible;
   out.ring_contrast = pass > 0 ? Median(contrast, pass) : 0.0;
+  // White of the disc inside the ring: floor of the cross test's background (in partial views
+  // the visible part of a circle can be mostly cross arm).
+  const float inner_white = Median(whites, visible);
   if (pass == 0) return out;
 
-  // Cross test: mean darkness profile over circles inside the ring.
+  // Cross test: darkness profiles on circles inside the ring (one per radius; the line
+  // search below allows each radius its own small angular shift, which absorbs perspective).
   const int na = params_.cross_angles;
-  float prof[kMaxAngles], sorted[kMaxAngles];
-  const double radii[4] = {0.3, 0.4, 0.5, 0.6};
-  int nvalid = 0;
-  for (int j = 0; j < na; ++j) {
-    const double phi = 2 * kPi * j / na;
-    const double cp = std::cos(phi), sp = std::sin(phi);
+  constexpr int kRadii = 5;
+  const double radii[kRadii] = {0.3, 0.4, 0.5, 0.6, 0.7};
+  float prof[kRadii][kMaxAngles], sorted[kMaxAngles];
+  float bg[kRadii];
+  int nvalid_total = 0;
+  for (int q = 0; q < kRadii; ++q) {
+    int nvalid = 0;
+    const double r = radii[q] * ratio / 0.81;
+    for (int j = 0; j < na; ++j) {
+      const double phi = 2 * kPi * j / na;
+      prof[q][j] = f.At(im, r, std::cos(phi), std::sin(phi));
+      if (prof[q][j] >= 0) sorted[nvalid++] = prof[q][j];
+    }
+    bg[q] = std::max(nvalid > 0 ? Median(sorted, nvalid) : 0.f, inner_white);
+    nvalid_total += nvalid;
+  }
+  if (nvalid_total < kRadii * na / 8) {
+    // The cross region is (mostly) outside the image: judge on the ring alone, strictly.
+    out.cross_score = 0.0;
+    out.confidence = 0.5 * out.ring_score + 0.25;
+    out.accepted = out.ring_score >= params_.min_ring_only_fraction;
+    return out;
+  }
+  const int win = std::max(1, na / 64);
+  // Darkness of the half-line at angle index j: per radius the darkest sample within +-win,
+  // averaged over the radii where it is visible; < -1e8 when not visible.
+  auto half = [&](int j) -> float {
     float sum = 0;
     int cnt = 0;
-    for (double r : radii) {
-      const float v = f.At(im, r * ratio / 0.81, cp, sp);
-      if (v >= 0) {
-        sum += v;
+    for (int q = 0; q < kRadii; ++q) {
+      float best = -1e9f;
+      for (int d = -win; d <= win; ++d) {
+        const float v = prof[q][((j + d) % na + na) % na];
+        if (v >= 0) best = std::max(best, bg[q] - v);
+      }
+      if (best > -1e8f) {
+        sum += best;
         ++cnt;
       }
     }
-    prof[j] = cnt ? sum / cnt : -1.f;
-    if (cnt) sorted[nvalid++] = prof[j];
-  }
-  if (nvalid < na / 8) return out;
-  const float bg = Median(sorted, nvalid);
-  // Darkness of a half-line at angle index j: best within +-1 sample (perspective, thin arms).
-  auto half = [&](int j) -> float {
-    float best = -1e9f;
-    bool any = false;
-    for (int d = -1; d <= 1; ++d) {
-      const float v = prof[((j + d) % na + na) % na];
-      if (v < 0) continue;
-      any = true;
-      best = std::max(best, bg - v);
-    }
-    return any ? best : -1e9f;
+    return cnt ? sum / cnt : -1e9f;
   };
   const int nh = na / 2;
   float line[kMaxAngles / 2];
@@ -194,16 +212,22 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
   int j1 = 0;
   for (int j = 1; j < nh; ++j)
     if (line[j] > line[j1]) j1 = j;
+  // Second line: the darkest direction between min_cross_angle_rad and 90 deg from the first.
+  // When that window is mostly outside the image (partial view), the first line decides.
   const int sep = static_cast<int>(std::ceil(pattern_.min_cross_angle_rad / (2 * kPi / na)));
-  int j2 = -1;
+  int j2 = -1, window = 0, seen = 0;
   for (int j = 0; j < nh; ++j) {
     int d = std::abs(j - j1);
     d = std::min(d, nh - d);
     if (d < sep) continue;
+    ++window;
+    if (line[j] < -1e8f) continue;
+    ++seen;
     if (j2 < 0 || line[j] > line[j2]) j2 = j;
   }
-  if (j2 < 0) return out;
-  const double cross = std::min(line[j1], line[j2]);
+  if (line[j1] < -1e8f) return out;
+  const bool second_visible = j2 >= 0 && seen * 3 >= window;
+  const double cross = second_visible ? std::min(line[j1], line[j2]) : line[j1];
   out.cross_angle_rad = 2 * kPi * j1 / na;
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
   out.confidence = 0.5 * (out.ring_score + out.cross_score);

@@ -39,6 +39,9 @@ struct ArcParams {
   /// Corner test for long segments: a vertex is a corner when max(len_in, len_out) * |turn| / 8
   /// (the sagitta a smooth curve through it would have) exceeds this many polyline tolerances.
   double corner_sagitta_factor = 2.5;
+  /// ... but only for turns above this, rad: the flat flank of an eccentric ellipse meets its
+  /// curved tip with a long segment and a moderate turn, which is not a corner.
+  double min_corner_turn_rad = 0.6;
   /// Turns smaller than this (rad) do not count as a change of turning direction (noise on
   /// nearly straight pieces). Range [0, 0.5].
   double inflection_min_turn_rad = 0.06;

@@ -59,9 +59,11 @@ struct VerifyParams {
   /// Smallest contrast (grey levels) between a ray's white and its ring sample. Range >= 0.
   double min_contrast = 12.0;
   /// ... and relative to the ray's white level. Range [0, 1).
-  double min_relative_contrast = 0.15;
+  double min_relative_contrast = 0.08;
   /// Smallest fraction of the visible rays showing the ring. Range (0, 1].
   double min_ring_fraction = 0.55;
+  /// Smallest ring fraction when the cross region is outside the image (ring-only decision).
+  double min_ring_only_fraction = 0.75;
   /// Smallest fraction of the rays inside the image. Range (0, 1].
   double min_visible_fraction = 0.25;
   /// Smallest cross score (darkness of the weaker cross line relative to half the ring
