@@ -131,14 +131,13 @@ double ComputeCatchUpTime(const MissionParams& p, double v_t) {
   // Cruise phase: v_c (t - d_cmd - tau_acc / 2) = x0 + v_t t.
   double t = (x0 + v_c * (d_cmd + 0.5 * tau_acc)) / (v_c - v_t);
   if (t < d_cmd + tau_acc) {
-    // Level during the acceleration: a tau^2 / 2 = x0 + v_t (tau + d_cmd).
+    // Level during the acceleration: a tau^2 / 2 = x0 + v_t (tau + d_cmd); the larger root is
+    // the UAV passing the deck (with the deck behind at first, it may overtake the UAV before
+    // the UAV is fast enough; the last crossing is the one that matters).
     const double c = x0 + v_t * d_cmd;
     const double disc = v_t * v_t + 2.0 * a * c;
-    if (c <= 0.0 || disc < 0.0) {
-      t = 0.0;  // the deck is level with or behind the UAV when it starts to move
-    } else {
-      t = d_cmd + (v_t + std::sqrt(disc)) / a;
-    }
+    const double tau = disc < 0.0 ? 0.0 : (v_t + std::sqrt(disc)) / a;
+    t = tau > 1e-12 ? d_cmd + tau : 0.0;  // tau = 0: the UAV is never behind the deck
   }
   return std::max(0.0, t) + p.t_a_margin_s;
 }

@@ -198,7 +198,7 @@ struct Ibvs::Impl {
   vpFeatureEllipse ell;
   vpFeatureEllipse ell_d;
   vpAdaptiveGain gain;
-  vpMatrix bJb{6, 4, 0.0};
+  vpMatrix bJb = vpMatrix(6, 4, 0.0);  // not braces: vpMatrix has an initializer_list ctor
   Ellipse desired;
   double z_star = 0.0;
   std::array<double, 10> s_star{};
