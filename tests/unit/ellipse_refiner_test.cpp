@@ -140,9 +140,9 @@ TEST(EllipseRefinerParams, DefaultsValidAndBadFieldsNamed) {
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("loss_scale_px"), std::string::npos);
   p = EllipseRefinerParams();
-  p.refine_band_px = p.search_band_px + 1;
+  p.search_band_frac = -0.1;
   EXPECT_FALSE(p.IsValid(&why));
-  EXPECT_NE(why.find("refine_band_px"), std::string::npos);
+  EXPECT_NE(why.find("search_band_frac"), std::string::npos);
   p = EllipseRefinerParams();
   p.min_points = 3;
   EXPECT_FALSE(p.IsValid(&why));
@@ -348,10 +348,11 @@ struct ImageRun {
   int usable = 0;
 };
 
-ImageRun RunOnSyntheticFrames(int frames, std::uint32_t seed, bool border_cut) {
+ImageRun RunOnSyntheticFrames(int frames, std::uint32_t seed, bool border_cut,
+                              const EllipseRefinerParams& params = {}) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
-  EllipseRefiner refiner;
+  EllipseRefiner refiner(params);
   ImageRun run;
   for (int f = 0; f < frames; ++f) {
     const double a = 70 + 50 * (0.5 + 0.5 * u(rng));

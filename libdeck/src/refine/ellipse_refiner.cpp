@@ -51,8 +51,10 @@ bool EllipseRefinerParams::IsValid(std::string* why) const {
     return Fail(why, "min_semi_axis_px must be finite and > 0");
   if (!(search_band_px > 0) || !(search_band_px <= 100))
     return Fail(why, "search_band_px must be in (0, 100]");
-  if (!(refine_band_px > 0) || !(refine_band_px <= search_band_px))
-    return Fail(why, "refine_band_px must be in (0, search_band_px]");
+  if (!(search_band_frac >= 0) || !(search_band_frac <= 0.5))
+    return Fail(why, "search_band_frac must be in [0, 0.5]");
+  if (!(refine_band_px > 0) || !(refine_band_px <= 100))
+    return Fail(why, "refine_band_px must be in (0, 100]");
   if (passes < 1 || passes > 5) return Fail(why, "passes must be in [1, 5]");
   if (num_normals < 8 || num_normals > 4096) return Fail(why, "num_normals must be in [8, 4096]");
   if (!(profile_step_px >= 0.1) || !(profile_step_px <= 2.0))
@@ -83,9 +85,7 @@ std::string RefineSummary::BriefReport() const {
 
 double SignedDistanceToEllipse(const Ellipse& e, double x, double y, double* t_foot) {
   const double p[5] = {e.cx, e.cy, e.a, e.b, e.theta_rad};
-  const refine_internal::FootResult f = refine_internal::SignedDistance(p, x, y);
-  if (t_foot != nullptr) *t_foot = f.t;
-  return f.d;
+  return refine_internal::SignedDistance(p, x, y, t_foot);
 }
 
 struct EllipseRefiner::Impl {
@@ -93,7 +93,7 @@ struct EllipseRefiner::Impl {
   bool params_ok = false;
   std::string params_why;
 
-  std::unique_ptr<ceres::LossFunction> loss;  // shared by all residual blocks, not owned by Ceres
+  std::unique_ptr<ceres::LossFunction> loss;  // null for kNone; shared by all residual blocks
   std::vector<std::unique_ptr<PointDistanceCost>> costs;  // pool, grows to the largest frame
   std::vector<double> points;                             // x0, y0, x1, y1, ...
   std::vector<double> profile;                            // one normal's intensity profile
@@ -118,13 +118,16 @@ struct EllipseRefiner::Impl {
     solver_options.max_num_iterations = params.max_iterations;
     solver_options.logging_type = ceres::SILENT;
     solver_options.minimizer_progress_to_stdout = false;
-    solver_options.function_tolerance = 1e-10;
-    solver_options.gradient_tolerance = 1e-12;
-    solver_options.parameter_tolerance = 1e-10;
+    solver_options.function_tolerance = 1e-7;
+    solver_options.gradient_tolerance = 1e-10;
+    solver_options.parameter_tolerance = 1e-8;
     const int max_profile =
         static_cast<int>(std::ceil(2.0 * params.search_band_px / params.profile_step_px)) + 3;
     profile.reserve(static_cast<std::size_t>(std::max(max_profile, 8)));
     points.reserve(2 * static_cast<std::size_t>(std::max(params.num_normals, 8)));
+    costs.reserve(static_cast<std::size_t>(std::max(params.num_normals, 8)));
+    while (static_cast<int>(costs.size()) < params.num_normals)
+      costs.push_back(std::make_unique<PointDistanceCost>());
   }
 
   // Runs one Ceres solve on points[0 .. 2n). Writes *out (canonical) and summary fields.
@@ -138,23 +141,21 @@ struct EllipseRefiner::Impl {
       costs.push_back(std::make_unique<PointDistanceCost>());
 
     double p[5] = {init.cx, init.cy, init.a, init.b, init.theta_rad};
-    ceres::Problem::Options popt;
+    ceres::Problem::Options popt;  // the refiner owns the cost and loss functions
     popt.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     popt.enable_fast_removal = false;
+    popt.disable_all_safety_checks = true;  // blocks are built here, all with one parameter block
     ceres::Problem problem(popt);
     for (int i = 0; i < n; ++i) {
       costs[i]->SetPoint(points[2 * i], points[2 * i + 1]);
+      costs[i]->SetMinSemiAxis(params.min_semi_axis_px);
       problem.AddResidualBlock(costs[i].get(), loss.get(), p);
     }
-    problem.SetParameterLowerBound(p, 2, params.min_semi_axis_px);
-    problem.SetParameterLowerBound(p, 3, params.min_semi_axis_px);
 
     ceres::Solver::Summary cs;
     ceres::Solve(solver_options, &problem, &cs);
-    s->iterations += static_cast<int>(cs.iterations.size()) - 1 > 0
-                         ? static_cast<int>(cs.iterations.size()) - 1
-                         : 0;
+    s->iterations += std::max(0, static_cast<int>(cs.iterations.size()) - 1);
     s->initial_cost = cs.initial_cost;
     s->final_cost = cs.final_cost;
     s->passes += 1;
@@ -168,8 +169,9 @@ struct EllipseRefiner::Impl {
       return false;
     }
     double ss = 0;
-    for (int i = 0; i < n; ++i) {
-      const double d = SignedDistanceToEllipse(e, points[2 * i], points[2 * i + 1]);
+    const double ct = std::cos(p[4]), st = std::sin(p[4]);
+    for (int i = 0; i < n; ++i) {  // warm-started from the last evaluation's foot points
+      const double d = costs[i]->Distance(p, ct, st);
       ss += d * d;
     }
     s->rms_px = std::sqrt(ss / n);
@@ -351,7 +353,12 @@ bool EllipseRefiner::RefineOnImage(const ImageView& img, const Ellipse& init, El
     }
     Ellipse current = init;
     for (int pass = 0; pass < impl_->params.passes; ++pass) {
-      const double band = pass == 0 ? impl_->params.search_band_px : impl_->params.refine_band_px;
+      // The band never reaches past half the smaller semi-axis (the far side of the centre).
+      const EllipseRefinerParams& p = impl_->params;
+      const double wanted =
+          pass == 0 ? p.search_band_px + p.search_band_frac * std::max(current.a, current.b)
+                    : p.refine_band_px;
+      const double band = std::max(1.0, std::min(wanted, 0.5 * std::min(current.a, current.b)));
       const int n = impl_->CollectEdgePoints(img, current, band);
       s.points_found = n;
       Ellipse next;

@@ -74,18 +74,25 @@ struct EllipseRefinerParams {
   double min_semi_axis_px = 2.0;
 
   // --- edge-point search, RefineOnImage only ---
-  /// Half-width of the search band along each normal of the initial ellipse, px, (0, 100].
-  /// Must cover the initial error: centre error + axis error of the coarse ellipse.
-  double search_band_px = 8.0;
-  /// Half-width of the band for the passes after the first, px, (0, search_band_px].
+  /// Half-width of the search band along each normal of the initial ellipse is
+  /// `search_band_px + search_band_frac * max(a, b)`: it must cover the initial error, centre
+  /// error plus axis error, which grows with the ellipse. Defaults cover 2 px + 5%. The band
+  /// is capped at half the smaller semi-axis (and is at least 1 px).
+  double search_band_px = 4.0;     ///< fixed part, px, (0, 100]
+  double search_band_frac = 0.06;  ///< part proportional to the larger semi-axis, [0, 0.5]
+  /// Half-width of the band for the passes after the first, px, (0, 100].
   double refine_band_px = 2.0;
   /// Collect-and-solve passes, [1, 5]. Pass 2+ re-searches around the refined ellipse with
-  /// `refine_band_px`, so edge points come from normals of a nearly exact ellipse.
-  int passes = 2;
+  /// `refine_band_px`, so that edge points come from the normals of a nearly exact ellipse.
+  /// One pass already meets the issue-4 accuracy on synthetic rings (0.008 px, 0.01%); use 2
+  /// when the initial ellipse can be off by more than a few percent, at about 1.5x the cost.
+  int passes = 1;
   /// Normals sampled around the ellipse (uniform in the ellipse parameter), [8, 4096].
   int num_normals = 128;
-  /// Spacing of the intensity profile along a normal, px, [0.1, 2].
-  double profile_step_px = 0.5;
+  /// Spacing of the intensity profile along a normal, px, [0.1, 2]. 1 px was both cheaper and
+  /// more accurate than 0.5 px on synthetic rings (bilinear samples between pixel centres
+  /// smooth the profile unevenly and bias the parabolic peak).
+  double profile_step_px = 1.0;
   /// Minimum directional gradient at the edge, gray levels per px (>= 0).
   double min_gradient = 8.0;
   /// Maximum angle between the image gradient at the edge and the expected normal, deg,
