@@ -31,6 +31,9 @@ struct DeckDetectorParams {
   double min_semi_axis_px = 6.0;
   /// Lowest verification confidence in [0, 1] for a deck to be reported.
   double min_confidence = 0.5;
+  /// Smallest edge support (fraction of the visible ellipse with matching edges) of a reported
+  /// deck; stricter than the generic ellipse validation. Range (0, 1].
+  double min_support = 0.65;
   /// Candidates (best support first) passed to the pattern verifier per frame. Range >= 1.
   int max_verified = 8;
   /// The ellipse stages. `ellipses.min_semi_minor_px` is overridden by min_semi_axis_px and
@@ -57,6 +60,8 @@ struct DeckDetection {
   double support = 0.0;
   /// True when the ellipse is not wholly inside the image.
   bool border_cut = false;
+  /// Details of the pattern verification (ring and cross scores).
+  DeckVerification verification;
 };
 
 /// Per-frame counts and times of each stage.

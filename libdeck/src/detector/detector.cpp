@@ -18,6 +18,7 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
     return fail("min_confidence must be in [0, 1]");
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
+  if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
   EllipseDetectorParams e = ellipses;
   e.min_semi_minor_px = min_semi_axis_px;
   e.polarity = kDarkInside;
@@ -30,6 +31,7 @@ std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
   return {{"min_semi_axis_px", min_semi_axis_px},
           {"min_confidence", min_confidence},
           {"max_verified", max_verified},
+          {"min_support", min_support},
           {"edges.low_threshold", ellipses.edges.low_threshold},
           {"edges.high_threshold", ellipses.edges.high_threshold},
           {"edges.min_chain_pixels", ellipses.edges.min_chain_pixels},
@@ -92,6 +94,7 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   const int nv = std::min(static_cast<int>(cands.size()), impl_->params.max_verified);
   for (int i = 0; i < nv; ++i) {
     const ScoredEllipse& c = cands[i];
+    if (c.support < impl_->params.min_support) continue;
     const DeckVerification v = impl_->verifier.Verify(image, c.ellipse);
     if (!v.accepted || v.confidence < impl_->params.min_confidence) continue;
     ++verified;
@@ -102,6 +105,7 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
       best.ellipse = c.ellipse;
       best.confidence = v.confidence;
       best.support = c.support;
+      best.verification = v;
     }
   }
   if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);

@@ -44,6 +44,26 @@ inline int DirClass(int gx, int gy) {
 
 }  // namespace
 
+void EdgeExtractor::Smooth(const ImageView& image) {
+  // Separable binomial [1 2 1] / 4 in both directions; the outer ring of pixels is copied.
+  const int w = roi_.width, h = roi_.height;
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* r = image.row(roi_.y + y) + roi_.x;
+    std::uint16_t* t = tmp_.data() + static_cast<size_t>(y) * w;
+    t[0] = static_cast<std::uint16_t>(4 * r[0]);
+    for (int x = 1; x < w - 1; ++x)
+      t[x] = static_cast<std::uint16_t>(r[x - 1] + 2 * r[x] + r[x + 1]);
+    t[w - 1] = static_cast<std::uint16_t>(4 * r[w - 1]);
+  }
+  for (int y = 0; y < h; ++y) {
+    const std::uint16_t* a = tmp_.data() + static_cast<size_t>(y > 0 ? y - 1 : y) * w;
+    const std::uint16_t* b = tmp_.data() + static_cast<size_t>(y) * w;
+    const std::uint16_t* c = tmp_.data() + static_cast<size_t>(y < h - 1 ? y + 1 : y) * w;
+    std::uint8_t* o = smooth_.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) o[x] = static_cast<std::uint8_t>((a[x] + 2 * b[x] + c[x] + 8) >> 4);
+  }
+}
+
 void EdgeExtractor::Gradients(const ImageView& image) {
   const int w = roi_.width, h = roi_.height;
   // Borders of the ROI get zero gradient (never edges).
@@ -58,9 +78,18 @@ void EdgeExtractor::Gradients(const ImageView& image) {
       std::fill(mr, mr + w, 0);
       continue;
     }
-    const std::uint8_t* r0 = image.row(iy - 1) + roi_.x;
-    const std::uint8_t* r1 = image.row(iy) + roi_.x;
-    const std::uint8_t* r2 = image.row(iy + 1) + roi_.x;
+    const std::uint8_t* r0;
+    const std::uint8_t* r1;
+    const std::uint8_t* r2;
+    if (params_.presmooth) {
+      r1 = smooth_.data() + static_cast<size_t>(y) * w;
+      r0 = r1 - w;
+      r2 = r1 + w;
+    } else {
+      r0 = image.row(iy - 1) + roi_.x;
+      r1 = image.row(iy) + roi_.x;
+      r2 = image.row(iy + 1) + roi_.x;
+    }
     gxr[0] = gyr[0] = 0;
     mr[0] = 0;
     for (int x = 1; x < w - 1; ++x) {
@@ -214,6 +243,8 @@ void EdgeExtractor::Extract(const ImageView& image, const RectI& roi_in,
         dy_.resize(n);
         mag_.resize(n);
         edge_.resize(n);
+        smooth_.resize(n);
+        tmp_.resize(n);
         stack_.reserve(n / 4);
         walk_a_.reserve(n / 8);
         walk_b_.reserve(n / 8);
@@ -221,6 +252,7 @@ void EdgeExtractor::Extract(const ImageView& image, const RectI& roi_in,
         chains_.reserve(n / 64);
       }
       if (edge_.size() != n) edge_.resize(n);  // Suppress() clears exactly the ROI
+      if (params_.presmooth) Smooth(image);
       Gradients(image);
       Suppress();
       Hysteresis();

@@ -30,6 +30,9 @@ struct EdgeParams {
   int low_threshold = 60;
   /// Hysteresis high threshold (same units): seeds of the edge chains. Must be >= low.
   int high_threshold = 140;
+  /// Binomial 3x3 smoothing before the gradient: suppresses texture (grass, asphalt) and JPEG
+  /// noise, which cuts the edge count and the cost of every later stage.
+  bool presmooth = true;
   /// Chains shorter than this (pixels) are dropped. Range >= 2.
   int min_chain_pixels = 8;
 
@@ -90,6 +93,7 @@ class EdgeExtractor {
  private:
   static constexpr std::uint8_t kEdge = 2;
 
+  void Smooth(const ImageView& image);
   void Gradients(const ImageView& image);
   void Suppress();
   void Hysteresis();
@@ -100,6 +104,8 @@ class EdgeExtractor {
   RectI roi_;
   std::vector<std::int16_t> dx_, dy_;
   std::vector<std::uint16_t> mag_;
+  std::vector<std::uint8_t> smooth_;
+  std::vector<std::uint16_t> tmp_;
   std::vector<std::uint8_t> edge_;  // 0 none, 1 weak, 2 edge, 3 edge already traced
   std::vector<int> stack_;
   std::vector<int> walk_a_, walk_b_;

@@ -61,7 +61,7 @@ struct VerifyParams {
   /// ... and relative to the ray's white level. Range [0, 1).
   double min_relative_contrast = 0.08;
   /// Smallest fraction of the visible rays showing the ring. Range (0, 1].
-  double min_ring_fraction = 0.55;
+  double min_ring_fraction = 0.68;
   /// Smallest ring fraction when the cross region is outside the image (ring-only decision).
   double min_ring_only_fraction = 0.75;
   /// Smallest fraction of the rays inside the image. Range (0, 1].
