@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "deck/synth/synthesizer.hpp"
 #include "refine/point_distance_cost.hpp"
 
 namespace deck {
@@ -406,6 +407,56 @@ TEST(EllipseRefinerOnImage, BorderCutEllipses) {
   EXPECT_EQ(r.usable, 12);
   EXPECT_LE(ca, 0.2);
   EXPECT_LE(aa, 0.005);
+}
+
+// deck::synth frames: the whole deck under perspective on textured ground, with blur, motion
+// blur, noise, contrast and brightness changes, shadows and glare; the truth is the exact
+// image of the ring's outer circle. Occluded frames are left out (an occluder over the ring
+// edge is not an error of the refiner); border-cut ones are kept.
+TEST(EllipseRefinerOnImage, MeetsIssue4BarsOnSynthFrames) {
+  synth::SynthParams sp;
+  sp.seed = 2024;
+  sp.frames = 80;
+  sp.negative_probability = 0.0;
+  sp.partial_probability = 0.0;
+  sp.min_ring_radius_px = 25.0;
+  sp.max_ring_radius_px = 160.0;
+  std::string why;
+  ASSERT_TRUE(sp.IsValid(&why)) << why;
+  synth::Synthesizer synth(sp);
+  synth::SynthFrame f;
+  EllipseRefiner refiner;
+  std::mt19937 rng(99);
+  ImageRun r;
+  int frames = 0;
+  for (int i = 0; i < sp.frames; ++i) {
+    ASSERT_TRUE(synth.Render(i, &f));
+    if (!f.truth.has_target || !f.truth.annotated || f.truth.occluded) continue;
+    const Ellipse truth = f.truth.ring_outer;
+    const Ellipse init = Perturb(truth, &rng);
+    const ImageView view(f.image.data, f.image.cols, f.image.rows,
+                         static_cast<std::ptrdiff_t>(f.image.step));
+    Ellipse out;
+    RefineSummary s;
+    r.usable += refiner.RefineOnImage(view, init, &out, &s) ? 1 : 0;
+    ++frames;
+    r.centre_before.push_back(CentreError(init, truth));
+    r.axis_before.push_back(AxisError(init, truth));
+    r.centre_after.push_back(CentreError(out, truth));
+    r.axis_after.push_back(AxisError(out, truth));
+  }
+  ASSERT_GE(frames, 40);
+  const double cb = Median(r.centre_before), ca = Median(r.centre_after);
+  const double ab = Median(r.axis_before), aa = Median(r.axis_after);
+  std::printf(
+      "[refine] synth, %d frames: median centre error %.4f -> %.4f px, axis error %.3f%% "
+      "-> %.4f%%, usable %d/%d\n",
+      frames, cb, ca, 100 * ab, 100 * aa, r.usable, frames);
+  EXPECT_GE(r.usable, frames * 9 / 10);
+  EXPECT_LE(ca, 0.1);
+  EXPECT_LE(aa, 0.003);
+  EXPECT_LE(2 * ca, cb);
+  EXPECT_LE(2 * aa, ab);
 }
 
 TEST(EllipseRefinerOnImage, PolarityPicksTheRightEdge) {

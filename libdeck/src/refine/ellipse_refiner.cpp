@@ -39,6 +39,14 @@ inline bool InsideForBilinear(const ImageView& img, double x, double y, double m
   return x >= margin && y >= margin && x < img.width - 1 - margin && y < img.height - 1 - margin;
 }
 
+// True when `next` differs from `prev` by at most `band` px in centre and in each semi-axis
+// (canonical forms, so that a and b are compared like for like).
+bool WithinBand(const Ellipse& prev, const Ellipse& next, double band) {
+  const Ellipse p = prev.Canonical(), q = next.Canonical();
+  return std::hypot(q.cx - p.cx, q.cy - p.cy) <= band && std::abs(q.a - p.a) <= band &&
+         std::abs(q.b - p.b) <= band;
+}
+
 }  // namespace
 
 bool EllipseRefinerParams::IsValid(std::string* why) const {
@@ -362,7 +370,14 @@ bool EllipseRefiner::RefineOnImage(const ImageView& img, const Ellipse& init, El
       const int n = impl_->CollectEdgePoints(img, current, band);
       s.points_found = n;
       Ellipse next;
-      if (!impl_->Solve(current, n, &next, &s)) {
+      bool ok = impl_->Solve(current, n, &next, &s);
+      if (ok && !WithinBand(current, next, band)) {
+        // The points were searched only within the band: a result outside it was pulled by
+        // something else (clutter, a wrong edge), not by the ellipse the band was built on.
+        s.message = "refined ellipse left the search band";
+        ok = false;
+      }
+      if (!ok) {
         // A later pass that fails keeps the earlier pass's result.
         s.usable = pass > 0;
         if (s.usable) s.message += " (kept pass " + std::to_string(pass) + ")";

@@ -26,7 +26,11 @@
 ///   multiplies a zero), so dd/dp = -n . dX(t*, p)/dp with n the unit normal. This keeps the
 ///   problem at 5 unknowns with one scalar residual per point, instead of 5 + n unknowns when
 ///   each t_i is a parameter. The Jacobian is verified against numeric differences with
-///   `ceres::GradientChecker` in the unit test.
+///   `ceres::GradientChecker` in the unit test. Each point's foot is warm-started from the
+///   previous evaluation, so the nested solve costs one or two Newton steps.
+/// - One residual block per point with the Ceres loss attached (Ceres' Triggs correction).
+///   A single block holding all points with a hand-applied square-root loss was tried: less
+///   Ceres bookkeeping per evaluation, but 5-10 iterations instead of 3 and no faster.
 /// - Per frame, the refiner reuses its point, profile and cost-function buffers (they grow to
 ///   the largest frame and stay). Ceres itself still allocates on every call: the
 ///   `ceres::Problem` (residual-block bookkeeping), the reduced program, evaluator and dense
@@ -140,7 +144,8 @@ class EllipseRefiner {
               RefineSummary* summary) noexcept;
 
   /// Finds sub-pixel edge points along the normals of `init` (see the search params), skipping
-  /// normals that leave the image, then refines on them; repeats for `passes`.
+  /// normals that leave the image, then refines on them; repeats for `passes`. A pass whose
+  /// result moved the centre or a semi-axis by more than its search band is not usable.
   bool RefineOnImage(const ImageView& img, const Ellipse& init, Ellipse* out,
                      RefineSummary* summary) noexcept;
 
