@@ -39,6 +39,7 @@ find_package(Ceres REQUIRED)
 find_package(VISP REQUIRED)
 
 add_subdirectory(libdeck)
+add_subdirectory(examples)  # guarded inside by DECK_BUILD_EXAMPLES (control module)
 if(DECK_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

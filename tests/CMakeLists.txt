@@ -45,6 +45,14 @@ deck_test(ibvs LIBS deck::servo Eigen3::Eigen)
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(mission LIBS deck::mission)
+# The example flight loop lands on the synthetic truck pass; a stalled frame is reported by
+# the deadline monitor and the landing still succeeds (the last safe command is held).
+if(TARGET deck_flight_loop)
+  add_test(NAME flight_loop_lands COMMAND deck_flight_loop --expect-done)
+  add_test(NAME flight_loop_overrun_holds
+           COMMAND deck_flight_loop --expect-done --stall-frame 360 --stall-ms 80)
+  set_tests_properties(flight_loop_lands flight_loop_overrun_holds PROPERTIES LABELS "e2e")
+endif()
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)

@@ -375,13 +375,17 @@ TEST(Mission, CatchUpTimeMatchesIntegration) {
     }
   }
   EXPECT_LT(deck::ComputeCatchUpTime(deck::MissionParams{}, NAN), 0.0);
+  deck::MissionParams slow;
+  slow.max_horizontal_m_s = 5.0;  // the catch-up speed is capped: a 5 m/s vehicle is lost
+  EXPECT_LT(deck::ComputeCatchUpTime(slow, 5.0), 0.0);
+  EXPECT_GT(deck::ComputeCatchUpTime(slow, 4.5), 0.0);
 }
 
 TEST(Mission, ParamsNameTheField) {
   deck::MissionParams p;
   std::string why;
   EXPECT_TRUE(p.IsValid(&why)) << why;
-  p.contact_height_m = 0.5;
+  p.contact_height_m = 0.7;  // above touchdown_height_m
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("contact_height_m"), std::string::npos);
   p = deck::MissionParams{};

@@ -123,7 +123,9 @@ bool MissionParams::IsValid(std::string* why) const {
 
 double ComputeCatchUpTime(const MissionParams& p, double v_t) {
   if (!NonNeg(v_t)) return -1.0;
-  const double v_c = v_t + p.catch_up_extra_speed_m_s;
+  // The catch-up speed is limited like every command; too fast a vehicle cannot be caught.
+  const double v_c = std::min(v_t + p.catch_up_extra_speed_m_s, p.max_horizontal_m_s);
+  if (!(v_c > v_t)) return -1.0;
   const double a = p.accel_m_s2;
   const double d_cmd = p.command_delay_s;
   const double x0 = p.deck_ahead_at_trigger_m + v_t * p.sensing_delay_s;  // deck at trigger
@@ -278,6 +280,7 @@ MissionOutput Mission::Step(const MissionInput& in) {
         if (trig != TriggerSource::kNone) {
           out_.trigger = trig;
           out_.t_trigger_s = t;
+          // A negative t_a (vehicle too fast to catch) disables the timed switch.
           out_.t_a_s = ComputeCatchUpTime(
               p_, std::hypot(in.v_vehicle_body_m_s[0], in.v_vehicle_body_m_s[1]));
           Enter(MissionState::kTriggered, t);
@@ -293,7 +296,8 @@ MissionOutput Mission::Step(const MissionInput& in) {
         const double since = t - out_.t_trigger_s;
         const bool by_vision =
             p_.catch_up_switch != CatchUpSwitch::kTimed && servo_run_ >= p_.redetect_frames;
-        const bool by_time = p_.catch_up_switch != CatchUpSwitch::kVision && since >= out_.t_a_s;
+        const bool by_time =
+            p_.catch_up_switch != CatchUpSwitch::kVision && out_.t_a_s >= 0 && since >= out_.t_a_s;
         if (by_vision || by_time) {
           Enter(MissionState::kServo, t);
           t_last_servo_ok_s_ = t;  // the loss clock starts at the hand-over

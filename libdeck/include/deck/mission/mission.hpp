@@ -91,10 +91,14 @@ struct MissionParams {
   double divergence_min_error = 0.3;  ///< ... and error above this (normalised units), >= 0
   int divergence_frames = 10;         ///< consecutive diverging frames to abort, >= 1
   // --- touchdown ---
-  double touchdown_height_m = 0.35;    ///< nadir range under which TOUCHDOWN starts, m, > 0
+  /// Nadir range under which TOUCHDOWN starts, m, > 0. Keep it a little above the servo's
+  /// landing height (IbvsParams::landing_height_m, 0.5 m), which the servo approaches
+  /// asymptotically.
+  double touchdown_height_m = 0.6;
   double touchdown_descent_m_s = 1.0;  ///< extra descent speed in TOUCHDOWN, m/s, > 0
-  double contact_height_m = 0.12;      ///< nadir range meaning contact -> DONE, m, >= 0
-  double touchdown_max_s = 1.0;        ///< TOUCHDOWN lasts at most this, then DONE, s, > 0
+  /// Nadir range meaning contact -> DONE, m, >= 0: the laser's height above the feet.
+  double contact_height_m = 0.15;
+  double touchdown_max_s = 1.0;  ///< TOUCHDOWN lasts at most this, then DONE, s, > 0
   // --- safety ---
   double min_altitude_m = 1.0;       ///< altitude (odometry, above ground) floor, m
   double max_altitude_m = 30.0;      ///< altitude ceiling, m, > min_altitude_m
@@ -137,8 +141,10 @@ struct MissionOutput {
 };
 
 /// Time t_a (s after the trigger) at which the UAV, starting at rest after command_delay_s
-/// and accelerating at accel_m_s2 to vehicle_speed + catch_up_extra_speed_m_s, is level
-/// with the deck, plus t_a_margin_s. Returns a negative value for invalid input.
+/// and accelerating at accel_m_s2 to v_c = min(vehicle_speed + catch_up_extra_speed_m_s,
+/// max_horizontal_m_s), last draws level with the deck (a deck that starts behind may first
+/// overtake the UAV), plus t_a_margin_s; 0 when the UAV is never behind. Returns a negative
+/// value for an invalid speed or when v_c <= vehicle speed (the timed switch is then off).
 double ComputeCatchUpTime(const MissionParams& p, double vehicle_speed_m_s);
 
 /// Command candidates, one per source.
