@@ -39,6 +39,10 @@ struct DeckDetectorParams {
   /// The ellipse stages. `ellipses.min_semi_minor_px` is overridden by min_semi_axis_px and
   /// `ellipses.polarity` by kDarkInside (the outer ring edge has the dark side inside).
   EllipseDetectorParams ellipses;
+  /// When the (reduced-image) ellipse stages find no deck, run them once more on the full
+  /// resolution image: recovers small or low-contrast decks at the price of a slower frame.
+  /// Only used when ellipses.downscale > 1.
+  bool full_res_fallback = true;
   /// The landing pattern (default MBZIRC; the thin gascola variant passes too).
   DeckPattern pattern;
   VerifyParams verify;
@@ -73,6 +77,7 @@ struct DetectionStats {
   double fitting_ms = 0.0;
   double verify_ms = 0.0;
   double validation_ms = 0.0;  ///< ellipse support validation, refit and merging
+  bool used_fallback = false;  ///< the full-resolution pass ran
   int edge_pixels = 0;
   int chains = 0;
   int arcs = 0;

@@ -57,12 +57,47 @@ EllipseDetectorParams StageParams(const DeckDetectorParams& p) {
 }
 }  // namespace
 
+EllipseDetectorParams FullResParams(const DeckDetectorParams& p) {
+  EllipseDetectorParams e = StageParams(p);
+  e.downscale = 1;
+  return e;
+}
+
 struct DeckDetector::Impl {
   DeckDetectorParams params;
   EllipseDetector ellipses;
+  EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
   explicit Impl(const DeckDetectorParams& p)
-      : params(p), ellipses(StageParams(p)), verifier(p.pattern, p.verify) {}
+      : params(p),
+        ellipses(StageParams(p)),
+        ellipses_full(FullResParams(p)),
+        verifier(p.pattern, p.verify) {}
+
+  // Verifies the best candidates; fills *best when one is accepted. Returns accepted count.
+  int VerifyCandidates(const ImageView& image, const std::vector<ScoredEllipse>& cands,
+                       DeckDetection* best) const {
+    double best_rank = -1;
+    int verified = 0;
+    const int nv = std::min(static_cast<int>(cands.size()), params.max_verified);
+    for (int i = 0; i < nv; ++i) {
+      const ScoredEllipse& c = cands[i];
+      if (c.support < params.min_support) continue;
+      const DeckVerification v = verifier.Verify(image, c.ellipse);
+      if (!v.accepted || v.confidence < params.min_confidence) continue;
+      ++verified;
+      const double rank = v.confidence * c.score;
+      if (rank > best_rank) {
+        best_rank = rank;
+        best->found = true;
+        best->ellipse = c.ellipse;
+        best->confidence = v.confidence;
+        best->support = c.support;
+        best->verification = v;
+      }
+    }
+    return verified;
+  }
 };
 
 DeckDetector::DeckDetector(const DeckDetectorParams& params) {
@@ -88,25 +123,25 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   if (image.empty() || image.width < 8 || image.height < 8) return best;
   EllipseDetectorStats es;
   const std::vector<ScoredEllipse>& cands = impl_->ellipses.Detect(image, roi, &es);
-  const auto tv = std::chrono::steady_clock::now();
-  double best_rank = -1;
-  int verified = 0;
-  const int nv = std::min(static_cast<int>(cands.size()), impl_->params.max_verified);
-  for (int i = 0; i < nv; ++i) {
-    const ScoredEllipse& c = cands[i];
-    if (c.support < impl_->params.min_support) continue;
-    const DeckVerification v = impl_->verifier.Verify(image, c.ellipse);
-    if (!v.accepted || v.confidence < impl_->params.min_confidence) continue;
-    ++verified;
-    const double rank = v.confidence * c.score;
-    if (rank > best_rank) {
-      best_rank = rank;
-      best.found = true;
-      best.ellipse = c.ellipse;
-      best.confidence = v.confidence;
-      best.support = c.support;
-      best.verification = v;
-    }
+  auto tv = std::chrono::steady_clock::now();
+  int verified = impl_->VerifyCandidates(image, cands, &best);
+  double verify_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+  bool fallback = false;
+  if (!best.found && impl_->params.full_res_fallback && impl_->params.ellipses.downscale > 1) {
+    fallback = true;
+    EllipseDetectorStats fs;
+    const std::vector<ScoredEllipse>& c2 = impl_->ellipses_full.Detect(image, roi, &fs);
+    tv = std::chrono::steady_clock::now();
+    verified += impl_->VerifyCandidates(image, c2, &best);
+    verify_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+    es.edges.ms += fs.edges.ms;
+    es.arcs.ms += fs.arcs.ms;
+    es.grouping.ms += fs.grouping.ms;
+    es.fitting_ms += fs.fitting_ms;
+    es.validation_ms += fs.validation_ms;
+    es.candidates += fs.candidates;
   }
   if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
   if (stats) {
@@ -115,8 +150,8 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
     stats->grouping_ms = es.grouping.ms;
     stats->fitting_ms = es.fitting_ms;
     stats->validation_ms = es.validation_ms;
-    stats->verify_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+    stats->verify_ms = verify_ms;
+    stats->used_fallback = fallback;
     stats->edge_pixels = es.edges.edge_pixels;
     stats->chains = es.edges.chains;
     stats->arcs = es.arcs.arcs;

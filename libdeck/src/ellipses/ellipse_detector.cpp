@@ -74,6 +74,10 @@ bool EllipseDetectorParams::IsValid(std::string* why) const {
     return fail(
         "EllipseDetectorParams.polarity must be kAnyPolarity, kDarkInside or kBrightInside");
   if (!(max_results >= 1)) return fail("EllipseDetectorParams.max_results must be >= 1");
+  if (!(downscale == 1 || downscale == 2))
+    return fail("EllipseDetectorParams.downscale must be 1 or 2");
+  if (!(refine_search_px >= 1 && refine_search_px <= 8))
+    return fail("EllipseDetectorParams.refine_search_px must be in [1, 8]");
   return true;
 }
 
@@ -87,6 +91,9 @@ struct EllipseDetector::Impl {
   std::vector<Ellipse> seen;
   std::vector<ScoredEllipse> found;
   std::vector<ScoredEllipse> results;
+  std::vector<std::uint8_t> half;  // reduced ROI when downscale == 2
+  std::vector<Point2f> refine_pts;
+  double scale = 1.0, off_x = 0.0, off_y = 0.0;  // full = off + scale * edge coordinates
 
   explicit Impl(const EllipseDetectorParams& p)
       : params(p), edges(p.edges), arcs(p.arcs), grouper(p.grouping) {
@@ -95,11 +102,115 @@ struct EllipseDetector::Impl {
     seen.reserve(static_cast<size_t>(p.grouping.max_groups));
     found.reserve(static_cast<size_t>(p.grouping.max_groups));
     results.reserve(static_cast<size_t>(p.max_results));
+    refine_pts.reserve(2048);
+  }
+
+  Ellipse ToFull(const Ellipse& e) const {
+    return {off_x + scale * e.cx, off_y + scale * e.cy, scale * e.a, scale * e.b, e.theta_rad};
+  }
+  Ellipse ToEdge(const Ellipse& e) const {
+    return {(e.cx - off_x) / scale, (e.cy - off_y) / scale, e.a / scale, e.b / scale, e.theta_rad};
+  }
+
+  // 2x2 average of the ROI into `half`; returns its view.
+  ImageView Downsample(const ImageView& image, const RectI& roi) {
+    const int w2 = roi.width / 2, h2 = roi.height / 2;
+    half.resize(static_cast<size_t>(w2) * h2);
+    for (int y = 0; y < h2; ++y) {
+      const std::uint8_t* r0 = image.row(roi.y + 2 * y) + roi.x;
+      const std::uint8_t* r1 = r0 + image.stride_bytes;
+      std::uint8_t* o = half.data() + static_cast<size_t>(y) * w2;
+      for (int x = 0; x < w2; ++x)
+        o[x] = static_cast<std::uint8_t>(
+            (r0[2 * x] + r0[2 * x + 1] + r1[2 * x] + r1[2 * x + 1] + 2) >> 2);
+    }
+    return ImageView(half.data(), w2, h2, w2);
+  }
+
+  // Full-resolution refit: along the outward normal at evenly spaced samples, the position of
+  // the strongest intensity step of the expected polarity (sub-pixel), then a direct fit.
+  Ellipse RefineFull(const ImageView& im, const RectI& roi, const Ellipse& e0, int polarity) {
+    Ellipse e = e0;
+    const double sgn = polarity == kBrightInside ? -1.0 : 1.0;
+    const double x0 = roi.x + 1, y0 = roi.y + 1, x1 = roi.x + roi.width - 2,
+                 y1 = roi.y + roi.height - 2;
+    auto sample = [&im](double x, double y) {
+      const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+      const double fx = x - xi, fy = y - yi;
+      const std::uint8_t* r0 = im.row(yi) + xi;
+      const std::uint8_t* r1 = r0 + im.stride_bytes;
+      const double top = r0[0] + fx * (r0[1] - r0[0]);
+      const double bot = r1[0] + fx * (r1[1] - r1[0]);
+      return top + fy * (bot - top);
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      const double search = pass == 0 ? params.refine_search_px : 0.5 * params.refine_search_px;
+      const int nsteps = static_cast<int>(std::ceil(search * 2));  // 0.5 px steps each side
+      const double per = Perimeter(e);
+      const int n = std::max(32, std::min(1536, static_cast<int>(per / 1.5)));
+      const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
+      refine_pts.clear();
+      double prof[40];
+      for (int k = 0; k < n; ++k) {
+        const double t = 2 * kPi * k / n;
+        const double ct = std::cos(t), st = std::sin(t);
+        const double u = e.a * ct, v = e.b * st;
+        const double px = e.cx + c * u - s * v, py = e.cy + s * u + c * v;
+        const double gu = ct / e.a, gv = st / e.b;
+        double nx = c * gu - s * gv, ny = s * gu + c * gv;
+        const double nl = std::sqrt(nx * nx + ny * ny);
+        nx /= nl;
+        ny /= nl;
+        const double ext = 0.5 * nsteps + 0.5;
+        if (px - ext < x0 || px + ext > x1 || py - ext < y0 || py + ext > y1) {
+          // Partly outside: only keep samples whose whole profile is inside.
+          const double ax = px - ext * nx, ay = py - ext * ny, bx = px + ext * nx,
+                       by = py + ext * ny;
+          if (std::min(ax, bx) < x0 || std::max(ax, bx) > x1 || std::min(ay, by) < y0 ||
+              std::max(ay, by) > y1)
+            continue;
+        }
+        const int m = 2 * nsteps + 3;  // samples at d = -(nsteps+1)/2 .. +(nsteps+1)/2, 0.5 px
+        for (int j = 0; j < m; ++j) {
+          const double d = 0.5 * (j - (nsteps + 1));
+          prof[j] = sample(px + d * nx, py + d * ny);
+        }
+        // Derivative over 1 px at each inner sample.
+        int best = -1;
+        double bestv = 0;
+        for (int j = 1; j + 1 < m; ++j) {
+          const double g = sgn * (prof[j + 1] - prof[j - 1]);
+          if (g > bestv) {
+            bestv = g;
+            best = j;
+          }
+        }
+        if (best < 2 || best > m - 3 || bestv < 8.0) continue;
+        const double gm = sgn * (prof[best] - prof[best - 2]);
+        const double gp = sgn * (prof[best + 2] - prof[best]);
+        const double den = gm - 2 * bestv + gp;
+        double off = den < 0 ? 0.5 * (gm - gp) / den : 0.0;
+        off = std::max(-0.5, std::min(0.5, off));
+        const double d = 0.5 * (best + off - (nsteps + 1));
+        refine_pts.push_back({static_cast<float>(px + d * nx), static_cast<float>(py + d * ny)});
+      }
+      Ellipse e2;
+      if (static_cast<int>(refine_pts.size()) < std::max(params.fit.min_points, n / 5) ||
+          !FitEllipse(refine_pts.data(), static_cast<int>(refine_pts.size()), &e2))
+        break;
+      const double bmin = std::min(e.a, e.b);
+      const Ellipse ec = e.Canonical();
+      if (std::hypot(e2.cx - e.cx, e2.cy - e.cy) > 0.25 * bmin ||
+          std::abs(e2.a - ec.a) > 0.2 * ec.a || std::abs(e2.b - ec.b) > 0.2 * ec.b)
+        break;
+      e = e2;
+    }
+    return e;
   }
 
   bool ShapeOk(const Ellipse& e) const {
-    return e.IsValid() && e.b >= params.min_semi_minor_px && e.a <= params.max_semi_major_px &&
-           e.b >= params.fit.min_axis_ratio * e.a;
+    return e.IsValid() && e.b * scale >= params.min_semi_minor_px &&
+           e.a * scale <= params.max_semi_major_px && e.b >= params.fit.min_axis_ratio * e.a;
   }
 
   // Support of e with the given polarity (kDarkInside: gradient along the outward normal).
@@ -201,7 +312,21 @@ struct EllipseDetector::Impl {
     found.clear();
     results.clear();
     seen.clear();
-    edges.Extract(image, roi, &s.edges);
+    if (params.downscale == 2) {
+      const int x0 = std::max(0, roi.x), y0 = std::max(0, roi.y);
+      const int x1 = std::min(image.width, roi.x + roi.width);
+      const int y1 = std::min(image.height, roi.y + roi.height);
+      const RectI r{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+      const ImageView small = r.width >= 16 && r.height >= 16 ? Downsample(image, r) : ImageView();
+      scale = 2.0;
+      off_x = x0 + 0.5;
+      off_y = y0 + 0.5;
+      edges.Extract(small, RectI{0, 0, small.width, small.height}, &s.edges);
+    } else {
+      scale = 1.0;
+      off_x = off_y = 0.0;
+      edges.Extract(image, roi, &s.edges);
+    }
     arcs.Extract(edges.points(), edges.chains(), &s.arcs);
     grouper.Group(arcs.arcs(), params.polarity, &s.grouping);
 
@@ -267,6 +392,15 @@ struct EllipseDetector::Impl {
       results.push_back(r);
       if (static_cast<int>(results.size()) >= params.max_results) break;
     }
+    // Back to full-image px, then the full-resolution refit.
+    const RectI froi{std::max(0, roi.x), std::max(0, roi.y),
+                     std::min(image.width, roi.x + roi.width) - std::max(0, roi.x),
+                     std::min(image.height, roi.y + roi.height) - std::max(0, roi.y)};
+    for (ScoredEllipse& r : results) {
+      r.ellipse = ToFull(r.ellipse);
+      if (params.full_res_refine && froi.width > 8 && froi.height > 8)
+        r.ellipse = RefineFull(image, froi, r.ellipse, r.polarity).Canonical();
+    }
     val_ms += MsSince(tv);
     s.fitting_ms = fit_ms;
     s.validation_ms = val_ms;
@@ -294,16 +428,22 @@ const std::vector<ScoredEllipse>& EllipseDetector::Detect(const ImageView& image
   return impl_->results;
 }
 
-ScoredEllipse EllipseDetector::Score(const Ellipse& e, int polarity) const noexcept {
-  if (!e.IsValid()) return ScoredEllipse();
+ScoredEllipse EllipseDetector::Score(const Ellipse& full, int polarity) const noexcept {
+  if (!full.IsValid()) return ScoredEllipse();
+  const Ellipse e = impl_->ToEdge(full);
   if (polarity == kAnyPolarity) {
     const ScoredEllipse d =
         impl_->Validate(e, kDarkInside, impl_->params.validation.sample_spacing_px, nullptr);
     const ScoredEllipse b =
         impl_->Validate(e, kBrightInside, impl_->params.validation.sample_spacing_px, nullptr);
-    return d.score >= b.score ? d : b;
+    ScoredEllipse r = d.score >= b.score ? d : b;
+    r.ellipse = full;
+    return r;
   }
-  return impl_->Validate(e, polarity, impl_->params.validation.sample_spacing_px, nullptr);
+  ScoredEllipse r =
+      impl_->Validate(e, polarity, impl_->params.validation.sample_spacing_px, nullptr);
+  r.ellipse = full;
+  return r;
 }
 
 const EllipseDetectorParams& EllipseDetector::params() const { return impl_->params; }

@@ -69,7 +69,16 @@ struct EllipseDetectorParams {
   /// kDarkInside, kBrightInside or kAnyPolarity.
   int polarity = kAnyPolarity;
   /// Most ellipses returned (best first).
-  int max_results = 16;
+  int max_results = 12;
+  /// Edges, arcs, grouping, fitting and validation run on the image reduced by this factor
+  /// (1 or 2; 2 = 2x2 average, about 4x faster). Results are always in full-image px.
+  int downscale = 2;
+  /// Refits each result on full-resolution gradient maxima found across the curve (sub-pixel),
+  /// which restores full-resolution accuracy after a reduced-image detection.
+  bool full_res_refine = true;
+  /// Half-width of the full-resolution search across the curve, px (first pass; the second
+  /// pass uses half of it). Range [1, 8].
+  double refine_search_px = 3.0;
 
   bool IsValid(std::string* why) const;
 };

@@ -68,7 +68,7 @@ struct VerifyParams {
   double min_visible_fraction = 0.25;
   /// Smallest cross score (darkness of the weaker cross line relative to half the ring
   /// contrast, clamped to [0, 1]). Range [0, 1].
-  double min_cross_score = 0.5;
+  double min_cross_score = 0.7;
 
   bool IsValid(std::string* why) const;
 };
