@@ -5,3 +5,12 @@ find_package(benchmark REQUIRED)
 add_executable(bench_refine bench_refine.cpp)
 target_link_libraries(bench_refine PRIVATE deck::refine benchmark::benchmark)
 deck_set_warnings(bench_refine)
+
+# --- detector (owned by the detector module) -----------------------------------------------
+# Real frames from DECK_DATASET_DIR (environment at run time, else this default).
+get_filename_component(_deck_bench_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc" ABSOLUTE)
+add_executable(bench_detector bench_detector.cpp)
+target_link_libraries(bench_detector PRIVATE deck::detector benchmark::benchmark opencv_core
+                      opencv_imgcodecs)
+target_compile_definitions(bench_detector PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_data}")
+deck_set_warnings(bench_detector)
