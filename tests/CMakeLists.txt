@@ -41,7 +41,8 @@ target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/li
 
 # --- servo / mission -----------------------------------------------------------------------
 deck_test(frames LIBS deck::servo Eigen3::Eigen)
-deck_test(ibvs LIBS deck::servo Eigen3::Eigen)
+deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_visual_features visp_core)
+target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViSP as a reference
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(mission LIBS deck::mission)

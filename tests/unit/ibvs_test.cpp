@@ -3,6 +3,9 @@
 #include "deck/servo/ibvs.hpp"
 
 #include <gtest/gtest.h>
+#include <visp3/core/vpCircle.h>
+#include <visp3/visual_features/vpFeatureBuilder.h>
+#include <visp3/visual_features/vpFeatureEllipse.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -132,6 +135,40 @@ TEST(Ibvs, DesiredFeaturesAreTheDeckAtTheLandingPose) {
   EXPECT_NEAR(d.cy, kK.cy + 0.25 * kK.fy, 1e-6);
   const Eigen::Matrix<double, 10, 1> f = Features(d);
   for (int i = 0; i < 10; ++i) EXPECT_NEAR(ibvs->DesiredFeatures()[i], f(i), 1e-9) << i;
+}
+
+// Our moments of the projected deck must be ViSP's moments of the same circle (the
+// vpFeatureEllipse convention n_ij = mu_ij / area), for tilted views too.
+TEST(Ibvs, EllipseMomentsFollowViSPConvention) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.6 * U(rng), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(0.6 * U(rng), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(kPi * U(rng), Eigen::Vector3d::UnitZ()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d t(0.5 * U(rng), 0.3 * U(rng), 2.0 + U(rng));
+    deck::Pose3 T;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) T.R[3 * r + c] = R(r, c);
+      T.t[r] = t(r);
+    }
+    const double radius = 0.6;
+    deck::Ellipse e;
+    ASSERT_TRUE(deck::ProjectCircle(kK, T, radius, &e));
+    const std::array<double, 5> f = deck::EllipseMomentFeatures(e, kK);
+    vpCircle circle;
+    const Eigen::Vector3d n = R.col(2);
+    circle.setWorldCoordinates(n.x(), n.y(), n.z(), t.x(), t.y(), t.z(), radius);
+    circle.track(vpHomogeneousMatrix());
+    vpFeatureEllipse fe;
+    vpFeatureBuilder::create(fe, circle);
+    EXPECT_NEAR(f[0], fe.get_x(), 1e-9);
+    EXPECT_NEAR(f[1], fe.get_y(), 1e-9);
+    EXPECT_NEAR(f[2], fe.get_n20(), 1e-9);
+    EXPECT_NEAR(f[3], fe.get_n11(), 1e-9);
+    EXPECT_NEAR(f[4], fe.get_n02(), 1e-9);
+  }
 }
 
 TEST(Ibvs, ControlLawMatchesIndependentPseudoInverse) {
