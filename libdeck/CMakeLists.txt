@@ -52,6 +52,7 @@ deck_add_library(track
   SOURCES
     src/track/ellipse_filter.cpp
     src/track/deck_tracker.cpp
+    src/track/ring_probe.cpp
   PUBLIC_DEPS deck::detector deck::refine deck::core
   PRIVATE_DEPS opencv_video opencv_core
 )

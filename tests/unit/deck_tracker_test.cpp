@@ -56,6 +56,16 @@ struct Blank {
 
 constexpr double kDt = 1.0 / 30.0;
 
+// The scripted tests run on a blank image: no ring edges to probe, so no fast path and no
+// evidence check before coasting.
+DeckTrackerParams ScriptParams() {
+  DeckTrackerParams p;
+  p.fast_path = false;
+  p.coast_min_support = 0.0;
+  p.coast_min_inside_fraction = 0.0;
+  return p;
+}
+
 TEST(DeckTrackerParams, DefaultsValidAndBadFieldNamed) {
   std::string why;
   EXPECT_TRUE(DeckTrackerParams().IsValid(&why)) << why;
@@ -76,7 +86,7 @@ TEST(DeckTrackerParams, DefaultsValidAndBadFieldNamed) {
 TEST(DeckTracker, AcquiresThenSearchesRoiFirst) {
   ScriptedSource src;
   for (int k = 0; k < 10; ++k) src.script.push_back(Det(200 + 3 * k, 150 + 1 * k));
-  DeckTracker tracker(DeckTrackerParams(), &src);
+  DeckTracker tracker(ScriptParams(), &src);
   Blank img;
   TrackedDeck t = tracker.Track(img.view(), 0.0);
   EXPECT_EQ(t.status, TrackStatus::kDetected);
@@ -102,7 +112,7 @@ TEST(DeckTracker, GateRejectsAnOutlier) {
   ScriptedSource src;
   for (int k = 0; k < 12; ++k) src.script.push_back(Det(300 + 2 * k, 180));
   src.script[8] = Det(80, 60, 20, 15, 1.2);  // a false detection far away
-  DeckTrackerParams p;
+  DeckTrackerParams p = ScriptParams();
   p.reacquire_after_outliers = 1;  // do not jump on a single out-of-gate detection
   DeckTracker tracker(p, &src);
   Blank img;
@@ -127,7 +137,7 @@ TEST(DeckTracker, JumpsToPersistentDetectionElsewhere) {
   ScriptedSource src;
   for (int k = 0; k < 5; ++k) src.script.push_back(Det(300, 180));
   for (int k = 5; k < 8; ++k) src.script.push_back(Det(100, 80));  // large motion
-  DeckTrackerParams p;
+  DeckTrackerParams p = ScriptParams();
   p.reacquire_after_outliers = 1;
   DeckTracker tracker(p, &src);
   Blank img;
@@ -148,7 +158,7 @@ TEST(DeckTracker, JumpsToPersistentDetectionElsewhere) {
   // With the default (0), the track jumps on the first such frame.
   ScriptedSource src2 = src;
   src2.frame = 0;
-  DeckTracker t0(DeckTrackerParams(), &src2);
+  DeckTracker t0(ScriptParams(), &src2);
   for (int k = 0; k < 6; ++k) {
     src2.frame = k;
     t = t0.Track(img.view(), k * kDt);
@@ -162,7 +172,7 @@ TEST(DeckTracker, CoastsThenLostAfterNThenReacquires) {
   for (int k = 0; k < 6; ++k) src.script.push_back(Det(200 + 4 * k, 150));
   for (int k = 0; k < 6; ++k) src.script.push_back(DeckDetection());  // 6 misses
   src.script.push_back(Det(260, 170));
-  DeckTrackerParams p;
+  DeckTrackerParams p = ScriptParams();
   p.max_coast_frames = 4;
   DeckTracker tracker(p, &src);
   Blank img;
@@ -200,7 +210,7 @@ TEST(DeckTracker, DeterministicOutput) {
     for (int k = 0; k < 30; ++k)
       src.script.push_back(k % 7 == 3 ? DeckDetection()
                                       : Det(100 + 5 * k + (k % 3), 100 + 2 * k, 40 + 0.3 * k));
-    DeckTracker tracker(DeckTrackerParams(), &src);
+    DeckTracker tracker(ScriptParams(), &src);
     Blank img;
     std::vector<double> v;
     for (int k = 0; k < 30; ++k) {

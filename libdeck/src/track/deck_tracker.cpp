@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "track/ring_probe.hpp"
 
 namespace deck {
 namespace {
@@ -57,6 +58,24 @@ bool DeckTrackerParams::IsValid(std::string* why) const {
   if (!(Finite(roi_sigmas) && roi_sigmas >= 0)) return fail("roi_sigmas must be >= 0");
   if (!(Finite(roi_max_area_fraction) && roi_max_area_fraction > 0 && roi_max_area_fraction <= 1))
     return fail("roi_max_area_fraction must be in (0, 1]");
+  if (probe_normals < 16 || probe_normals > 256) return fail("probe_normals must be in [16, 256]");
+  if (!(Finite(probe_min_step) && probe_min_step > 0)) return fail("probe_min_step must be > 0");
+  if (!(Finite(probe_band_min_px) && probe_band_min_px > 0))
+    return fail("probe_band_min_px must be > 0");
+  if (!(Finite(probe_band_max_fraction) && probe_band_max_fraction > 0 &&
+        probe_band_max_fraction <= 0.5))
+    return fail("probe_band_max_fraction must be in (0, 0.5]");
+  if (!(Finite(fast_min_support) && fast_min_support > 0 && fast_min_support <= 1))
+    return fail("fast_min_support must be in (0, 1]");
+  if (!(Finite(fast_max_rms_px) && fast_max_rms_px > 0)) return fail("fast_max_rms_px must be > 0");
+  if (!(Finite(fast_min_inside_fraction) && fast_min_inside_fraction >= 0 &&
+        fast_min_inside_fraction <= 1))
+    return fail("fast_min_inside_fraction must be in [0, 1]");
+  if (!(Finite(coast_min_support) && coast_min_support >= 0 && coast_min_support <= 1))
+    return fail("coast_min_support must be in [0, 1]");
+  if (!(Finite(coast_min_inside_fraction) && coast_min_inside_fraction >= 0 &&
+        coast_min_inside_fraction <= 1))
+    return fail("coast_min_inside_fraction must be in [0, 1]");
   if (!(Finite(refine_max_shift_px) && refine_max_shift_px > 0))
     return fail("refine_max_shift_px must be > 0");
   return true;
@@ -69,12 +88,19 @@ struct DeckTracker::Impl {
   EllipseFilter filter;
   EllipseRefiner refiner;
   RefineSummary refine_summary;  // reused: keeps its message buffer
+  track_internal::RingProbe probe;
   bool tracking = false;
   int age = 0, missed = 0, outliers = 0;
   TrackerCounters counters;
 
   explicit Impl(const DeckTrackerParams& params)
       : p(params), filter(params.filter), refiner(params.refiner) {}
+
+  double ProbeBand(const Ellipse& pred, const EllipseCovariance& cov) const {
+    const double sigma = std::sqrt(std::max(cov[0], cov[6])) + std::sqrt(std::max(cov[12], 0.0));
+    return std::clamp(3.0 * sigma + 2.0, p.probe_band_min_px,
+                      std::max(p.probe_band_min_px, p.probe_band_max_fraction * pred.b));
+  }
 
   RectI RoiFor(const Ellipse& e, const EllipseCovariance& cov, int w, int h) const {
     const double sigma = std::sqrt(std::max(cov[0], cov[6]));
@@ -146,10 +172,32 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     m.filter.Predict(t_s);
     if (valid_image) {
       const Ellipse pred = m.filter.ellipse();
-      const RectI roi = m.RoiFor(pred, m.filter.covariance(), image.width, image.height);
+      const EllipseCovariance cov = m.filter.covariance();
+      const double band = m.ProbeBand(pred, cov);
+      // 0. Fast path: the ring's outer edge near the prediction.
+      if (m.p.fast_path) {
+        const track_internal::ProbeResult pr =
+            m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, true);
+        if (pr.fitted && pr.support >= m.p.fast_min_support && pr.rms_px <= m.p.fast_max_rms_px &&
+            pr.normals_inside >= m.p.fast_min_inside_fraction * pr.normals) {
+          const double d2 = m.filter.MahalanobisSq(pr.ellipse);
+          out.innovation_mahalanobis_sq = d2;
+          if (d2 <= m.p.gate_mahalanobis_sq) {
+            accepted = true;
+            out.fast_path = true;
+            ++m.counters.fast_hits;
+            out.detection.found = true;
+            out.detection.ellipse = pr.ellipse;
+            out.detection.confidence = pr.support;
+            out.detection.support = pr.support;
+            out.detection.border_cut = !InsideImage(pr.ellipse, image.width, image.height);
+          }
+        }
+      }
+      const RectI roi = m.RoiFor(pred, cov, image.width, image.height);
       const double image_area = static_cast<double>(image.width) * image.height;
       // 1. ROI around the prediction.
-      if (!roi.empty() &&
+      if (!accepted && !roi.empty() &&
           static_cast<double>(roi.width) * roi.height <= m.p.roi_max_area_fraction * image_area) {
         out.roi_searched = true;
         out.roi = roi;
@@ -183,6 +231,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
               // The deck keeps showing up away from the prediction: restart the track there.
               bool refined = false;
               const Ellipse e = m.MaybeRefine(image, d.ellipse, &refined);
+              accepted_ellipse = e;
               m.filter.Init(t_s, e);
               m.age = 0;
               m.missed = 0;
@@ -195,6 +244,14 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
             }
           }
         }
+      }
+      if (!accepted && (m.p.coast_min_support > 0 || m.p.coast_min_inside_fraction > 0)) {
+        // Coast only while the predicted ring is still in view and shows some edge.
+        const track_internal::ProbeResult pr =
+            m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, false);
+        const double inside = static_cast<double>(pr.normals_inside) / std::max(1, pr.normals);
+        if (inside < m.p.coast_min_inside_fraction || pr.support < m.p.coast_min_support)
+          m.missed = m.p.max_coast_frames;  // lost below
       }
       if (accepted && !out.reacquired) {
         bool refined = false;
@@ -211,6 +268,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     if (d.found && d.ellipse.IsValid()) {
       bool refined = false;
       const Ellipse e = m.MaybeRefine(image, d.ellipse, &refined);
+      accepted_ellipse = e;
       m.filter.Init(t_s, e);
       m.tracking = true;
       m.age = 0;
@@ -241,6 +299,8 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
   if (m.tracking) {
     ++m.age;
     out.ellipse = m.filter.ellipse();
+    if (out.status == TrackStatus::kDetected && m.p.output_measurement)
+      out.ellipse = accepted_ellipse.Canonical();
     out.covariance = m.filter.covariance();
     out.age_frames = m.age;
     out.missed_frames = m.missed;

@@ -65,6 +65,33 @@ struct DeckTrackerParams {
   /// When the ROI would cover more than this fraction of the image, search the full frame
   /// directly, (0, 1].
   double roi_max_area_fraction = 0.6;
+  /// Fast path: before any detector call, search the ring's outer edge (dark inside, bright
+  /// outside) along `probe_normals` normals of the prediction and fit an ellipse to it. The
+  /// fit is accepted as this frame's detection when it covers `fast_min_support` of the
+  /// normals that lie in the image, fits them within `fast_max_rms_px` and passes the gate.
+  /// Turn off to always run the detector on the ROI.
+  bool fast_path = true;
+  int probe_normals = 96;          ///< [16, 256]
+  double probe_min_step = 24.0;    ///< smallest intensity rise across 2 px, grey levels, > 0
+  double probe_band_min_px = 3.0;  ///< search band half-width lower bound, px, > 0
+  /// Band half-width = clamp(3 sigma + 2, probe_band_min_px, this * semi-minor), (0, 0.5]:
+  /// past about 0.3 of the radius the band reaches the cross's ends.
+  double probe_band_max_fraction = 0.25;
+  double fast_min_support = 0.7;  ///< (0, 1]
+  double fast_max_rms_px = 1.0;   ///< > 0
+  /// The fast path runs only when this fraction of the prediction's normals lie in the image,
+  /// [0, 1]: fits of short border-cut arcs are left to the detector.
+  double fast_min_inside_fraction = 0.9;
+  /// Coasting needs evidence: the predicted ring must show its edge on at least this fraction
+  /// of its in-image normals, [0, 1] (0: coast blindly), and keep at least
+  /// `coast_min_inside_fraction` of its normals in the image, [0, 1]. Otherwise the track is
+  /// lost at once (the deck left the view), which avoids predictions on empty frames.
+  double coast_min_support = 0.3;
+  double coast_min_inside_fraction = 0.25;
+  /// On a detected frame, report the (refined) measurement itself rather than the filter's
+  /// posterior. On sparse or jumpy frame sequences the constant-velocity posterior lags behind
+  /// a good measurement (axis changes mostly); the filter still uses it for the prediction.
+  bool output_measurement = true;
   /// Refine each accepted detection with `EllipseRefiner::RefineOnImage` before the update.
   bool refine = false;
   EllipseRefinerParams refiner;
@@ -100,6 +127,7 @@ struct TrackedDeck {
   bool full_frame_searched = false;  ///< a full-frame search was run
   bool reacquired = false;           ///< the track (re)started on this frame
   bool refined = false;              ///< the refiner's result was used
+  bool fast_path = false;            ///< the detection came from the ring-edge fast path
   RectI roi;                         ///< the ROI searched (when roi_searched)
   double time_ms = 0.0;              ///< wall time of this Track call, ms
 };
@@ -107,7 +135,7 @@ struct TrackedDeck {
 /// Counters since construction / Reset.
 struct TrackerCounters {
   int frames = 0, detected = 0, predicted = 0, lost = 0;
-  int roi_searches = 0, full_searches = 0;
+  int fast_hits = 0, roi_searches = 0, full_searches = 0;
   int gate_rejections = 0;
   int track_losses = 0;  ///< transitions to kLost after coasting out
   int acquisitions = 0;  ///< track starts (first and re-acquisitions)
