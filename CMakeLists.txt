@@ -40,6 +40,10 @@ find_package(VISP REQUIRED)
 
 add_subdirectory(libdeck)
 add_subdirectory(examples)  # guarded inside by DECK_BUILD_EXAMPLES (control module)
+# Python bindings (deck._deck), only when built by scikit-build-core (`pip install .`).
+if(SKBUILD)
+  add_subdirectory(python)
+endif()
 if(DECK_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
