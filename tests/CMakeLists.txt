@@ -55,5 +55,28 @@ if(TARGET deck_flight_loop)
   set_tests_properties(flight_loop_lands flight_loop_overrun_holds PROPERTIES LABELS "e2e")
 endif()
 
+# --- robustness: bad-input catalogue, control safety, determinism, zero allocation ---------
+# (owned by the robustness work; see docs/robustness.md)
+deck_test(robustness_inputs LIBS deck::detector deck::io deck::synth opencv_imgcodecs
+          opencv_videoio)
+deck_test(robustness_control LIBS deck::servo deck::mission)
+deck_test(robustness_determinism LIBS deck::detector deck::track deck::io deck::synth)
+deck_test(robustness_memory LIBS deck::detector deck::track deck::io deck::synth)
+# The alloc tests replace global operator new (and malloc outside ASan) in their executable;
+# exported symbols make the allocation stacks they print readable.
+deck_test(alloc_detector LIBS deck::detector deck::io deck::synth)
+deck_test(alloc_tracker LIBS deck::track deck::io deck::synth)
+foreach(_t robustness_inputs robustness_determinism robustness_memory alloc_detector
+           alloc_tracker)
+  target_include_directories(${_t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
+endforeach()
+set_target_properties(alloc_detector_test alloc_tracker_test PROPERTIES ENABLE_EXPORTS ON)
+if(TARGET deckbench)
+  add_test(NAME robustness_deckbench
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/deckbench_robustness.sh
+                   $<TARGET_FILE:deckbench> ${CMAKE_CURRENT_BINARY_DIR}/e2e/robustness)
+  set_tests_properties(robustness_deckbench PROPERTIES LABELS "e2e;robustness")
+endif()
+
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
