@@ -27,6 +27,14 @@ deck_test(metrics LIBS deck::io)
 deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
 
 # --- detector (owned by the detector module) -----------------------------------------------
+deck_test(ellipse_fit LIBS deck::detector)
+deck_test(edge_extractor LIBS deck::detector opencv_imgproc)
+deck_test(arc_extractor LIBS deck::detector opencv_imgproc)
+deck_test(arc_grouper LIBS deck::detector)
+deck_test(ellipse_detector LIBS deck::detector opencv_imgproc)
+deck_test(deck_pattern LIBS deck::detector opencv_imgproc)
+deck_test(detector LIBS deck::detector opencv_imgproc)
+deck_test(detector_data LIBS deck::detector opencv_imgcodecs LABELS data)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)

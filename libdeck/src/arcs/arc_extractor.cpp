@@ -26,6 +26,9 @@ bool ArcParams::IsValid(std::string* why) const {
     return fail("ArcParams.inflection_min_turn_rad must be in [0, 0.5]");
   if (!(min_length_px >= 3)) return fail("ArcParams.min_length_px must be >= 3");
   if (!(min_total_turn_rad >= 0)) return fail("ArcParams.min_total_turn_rad must be >= 0");
+  if (!(min_sagitta_px >= 0)) return fail("ArcParams.min_sagitta_px must be >= 0");
+  if (!(min_sagitta_ratio >= 0 && min_sagitta_ratio < 0.5))
+    return fail("ArcParams.min_sagitta_ratio must be in [0, 0.5)");
   if (!(min_gradient_consistency >= 0 && min_gradient_consistency <= 1))
     return fail("ArcParams.min_gradient_consistency must be in [0, 1]");
   return true;
@@ -42,17 +45,33 @@ ArcExtractor::ArcExtractor(const ArcParams& params) : params_(params) {
 void ArcExtractor::EmitPiece(const std::vector<EdgePoint>& pts, int vf, int vl) {
   const int nseg = vl - vf;
   if (nseg < 2) return;
-  float len = 0, turn_sum = 0, turn_abs = 0, cos_sum = 0;
+  float len = 0, turn_sum = 0, cos_sum = 0;
   for (int s = vf; s < vl; ++s) {
     len += seg_len_[s];
     cos_sum += seg_len_[s] * keep_cos_[s];
   }
   for (int k = vf + 1; k < vl; ++k) {
     turn_sum += turn_[k];
-    turn_abs += std::abs(turn_[k]);
   }
   if (len < params_.min_length_px) return;
-  if (turn_abs < params_.min_total_turn_rad) return;
+  // Signed: small noisy turns of either sign on a straight piece cancel out.
+  if (std::abs(turn_sum) < params_.min_total_turn_rad) return;
+  {
+    // Straight pieces: every polyline vertex within min_sagitta_px of the chord.
+    const EdgePoint& q0 = pts[chain_begin_ + vertices_[vf]];
+    const EdgePoint& q1 = pts[chain_begin_ + vertices_[vl]];
+    const float lx = q1.x - q0.x, ly = q1.y - q0.y, ll = std::sqrt(lx * lx + ly * ly);
+    if (ll > 1e-3f) {
+      float sag = 0;
+      for (int k = vf + 1; k < vl; ++k) {
+        const EdgePoint& q = pts[chain_begin_ + vertices_[k]];
+        sag = std::max(sag, std::abs(lx * (q.y - q0.y) - ly * (q.x - q0.x)) / ll);
+      }
+      if (sag < std::max(static_cast<float>(params_.min_sagitta_px),
+                         static_cast<float>(params_.min_sagitta_ratio) * ll))
+        return;
+    }
+  }
   const float cos_mean = cos_sum / std::max(len, 1e-6f);
   if (std::abs(cos_mean) < params_.min_gradient_consistency) return;
   const float sigma = turn_sum >= 0 ? 1.f : -1.f;
@@ -60,7 +79,7 @@ void ArcExtractor::EmitPiece(const std::vector<EdgePoint>& pts, int vf, int vl) 
   a.begin = chain_begin_ + vertices_[vf];
   a.end = chain_begin_ + vertices_[vl] + 1;
   a.length_px = len;
-  a.total_turn_rad = turn_abs;
+  a.total_turn_rad = std::abs(turn_sum);
   a.polarity = (sigma * cos_mean > 0) ? kBrightInside : kDarkInside;
   const EdgePoint& p0 = pts[a.begin];
   const EdgePoint& p1 = pts[a.end - 1];
@@ -175,8 +194,23 @@ void ArcExtractor::SplitChain(const std::vector<EdgePoint>& all, const EdgeChain
   for (int k = 1; k + 1 < m; ++k) {
     const float t = turn_[k];
     const float at = std::abs(t);
-    const float lmax = std::max(seg_len_[k - 1], seg_len_[k]);
-    const bool corner = at > max_turn || (at > min_corner && lmax * at * 0.125f > corner_sag);
+    float lmax = std::max(seg_len_[k - 1], seg_len_[k]);
+    bool corner = at > max_turn || (at > min_corner && lmax * at * 0.125f > corner_sag);
+    if (!corner) {
+      // A rounded (anti-aliased, blurred) corner spreads its turn over a few vertices joined
+      // by very short segments: test the summed turn across them.
+      float tsum = t;
+      int kk = k;
+      while (kk + 2 < m && seg_len_[kk] < 3.f * eps && kk - k < 3) {
+        ++kk;
+        tsum += turn_[kk];
+      }
+      if (kk > k) {
+        lmax = std::max(seg_len_[k - 1], seg_len_[kk]);
+        const float as = std::abs(tsum);
+        if (as > max_turn || (as > min_corner && lmax * as * 0.125f > corner_sag)) corner = true;
+      }
+    }
     const int ts = at > infl ? (t > 0 ? 1 : -1) : 0;
     const bool inflection = sign != 0 && ts != 0 && ts != sign;
     const bool flip = keep_cos_[k - 1] * keep_cos_[k] < 0 && std::abs(keep_cos_[k - 1]) > 0.3f &&

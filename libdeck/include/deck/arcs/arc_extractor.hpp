@@ -49,6 +49,11 @@ struct ArcParams {
   double min_length_px = 10.0;
   /// Smallest total turning of a kept arc, rad: pieces below are "straight" and dropped.
   double min_total_turn_rad = 0.15;
+  /// Pieces whose polyline stays within this distance of their chord are straight, px.
+  double min_sagitta_px = 1.2;
+  /// ... or within this fraction of the chord length (a 1-px kink at the end of a long side is
+  /// not curvature). 0.02 keeps arcs of circles up to ~6x their length in radius.
+  double min_sagitta_ratio = 0.02;
   /// Smallest mean |cos| between the gradient and the polyline normal over an arc. Range [0, 1].
   double min_gradient_consistency = 0.75;
 
