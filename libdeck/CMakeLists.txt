@@ -53,8 +53,10 @@ deck_add_library(track
     src/track/ellipse_filter.cpp
     src/track/deck_tracker.cpp
     src/track/ring_probe.cpp
+    src/track/close_range.cpp
+    src/track/apriltag_fiducial.cpp
   PUBLIC_DEPS deck::detector deck::refine deck::core
-  PRIVATE_DEPS opencv_video opencv_core
+  PRIVATE_DEPS opencv_video opencv_core apriltag::apriltag
 )
 set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependency(apriltag)")
 

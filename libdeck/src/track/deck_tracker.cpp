@@ -76,6 +76,10 @@ bool DeckTrackerParams::IsValid(std::string* why) const {
   if (!(Finite(coast_min_inside_fraction) && coast_min_inside_fraction >= 0 &&
         coast_min_inside_fraction <= 1))
     return fail("coast_min_inside_fraction must be in [0, 1]");
+  if (close_range && !close_range_params.IsValid(&sub)) return fail("close_range_params." + sub);
+  if (!(Finite(close_range_min_axis_fraction) && close_range_min_axis_fraction >= 0 &&
+        close_range_min_axis_fraction <= 10))
+    return fail("close_range_min_axis_fraction must be in [0, 10]");
   if (!(Finite(refine_max_shift_px) && refine_max_shift_px > 0))
     return fail("refine_max_shift_px must be > 0");
   return true;
@@ -89,12 +93,16 @@ struct DeckTracker::Impl {
   EllipseRefiner refiner;
   RefineSummary refine_summary;  // reused: keeps its message buffer
   track_internal::RingProbe probe;
+  CloseRangeEstimator close_range;
   bool tracking = false;
   int age = 0, missed = 0, outliers = 0;
   TrackerCounters counters;
 
   explicit Impl(const DeckTrackerParams& params)
-      : p(params), filter(params.filter), refiner(params.refiner) {}
+      : p(params),
+        filter(params.filter),
+        refiner(params.refiner),
+        close_range(params.close_range ? params.close_range_params : CloseRangeParams()) {}
 
   double ProbeBand(const Ellipse& pred, const EllipseCovariance& cov) const {
     const double sigma = std::sqrt(std::max(cov[0], cov[6])) + std::sqrt(std::max(cov[12], 0.0));
@@ -312,6 +320,28 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     ++m.counters.lost;
   }
   if (!out.detection.found) out.detection = DeckDetection();
+  // The deck centre; close to the deck from the cross (or tag) rather than the ellipse.
+  if (out.status != TrackStatus::kLost) {
+    out.center_valid = true;
+    out.center_x_px = out.ellipse.cx;
+    out.center_y_px = out.ellipse.cy;
+    out.center_source = CenterSource::kRing;
+  }
+  if (m.p.close_range && valid_image) {
+    const bool lost = out.status == TrackStatus::kLost;
+    const bool big = !lost && std::max(out.ellipse.a, out.ellipse.b) >=
+                                  m.p.close_range_min_axis_fraction * image.height;
+    const bool cut = !lost && !InsideImage(out.ellipse, image.width, image.height);
+    if (lost || big || cut) {
+      out.close_range_ran = true;
+      if (m.close_range.Estimate(image, lost ? nullptr : &out.ellipse, &out.close_range)) {
+        out.center_valid = true;
+        out.center_x_px = out.close_range.center_x_px;
+        out.center_y_px = out.close_range.center_y_px;
+        out.center_source = out.close_range.source;
+      }
+    }
+  }
   out.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

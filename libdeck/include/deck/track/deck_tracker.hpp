@@ -32,6 +32,7 @@
 #include "deck/core/image_view.hpp"
 #include "deck/detector.hpp"
 #include "deck/refine/ellipse_refiner.hpp"
+#include "deck/track/close_range.hpp"
 #include "deck/track/ellipse_filter.hpp"
 
 namespace deck {
@@ -92,6 +93,13 @@ struct DeckTrackerParams {
   /// posterior. On sparse or jumpy frame sequences the constant-velocity posterior lags behind
   /// a good measurement (axis changes mostly); the filter still uses it for the prediction.
   bool output_measurement = true;
+  /// Close range: run `CloseRangeEstimator` (cross, ring arcs, optional AprilTag) when the
+  /// track is lost, or its ellipse is cut by the border or larger than
+  /// `close_range_min_axis_fraction` of the image height (semi-major axis), [0, 10]. The
+  /// deck centre it finds is reported in `TrackedDeck::center_*`.
+  bool close_range = true;
+  double close_range_min_axis_fraction = 0.3;
+  CloseRangeParams close_range_params;
   /// Refine each accepted detection with `EllipseRefiner::RefineOnImage` before the update.
   bool refine = false;
   EllipseRefinerParams refiner;
@@ -129,7 +137,14 @@ struct TrackedDeck {
   bool refined = false;              ///< the refiner's result was used
   bool fast_path = false;            ///< the detection came from the ring-edge fast path
   RectI roi;                         ///< the ROI searched (when roi_searched)
-  double time_ms = 0.0;              ///< wall time of this Track call, ms
+  /// The deck centre, px: the close-range estimate when it ran and found one, else the centre
+  /// of the tracked ellipse (when not lost). Close to the deck it exists without an ellipse.
+  bool center_valid = false;
+  double center_x_px = 0.0, center_y_px = 0.0;
+  CenterSource center_source = CenterSource::kNone;
+  bool close_range_ran = false;
+  CloseRangeEstimate close_range;  ///< details, when close_range_ran
+  double time_ms = 0.0;            ///< wall time of this Track call, ms
 };
 
 /// Counters since construction / Reset.

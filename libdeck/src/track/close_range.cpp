@@ -1,0 +1,318 @@
+#include "deck/track/close_range.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "deck/core/status.hpp"
+
+namespace deck {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kCircleSamples = 96;
+
+struct Candidate {
+  float r = 0;
+  int x = 0, y = 0;  // work image px
+};
+
+}  // namespace
+
+const char* ToString(CenterSource s) {
+  switch (s) {
+    case CenterSource::kNone:
+      return "none";
+    case CenterSource::kCross:
+      return "cross";
+    case CenterSource::kRing:
+      return "ring";
+    case CenterSource::kAprilTag:
+      return "apriltag";
+  }
+  return "?";
+}
+
+bool CloseRangeParams::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (work_width_px < 80 || work_width_px > 4096)
+    return fail("work_width_px must be in [80, 4096]");
+  if (!(std::isfinite(min_arm_half_width_px) && min_arm_half_width_px > 0))
+    return fail("min_arm_half_width_px must be > 0");
+  if (min_arms < 2 || min_arms > 4) return fail("min_arms must be in [2, 4]");
+  if (!(arm_circle_scale >= 1.2 && arm_circle_scale <= 4))
+    return fail("arm_circle_scale must be in [1.2, 4]");
+  if (!(centroid_disc_scale >= 1 && centroid_disc_scale <= 4))
+    return fail("centroid_disc_scale must be in [1, 4]");
+  if (max_candidates < 1 || max_candidates > 64) return fail("max_candidates must be in [1, 64]");
+  if (!(max_cross_ring_offset > 0 && max_cross_ring_offset <= 2))
+    return fail("max_cross_ring_offset must be in (0, 2]");
+  std::string sub;
+  if (use_apriltag && !apriltag.IsValid(&sub)) return fail("apriltag." + sub);
+  return true;
+}
+
+struct CloseRangeEstimator::Impl {
+  CloseRangeParams p;
+  cv::Mat work, mask, dist;  // created once per image size
+  std::vector<Candidate> cands;
+  std::unique_ptr<AprilTagFiducial> tags;
+  int run_start[kCircleSamples], run_len[kCircleSamples];
+  signed char ring_state[kCircleSamples];  // 1 dark, 0 bright, -1 outside the image
+
+  explicit Impl(const CloseRangeParams& params) : p(params) {
+    cands.reserve(4096);
+    if (p.use_apriltag) tags = std::make_unique<AprilTagFiducial>(p.apriltag);
+  }
+
+  // Dark arms met by a circle of radius R about (x, y) in the work image; angles out.
+  int CountArms(double x, double y, double R, double r, double* angles) {
+    const int w = mask.cols, h = mask.rows;
+    for (int i = 0; i < kCircleSamples; ++i) {
+      const double t = 2.0 * kPi * i / kCircleSamples;
+      const int u = static_cast<int>(std::lround(x + R * std::cos(t)));
+      const int v = static_cast<int>(std::lround(y + R * std::sin(t)));
+      ring_state[i] = (u < 0 || v < 0 || u >= w || v >= h) ? -1
+                      : mask.at<std::uint8_t>(v, u)        ? 1
+                                                           : 0;
+    }
+    // Start scanning at a non-dark sample so runs do not wrap.
+    int s0 = -1;
+    for (int i = 0; i < kCircleSamples; ++i)
+      if (ring_state[i] != 1) {
+        s0 = i;
+        break;
+      }
+    if (s0 < 0) return 0;  // all dark: inside a blob, not a cross
+    int runs = 0;
+    int i = 0;
+    while (i < kCircleSamples) {
+      const int k = (s0 + i) % kCircleSamples;
+      if (ring_state[k] != 1) {
+        ++i;
+        continue;
+      }
+      int len = 0;
+      while (i < kCircleSamples && ring_state[(s0 + i) % kCircleSamples] == 1) {
+        ++len;
+        ++i;
+      }
+      run_start[runs] = k;
+      run_len[runs] = len;
+      ++runs;
+    }
+    // An arm of half-width ~0.7 r seen from R spans about 2 asin(0.7 r / R).
+    const double expect = 2.0 * std::asin(std::min(1.0, 0.71 * r / R));
+    const double step = 2.0 * kPi / kCircleSamples;
+    int arms = 0;
+    for (int j = 0; j < runs; ++j) {
+      const double span = run_len[j] * step;
+      if (span < 0.4 * expect || span > 2.2 * expect) return 0;  // blob or ring, not arms
+      if (arms < 4) angles[arms] = (run_start[j] + 0.5 * (run_len[j] - 1)) * step;
+      ++arms;
+    }
+    if (arms > 4) return 0;
+    // Neighbouring arms of a cross are 90 deg apart (perspective bends it a little).
+    for (int j = 0; j + 1 < std::min(arms, 4); ++j) {
+      double d = std::remainder(angles[j + 1] - angles[j], 2.0 * kPi);
+      d = std::fabs(d);
+      const double to90 = std::fabs(std::remainder(d, 0.5 * kPi));
+      if (to90 > 0.35 || d < 0.9) return 0;
+    }
+    return arms;
+  }
+
+  // Point about which the dark pixels of a disc balance (mean shift on the mask).
+  void Centre(double* x, double* y, double rho) {
+    const int w = mask.cols, h = mask.rows;
+    for (int it = 0; it < 8; ++it) {
+      const double lim = std::min({*x, *y, w - 1.0 - *x, h - 1.0 - *y});
+      const double rr = std::min(rho, lim);
+      if (rr < 2.0) return;
+      const int x0 = static_cast<int>(std::ceil(*x - rr)), x1 = static_cast<int>(*x + rr);
+      const int y0 = static_cast<int>(std::ceil(*y - rr)), y1 = static_cast<int>(*y + rr);
+      double sx = 0, sy = 0, n = 0;
+      for (int v = y0; v <= y1; ++v) {
+        const std::uint8_t* row = work.ptr<std::uint8_t>(v);
+        const std::uint8_t* mrow = mask.ptr<std::uint8_t>(v);
+        for (int u = x0; u <= x1; ++u) {
+          const double dx = u - *x, dy = v - *y;
+          if (dx * dx + dy * dy > rr * rr || !mrow[u]) continue;
+          // Weight by darkness so that anti-aliased edge pixels count in proportion.
+          const double wgt = 255.0 - row[u];
+          sx += wgt * u;
+          sy += wgt * v;
+          n += wgt;
+        }
+      }
+      if (n <= 0) return;
+      const double nx = sx / n, ny = sy / n;
+      const double moved = std::hypot(nx - *x, ny - *y);
+      *x = nx;
+      *y = ny;
+      if (moved < 0.01) return;
+    }
+  }
+};
+
+CloseRangeEstimator::CloseRangeEstimator(const CloseRangeParams& params) {
+  std::string why;
+  DECK_ENSURE(params.IsValid(&why), why.c_str());
+  impl_ = std::make_unique<Impl>(params);
+}
+CloseRangeEstimator::~CloseRangeEstimator() = default;
+CloseRangeEstimator::CloseRangeEstimator(CloseRangeEstimator&&) noexcept = default;
+CloseRangeEstimator& CloseRangeEstimator::operator=(CloseRangeEstimator&&) noexcept = default;
+const CloseRangeParams& CloseRangeEstimator::params() const noexcept { return impl_->p; }
+
+bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
+                                   CloseRangeEstimate* out) noexcept {
+  const auto t0 = std::chrono::steady_clock::now();
+  *out = CloseRangeEstimate();
+  if (image.empty()) return false;
+  Impl& m = *impl_;
+  try {
+    // Integer box downscale to at most work_width_px (written here, not cv::resize, so
+    // that nothing is allocated per frame).
+    const int f = std::max(1, (image.width + m.p.work_width_px - 1) / m.p.work_width_px);
+    const int ww = image.width / f, wh = image.height / f;
+    if (ww < 8 || wh < 8) return false;
+    m.work.create(wh, ww, CV_8UC1);
+    m.mask.create(wh, ww, CV_8UC1);
+    m.dist.create(wh + 2, ww + 2, CV_32FC1);
+    const int area = f * f;
+    int hist[256] = {0};
+    for (int v = 0; v < wh; ++v) {
+      std::uint8_t* dst = m.work.ptr<std::uint8_t>(v);
+      for (int u = 0; u < ww; ++u) {
+        int sum = 0;
+        for (int dy = 0; dy < f; ++dy) {
+          const std::uint8_t* r = image.row(v * f + dy) + u * f;
+          for (int dx = 0; dx < f; ++dx) sum += r[dx];
+        }
+        dst[u] = static_cast<std::uint8_t>((sum + area / 2) / area);
+        ++hist[dst[u]];
+      }
+    }
+    // Otsu's threshold: dark pixels (ring, cross, dark ground) are 255 in the mask.
+    const double total = static_cast<double>(ww) * wh;
+    double sum_all = 0;
+    for (int i = 0; i < 256; ++i) sum_all += i * static_cast<double>(hist[i]);
+    double w0 = 0, sum0 = 0, best_var = -1;
+    int thr = 128;
+    for (int i = 0; i < 256; ++i) {
+      w0 += hist[i];
+      sum0 += i * static_cast<double>(hist[i]);
+      if (w0 <= 0 || w0 >= total) continue;
+      const double m0 = sum0 / w0, m1 = (sum_all - sum0) / (total - w0);
+      const double var = w0 * (total - w0) * (m0 - m1) * (m0 - m1);
+      if (var > best_var) {
+        best_var = var;
+        thr = i;
+      }
+    }
+    for (int v = 0; v < wh; ++v) {
+      const std::uint8_t* src = m.work.ptr<std::uint8_t>(v);
+      std::uint8_t* dst = m.mask.ptr<std::uint8_t>(v);
+      for (int u = 0; u < ww; ++u) dst[u] = src[u] <= thr ? 255 : 0;
+    }
+    // Chamfer distance (weights 1 and sqrt 2) to the nearest bright pixel; the frame of
+    // the padded image counts as bright, so blobs cut by the border do not win.
+    const float kD = 1.41421356f;
+    for (int v = 0; v < wh + 2; ++v) {
+      float* d = m.dist.ptr<float>(v);
+      const std::uint8_t* mk = (v >= 1 && v <= wh) ? m.mask.ptr<std::uint8_t>(v - 1) : nullptr;
+      for (int u = 0; u < ww + 2; ++u) d[u] = (mk && u >= 1 && u <= ww && mk[u - 1]) ? 1e9f : 0.f;
+    }
+    for (int v = 1; v <= wh; ++v) {
+      float* d = m.dist.ptr<float>(v);
+      const float* up = m.dist.ptr<float>(v - 1);
+      for (int u = 1; u <= ww; ++u)
+        if (d[u] > 0)
+          d[u] = std::min({d[u], d[u - 1] + 1.f, up[u] + 1.f, up[u - 1] + kD, up[u + 1] + kD});
+    }
+    for (int v = wh; v >= 1; --v) {
+      float* d = m.dist.ptr<float>(v);
+      const float* dn = m.dist.ptr<float>(v + 1);
+      for (int u = ww; u >= 1; --u)
+        if (d[u] > 0)
+          d[u] = std::min({d[u], d[u + 1] + 1.f, dn[u] + 1.f, dn[u - 1] + kD, dn[u + 1] + kD});
+    }
+    const double sx = 1.0 / f, sy = 1.0 / f;
+    // Local maxima of the distance (3x3), largest first.
+    const float rmin = static_cast<float>(m.p.min_arm_half_width_px * 1.41 * sx);
+    m.cands.clear();
+    for (int v = 1; v <= wh; ++v) {
+      const float* up = m.dist.ptr<float>(v - 1);
+      const float* d = m.dist.ptr<float>(v);
+      const float* dn = m.dist.ptr<float>(v + 1);
+      for (int u = 1; u <= ww; ++u) {
+        const float c = d[u];
+        if (c < rmin || m.cands.size() >= m.cands.capacity()) continue;
+        if (c < d[u - 1] || c < d[u + 1] || c < up[u - 1] || c < up[u] || c < up[u + 1] ||
+            c < dn[u - 1] || c < dn[u] || c < dn[u + 1])
+          continue;
+        m.cands.push_back({c, u - 1, v - 1});
+      }
+    }
+    std::sort(m.cands.begin(), m.cands.end(), [](const Candidate& a, const Candidate& b) {
+      return a.r != b.r ? a.r > b.r : (a.y != b.y ? a.y < b.y : a.x < b.x);
+    });
+    int tested = 0;
+    double ang[4];
+    for (size_t i = 0; i < m.cands.size() && tested < m.p.max_candidates; ++i) {
+      const Candidate& c = m.cands[i];
+      // Skip maxima next to a better one (plateaus give several).
+      bool near = false;
+      for (size_t j = 0; j < i && !near; ++j)
+        near = std::hypot(m.cands[j].x - c.x, m.cands[j].y - c.y) < 1.5 * m.cands[j].r;
+      if (near) continue;
+      ++tested;
+      const int arms = m.CountArms(c.x, c.y, m.p.arm_circle_scale * c.r, c.r, ang);
+      if (arms < m.p.min_arms) continue;
+      double x = c.x, y = c.y;
+      m.Centre(&x, &y, m.p.centroid_disc_scale * c.r);
+      const double fx = (x + 0.5) / sx - 0.5, fy = (y + 0.5) / sy - 0.5;
+      if (ring) {
+        const double off = std::hypot(fx - ring->cx, fy - ring->cy);
+        if (off > m.p.max_cross_ring_offset * std::min(ring->a, ring->b)) continue;
+      }
+      out->cross_found = true;
+      out->cross_x_px = fx;
+      out->cross_y_px = fy;
+      out->cross_half_width_px = c.r / sx;
+      out->cross_arms = arms;
+      for (int k = 0; k < std::min(arms, 4); ++k) out->arm_angles_rad[k] = ang[k];
+      break;
+    }
+  } catch (...) {
+    out->cross_found = false;  // OpenCV failure on a bad frame: no cross, keep going
+  }
+  if (m.tags) m.tags->Detect(image, nullptr, &out->tag);
+  if (out->tag.found) {
+    out->found = true;
+    out->source = CenterSource::kAprilTag;
+    out->center_x_px = out->tag.center_x_px;
+    out->center_y_px = out->tag.center_y_px;
+  } else if (out->cross_found) {
+    out->found = true;
+    out->source = CenterSource::kCross;
+    out->center_x_px = out->cross_x_px;
+    out->center_y_px = out->cross_y_px;
+  } else if (ring && ring->IsValid()) {
+    out->found = true;
+    out->source = CenterSource::kRing;
+    out->center_x_px = ring->cx;
+    out->center_y_px = ring->cy;
+  }
+  out->time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out->found;
+}
+
+}  // namespace deck
