@@ -106,6 +106,10 @@ struct EllipseRefiner::Impl {
   std::vector<double> points;                             // x0, y0, x1, y1, ...
   std::vector<double> profile;                            // one normal's intensity profile
   ceres::Solver::Options solver_options;
+  std::unique_ptr<ceres::Problem> problem;  // persistent, see EnsureBlocks
+  int num_blocks = 0;                       // residual blocks in `problem`
+  double p_[5] = {0, 0, 1, 1, 0};           // the parameter block {cx, cy, a, b, theta}
+  ceres::Solver::Summary ceres_summary;
 
   explicit Impl(const EllipseRefinerParams& p) : params(p) {
     params_ok = params.IsValid(&params_why);
@@ -134,8 +138,27 @@ struct EllipseRefiner::Impl {
     profile.reserve(static_cast<std::size_t>(std::max(max_profile, 8)));
     points.reserve(2 * static_cast<std::size_t>(std::max(params.num_normals, 8)));
     costs.reserve(static_cast<std::size_t>(std::max(params.num_normals, 8)));
-    while (static_cast<int>(costs.size()) < params.num_normals)
+    if (params_ok) EnsureBlocks(params.num_normals);
+  }
+
+  // The ceres::Problem lives as long as the refiner: one residual block per cost in the pool,
+  // all on p_. Blocks beyond this frame's points are switched off (zero residual) rather than
+  // removed, so that a warm refiner adds no residual blocks (and their allocations) per frame.
+  void EnsureBlocks(int n) {
+    if (problem == nullptr) {
+      ceres::Problem::Options popt;  // the refiner owns the cost and loss functions
+      popt.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+      popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+      popt.enable_fast_removal = false;
+      popt.disable_all_safety_checks = true;  // every block is built here, on one parameter block
+      problem = std::make_unique<ceres::Problem>(popt);
+    }
+    while (static_cast<int>(costs.size()) < n)
       costs.push_back(std::make_unique<PointDistanceCost>());
+    for (; num_blocks < n; ++num_blocks) {
+      costs[num_blocks]->SetMinSemiAxis(params.min_semi_axis_px);
+      problem->AddResidualBlock(costs[num_blocks].get(), loss.get(), p_);
+    }
   }
 
   // Runs one Ceres solve on points[0 .. 2n). Writes *out (canonical) and summary fields.
@@ -145,24 +168,20 @@ struct EllipseRefiner::Impl {
       s->message = "too few points";
       return false;
     }
-    while (static_cast<int>(costs.size()) < n)
-      costs.push_back(std::make_unique<PointDistanceCost>());
-
-    double p[5] = {init.cx, init.cy, init.a, init.b, init.theta_rad};
-    ceres::Problem::Options popt;  // the refiner owns the cost and loss functions
-    popt.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    popt.enable_fast_removal = false;
-    popt.disable_all_safety_checks = true;  // blocks are built here, all with one parameter block
-    ceres::Problem problem(popt);
-    for (int i = 0; i < n; ++i) {
-      costs[i]->SetPoint(points[2 * i], points[2 * i + 1]);
-      costs[i]->SetMinSemiAxis(params.min_semi_axis_px);
-      problem.AddResidualBlock(costs[i].get(), loss.get(), p);
+    EnsureBlocks(n);
+    double* p = p_;
+    p[0] = init.cx;
+    p[1] = init.cy;
+    p[2] = init.a;
+    p[3] = init.b;
+    p[4] = init.theta_rad;
+    for (int i = 0; i < num_blocks; ++i) {
+      if (i < n) costs[i]->SetPoint(points[2 * i], points[2 * i + 1]);
+      costs[i]->SetActive(i < n);
     }
 
-    ceres::Solver::Summary cs;
-    ceres::Solve(solver_options, &problem, &cs);
+    ceres::Solver::Summary& cs = ceres_summary;
+    ceres::Solve(solver_options, problem.get(), &cs);
     s->iterations += std::max(0, static_cast<int>(cs.iterations.size()) - 1);
     s->initial_cost = cs.initial_cost;
     s->final_cost = cs.final_cost;

@@ -129,6 +129,9 @@ class PointDistanceCost final : public ceres::SizedCostFunction<1, 5> {
   /// Minimum semi-axis accepted; below it Evaluate fails and Ceres shrinks its step (cheaper
   /// than parameter bounds, which make Ceres add a projected line search per iteration).
   void SetMinSemiAxis(double min_axis_px) { min_axis_ = min_axis_px; }
+  /// An inactive block evaluates to a zero residual with a zero Jacobian: the refiner keeps
+  /// one persistent ceres::Problem and switches off the blocks it has no point for.
+  void SetActive(bool active) { active_ = active; }
   /// Distance at p (cos/sin of theta given), warm-started like Evaluate.
   double Distance(const double* p, double ct, double st) const {
     return DistanceAndJacobian(p, ct, st, x_, y_, &foot_, nullptr);
@@ -136,6 +139,12 @@ class PointDistanceCost final : public ceres::SizedCostFunction<1, 5> {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    if (!active_) {
+      residuals[0] = 0.0;
+      if (jacobians != nullptr && jacobians[0] != nullptr)
+        for (int j = 0; j < 5; ++j) jacobians[0][j] = 0.0;
+      return true;
+    }
     const double* p = parameters[0];
     if (!(p[2] >= min_axis_) || !(p[3] >= min_axis_) || !std::isfinite(p[4])) return false;
     double* jac = jacobians != nullptr ? jacobians[0] : nullptr;
@@ -146,6 +155,7 @@ class PointDistanceCost final : public ceres::SizedCostFunction<1, 5> {
  private:
   double x_ = 0.0, y_ = 0.0;
   double min_axis_ = 1e-9;
+  bool active_ = true;
   mutable Foot foot_{std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0};
 };
 

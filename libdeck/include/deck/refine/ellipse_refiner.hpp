@@ -31,11 +31,13 @@
 /// - One residual block per point with the Ceres loss attached (Ceres' Triggs correction).
 ///   A single block holding all points with a hand-applied square-root loss was tried: less
 ///   Ceres bookkeeping per evaluation, but 5-10 iterations instead of 3 and no faster.
-/// - Per frame, the refiner reuses its point, profile and cost-function buffers (they grow to
-///   the largest frame and stay). Ceres itself still allocates on every call: the
-///   `ceres::Problem` (residual-block bookkeeping), the reduced program, evaluator and dense
-///   linear-solver workspace built by `ceres::Solve`, and the `Solver::Summary` strings. No
-///   public Ceres API avoids that.
+/// - Per frame, the refiner reuses its point and profile buffers, its cost functions and one
+///   persistent `ceres::Problem` (one residual block per cost; blocks beyond the frame's
+///   points are switched off, not removed). They grow to the largest frame and stay. Ceres
+///   still allocates inside every `ceres::Solve`: the reduced program, evaluator, dense
+///   linear-solver workspace and `Solver::Summary` fields, about 100 operator-new calls and
+///   50 KB per `RefineOnImage` with 128 points (measured; 500 calls when the Problem was built
+///   per frame). No public Ceres API avoids those.
 /// - Deterministic: Ceres runs single-threaded with a dense QR solver; no randomness.
 /// - No exception leaves `Refine` / `RefineOnImage`; a failure gives `usable == false` and a
 ///   message in `RefineSummary::message`, and `*out` is then set to the initial ellipse.
