@@ -43,6 +43,8 @@ struct DeckDetectorParams {
   /// resolution image: recovers small or low-contrast decks at the price of a slower frame.
   /// Only used when ellipses.downscale > 1.
   bool full_res_fallback = true;
+  /// Refit border-cut decks jointly with the inner edge of the ring (concentric ellipses).
+  bool ring_refine = true;
   /// The landing pattern (default MBZIRC; the thin gascola variant passes too).
   DeckPattern pattern;
   VerifyParams verify;

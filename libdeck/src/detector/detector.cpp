@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/ring_refine.hpp"
 
 namespace deck {
 
@@ -68,6 +69,7 @@ struct DeckDetector::Impl {
   EllipseDetector ellipses;
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
+  internal::RingRefineBuffers ring_buf;
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
         ellipses(StageParams(p)),
@@ -143,7 +145,14 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
     es.validation_ms += fs.validation_ms;
     es.candidates += fs.candidates;
   }
-  if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
+  if (best.found) {
+    best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
+    // Border-cut decks: refit the outer edge jointly with the ring's inner edge.
+    if (best.border_cut && impl_->params.ring_refine) {
+      const double r_hi = std::min(0.985, 1.0 - 1.5 / std::max(1.0, best.ellipse.b));
+      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &impl_->ring_buf);
+    }
+  }
   if (stats) {
     stats->edges_ms = es.edges.ms;
     stats->arcs_ms = es.arcs.ms;

@@ -43,6 +43,13 @@ struct FitParams {
 /// (a >= b, theta in [0, pi)).
 bool FitEllipse(const Point2f* pts, int n, Ellipse* out) noexcept;
 
+/// Joint direct fit of two concentric, similar ellipses (same centre, axes ratio and
+/// orientation; the inner one scaled by `*ratio`): e.g. the outer and inner edges of a ring.
+/// Both point sets constrain the common shape, which steadies fits on short visible arcs.
+/// Returns false like FitEllipse; on success `outer` is canonical and *ratio in (0, 1).
+bool FitConcentricEllipses(const Point2f* outer_pts, int n_outer, const Point2f* inner_pts,
+                           int n_inner, Ellipse* outer, double* ratio) noexcept;
+
 /// First-order (Sampson) approximation of the distance from (x, y) to the conic, px.
 double SampsonDistance(const Conic& q, double x, double y) noexcept;
 
