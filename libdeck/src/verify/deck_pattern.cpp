@@ -226,7 +226,15 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
     if (j2 < 0 || line[j] > line[j2]) j2 = j;
   }
   if (line[j1] < -1e8f) return out;
-  const bool second_visible = j2 >= 0 && seen * 3 >= window;
+  // Whether the second line can be seen at all: directions within 15 deg of perpendicular.
+  int near = 0, near_seen = 0;
+  const int tol = std::max(1, static_cast<int>(std::lround((15.0 / 180.0) * nh)));
+  for (int d = -tol; d <= tol; ++d) {
+    const int j = ((j1 + nh / 2 + d) % nh + nh) % nh;
+    ++near;
+    if (line[j] > -1e8f) ++near_seen;
+  }
+  const bool second_visible = j2 >= 0 && seen * 3 >= window && near_seen * 3 >= near;
   const double cross = second_visible ? std::min(line[j1], line[j2]) : line[j1];
   out.cross_angle_rad = 2 * kPi * j1 / na;
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
