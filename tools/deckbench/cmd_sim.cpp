@@ -1,0 +1,409 @@
+// deckbench sim: closed-loop truck-pass simulation (Monte Carlo over seeds), plots, video.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "deck/sim/truck_pass.hpp"
+
+namespace deckbench {
+namespace {
+
+struct SimOptions {
+  double speed_kmh = 15.0;
+  int runs = 20;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  std::string json, video, plot, features = "points", frames_dir, trace;
+  std::vector<double> sweep;
+  bool compare_features = false;
+  double curvature = 0.0;
+  bool no_tracker = false;
+  bool measured_delay = false;
+  bool no_randomize = false;
+  bool apriltag = false;
+  double min_landed_rate = -1.0;
+  int plot_runs = 12;
+};
+
+nlohmann::json QuantilesJson(const deck::sim::Quantiles& q) {
+  return {{"n", q.n}, {"median", q.median}, {"p95", q.p95}, {"mean", q.mean}, {"max", q.max}};
+}
+
+nlohmann::json SummaryJson(const deck::sim::MonteCarloSummary& s) {
+  nlohmann::json by_outcome = {
+      {"landed", s.landed}, {"aborted", s.aborted}, {"missed", s.missed}, {"timeout", s.timeout}};
+  nlohmann::json by_detail = nlohmann::json::object();
+  for (const auto& kv : s.by_detail) by_detail[kv.first] = kv.second;
+  return {{"runs", s.runs},
+          {"landed_rate", s.landed_rate},
+          {"time_to_land_s", QuantilesJson(s.time_to_land_s)},
+          {"touchdown_error_m", QuantilesJson(s.touchdown_error_m)},
+          {"v_rel_horizontal_m_s", QuantilesJson(s.v_rel_horizontal_m_s)},
+          {"v_rel_vertical_m_s", QuantilesJson(s.v_rel_vertical_m_s)},
+          {"detection_rate", QuantilesJson(s.detection_rate)},
+          {"by_outcome", by_outcome},
+          {"by_detail", by_detail}};
+}
+
+nlohmann::json RunJson(const deck::sim::RunResult& r) {
+  return {{"seed", r.seed},
+          {"outcome", deck::sim::ToString(r.outcome)},
+          {"detail", r.detail},
+          {"trigger", r.trigger == deck::TriggerSource::kLaser    ? "laser"
+                      : r.trigger == deck::TriggerSource::kVision ? "vision"
+                                                                  : "none"},
+          {"t_trigger_s", r.t_trigger_s},
+          {"t_first_detection_s", r.t_first_detection_s},
+          {"t_end_s", r.t_end_s},
+          {"time_to_land_s", r.time_to_land_s},
+          {"touchdown_dx_m", r.touchdown_dx_m},
+          {"touchdown_dy_m", r.touchdown_dy_m},
+          {"touchdown_error_m", r.touchdown_error_m},
+          {"v_rel_horizontal_m_s", r.v_rel_horizontal_m_s},
+          {"v_rel_vertical_m_s", r.v_rel_vertical_m_s},
+          {"frames", r.frames},
+          {"frames_skipped", r.frames_skipped},
+          {"detection_rate", r.detection_rate},
+          {"truck_speed_mean_m_s", r.truck_speed_mean_m_s},
+          {"mean_pipeline_ms", r.mean_pipeline_ms}};
+}
+
+void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
+  std::printf(
+      "%-22s runs %4d  landed %5.1f%%  time-to-land med %5.2f s p95 %5.2f s  "
+      "error med %5.3f m p95 %5.3f m  v_rel med %4.2f m/s  det %5.1f%%\n",
+      label, s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
+      s.touchdown_error_m.median, s.touchdown_error_m.p95, s.v_rel_horizontal_m_s.median,
+      100.0 * s.detection_rate.median);
+  for (const auto& kv : s.by_detail)
+    std::printf("%26s %-28s %d\n", "", kv.first.c_str(), kv.second);
+}
+
+deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const SimOptions& o,
+                                    const std::string& label,
+                                    std::vector<deck::sim::RunResult>* results) {
+  Progress progress(label, static_cast<size_t>(o.runs));
+  std::mutex mu;
+  *results = deck::sim::RunMonteCarlo(p, o.seed, o.runs, o.jobs, [&](int done) {
+    std::lock_guard<std::mutex> lock(mu);
+    progress.Step(static_cast<size_t>(done));
+  });
+  progress.Finish();
+  return deck::sim::Summarize(*results);
+}
+
+// Top view (UAV and deck paths) and altitude versus time for the first runs.
+bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::string* error) {
+  struct Trace {
+    std::vector<deck::sim::TraceSample> s;
+    deck::sim::RunResult r;
+  };
+  std::vector<Trace> traces(static_cast<size_t>(std::min(o.plot_runs, o.runs)));
+  for (size_t i = 0; i < traces.size(); ++i) {
+    deck::sim::RunObserver obs;
+    obs.sample_every = 6;
+    obs.on_sample = [&traces, i](const deck::sim::TraceSample& s) { traces[i].s.push_back(s); };
+    traces[i].r = deck::sim::RunTruckPass(p, o.seed + i, &obs);
+  }
+  double x0 = 1e9, x1 = -1e9, y0 = -2.0, y1 = 2.0, t1 = 1.0, zmax = 1.0;
+  for (const Trace& tr : traces)
+    for (const auto& s : tr.s) {
+      x0 = std::min({x0, s.uav_w[0], s.deck_w[0]});
+      x1 = std::max({x1, s.uav_w[0], s.deck_w[0]});
+      y0 = std::min({y0, s.uav_w[1] - 0.5, s.deck_w[1] - 0.5});
+      y1 = std::max({y1, s.uav_w[1] + 0.5, s.deck_w[1] + 0.5});
+      t1 = std::max(t1, s.t_s);
+      zmax = std::max(zmax, -s.uav_w[2]);
+    }
+  x0 = std::max(x0, -15.0);  // the truck's approach is not interesting
+  const int Wd = 1000, Ht = 340, Ha = 340, m = 50;
+  cv::Mat img(Ht + Ha, Wd, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto color_of = [](deck::sim::Outcome oc) {
+    switch (oc) {
+      case deck::sim::Outcome::kLanded:
+        return cv::Scalar(0, 150, 0);
+      case deck::sim::Outcome::kAborted:
+        return cv::Scalar(0, 0, 220);
+      default:
+        return cv::Scalar(200, 0, 200);
+    }
+  };
+  const double sx = (Wd - 2 * m) / std::max(1e-3, x1 - x0);
+  const double sy = std::min(sx, (Ht - 2 * m) / std::max(1e-3, y1 - y0));
+  auto top = [&](double x, double y) {
+    return cv::Point(cvRound(m + (x - x0) * sx), cvRound(Ht / 2 + (y - 0.5 * (y0 + y1)) * sy));
+  };
+  const double st = (Wd - 2 * m) / t1, sz = (Ha - 2 * m) / (zmax + 0.5);
+  auto alt = [&](double t, double z_up) {
+    return cv::Point(cvRound(m + t * st), cvRound(Ht + Ha - m - z_up * sz));
+  };
+  // Axes.
+  cv::putText(img, "top view (x along the road, m)", {m, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "altitude (m) vs time (s); grey: deck", {m, Ht + 25}, cv::FONT_HERSHEY_SIMPLEX,
+              0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::line(img, alt(0, 0), alt(t1, 0), cv::Scalar(0, 0, 0));
+  cv::line(img, alt(0, 0), alt(0, zmax + 0.4), cv::Scalar(0, 0, 0));
+  for (int k = 0; k <= static_cast<int>(t1); k += 2) {
+    cv::putText(img, std::to_string(k), alt(k, 0) + cv::Point(-4, 16), cv::FONT_HERSHEY_PLAIN, 0.9,
+                cv::Scalar(0, 0, 0));
+  }
+  for (int k = 0; k <= static_cast<int>(zmax); ++k)
+    cv::putText(img, std::to_string(k), alt(0, k) + cv::Point(-18, 4), cv::FONT_HERSHEY_PLAIN, 0.9,
+                cv::Scalar(0, 0, 0));
+  for (int x = static_cast<int>(std::ceil(x0 / 5) * 5); x <= x1; x += 5) {
+    cv::line(img, top(x, y0), top(x, y1), cv::Scalar(230, 230, 230));
+    cv::putText(img, std::to_string(x), top(x, y1) + cv::Point(-6, 14), cv::FONT_HERSHEY_PLAIN, 0.9,
+                cv::Scalar(0, 0, 0));
+  }
+  for (const Trace& tr : traces) {
+    const cv::Scalar c = color_of(tr.r.outcome);
+    for (size_t k = 1; k < tr.s.size(); ++k) {
+      const auto& a = tr.s[k - 1];
+      const auto& b = tr.s[k];
+      if (b.deck_w[0] >= x0)
+        cv::line(img, top(a.deck_w[0], a.deck_w[1]), top(b.deck_w[0], b.deck_w[1]),
+                 cv::Scalar(170, 170, 170), 1, cv::LINE_AA);
+      if (b.uav_w[0] >= x0)
+        cv::line(img, top(a.uav_w[0], a.uav_w[1]), top(b.uav_w[0], b.uav_w[1]), c, 1, cv::LINE_AA);
+      cv::line(img, alt(a.t_s, -a.deck_w[2]), alt(b.t_s, -b.deck_w[2]), cv::Scalar(170, 170, 170));
+      cv::line(img, alt(a.t_s, -a.uav_w[2]), alt(b.t_s, -b.uav_w[2]), c, 1, cv::LINE_AA);
+    }
+  }
+  cv::putText(img, "green landed, red aborted, magenta missed/timeout", {Wd - 430, 25},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  if (!cv::imwrite(o.plot, img)) {
+    *error = "cannot write the plot " + o.plot;
+    return false;
+  }
+  return true;
+}
+
+bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::string* error) {
+  const cv::Size size(p.camera.K.width, p.camera.K.height);
+  cv::VideoWriter writer(o.video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), p.camera.fps, size,
+                         true);
+  if (!writer.isOpened()) {
+    *error = "cannot open the video " + o.video;
+    return false;
+  }
+  cv::Mat bgr;
+  int frame_no = 0;
+  FILE* trace = o.trace.empty() ? nullptr : std::fopen(o.trace.c_str(), "w");
+  if (trace)
+    std::fprintf(trace,
+                 "t,state,track,servo_ok,dx,dy,dz,vrx,vry,vrz,pitch_deg,cmd_vx,cmd_vy,cmd_vz\n");
+  deck::sim::RunObserver obs;
+  obs.on_frame = [&](const deck::sim::FrameRecord& f) {
+    cv::cvtColor(*f.image, bgr, cv::COLOR_GRAY2BGR);
+    if (f.track.status != deck::TrackStatus::kLost) {
+      DrawEllipse(&bgr, f.track.ellipse,
+                  f.track.status == deck::TrackStatus::kDetected ? kDetectionColor : kTrackColor,
+                  2);
+    }
+    char line[160];
+    std::snprintf(line, sizeof(line), "t %.2f s  %s  %s  servo %s", f.t_s,
+                  deck::ToString(f.mission.state), deck::ToString(f.track.status),
+                  f.servo_ok ? "ok" : "-");
+    cv::putText(bgr, line, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1,
+                cv::LINE_AA);
+    std::snprintf(line, sizeof(line), "cmd v %.2f %.2f %.2f m/s  pitch %.0f deg  h %.2f m",
+                  f.mission.v_body_m_s[0], f.mission.v_body_m_s[1], f.mission.v_body_m_s[2],
+                  f.gimbal_pitch_rad * 180.0 / M_PI, f.height_above_deck_m);
+    cv::putText(bgr, line, {8, 40}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1,
+                cv::LINE_AA);
+    writer.write(bgr);
+    if (!o.frames_dir.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "/frame%04d.png", frame_no);
+      cv::imwrite(o.frames_dir + name, bgr);
+    }
+    ++frame_no;
+    if (trace) {
+      std::fprintf(trace, "%.3f,%s,%s,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.3f,%.3f,%.3f\n",
+                   f.t_s, deck::ToString(f.mission.state), deck::ToString(f.track.status),
+                   f.servo_ok, f.uav_in_deck_m[0], f.uav_in_deck_m[1], f.uav_in_deck_m[2],
+                   f.v_rel_w_m_s[0], f.v_rel_w_m_s[1], f.v_rel_w_m_s[2],
+                   f.gimbal_pitch_rad * 180 / M_PI, f.mission.v_body_m_s[0],
+                   f.mission.v_body_m_s[1], f.mission.v_body_m_s[2]);
+    }
+  };
+  const deck::sim::RunResult r = deck::sim::RunTruckPass(p, o.seed, &obs);
+  if (trace) std::fclose(trace);
+  std::printf("video: seed %llu, %s (%s), %d frames -> %s\n",
+              static_cast<unsigned long long>(o.seed), deck::sim::ToString(r.outcome),
+              r.detail.c_str(), r.frames, o.video.c_str());
+  return true;
+}
+
+int RunSim(const SimOptions& o) {
+  if (o.runs < 1 || o.jobs < 1) {
+    std::fprintf(stderr, "deckbench sim: --runs and --jobs must be >= 1\n");
+    return kExitUsage;
+  }
+  deck::sim::ScenarioParams p = deck::sim::ScenarioParams::Default();
+  p.truck.speed_kmh = o.speed_kmh;
+  p.road.curvature_1_m = o.curvature;
+  p.pipeline.use_tracker = !o.no_tracker;
+  p.pipeline.use_measured_delay = o.measured_delay;
+  p.randomize = !o.no_randomize;
+  p.camera.apriltag_placeholder = o.apriltag;
+  if (o.features == "points") {
+    p.pipeline.ibvs.features = deck::IbvsFeatures::kFivePoints;
+  } else if (o.features == "moments") {
+    p.pipeline.ibvs.features = deck::IbvsFeatures::kEllipseMoments;
+  } else {
+    std::fprintf(stderr, "deckbench sim: --features must be points or moments\n");
+    return kExitUsage;
+  }
+  std::string why;
+  if (!p.IsValid(&why)) {
+    std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
+    return kExitUsage;
+  }
+  for (const std::string* f : {&o.json, &o.plot, &o.video}) {
+    if (!f->empty() && !CheckWritable(*f, &why)) {
+      std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
+      return kExitOutput;
+    }
+  }
+  cv::setNumThreads(1);  // parallelism is over runs
+  nlohmann::json j;
+  std::vector<deck::sim::RunResult> results;
+  double landed_rate = 0.0;
+  if (!o.sweep.empty()) {
+    std::printf(
+        "| truck speed | runs | landed | time to land med / p95 (s) | touchdown error "
+        "med / p95 (m) | v_rel med (m/s) | detection rate med |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    nlohmann::json sweep = nlohmann::json::array();
+    std::vector<std::string> details;
+    landed_rate = 1.0;
+    for (double v : o.sweep) {
+      deck::sim::ScenarioParams pv = p;
+      pv.truck.speed_kmh = v;
+      if (!pv.IsValid(&why)) {
+        std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
+        return kExitUsage;
+      }
+      char label[32];
+      std::snprintf(label, sizeof(label), "sim %.0f km/h", v);
+      const auto s = RunSet(pv, o, label, &results);
+      std::printf("| %.0f km/h | %d | %.1f%% | %.2f / %.2f | %.3f / %.3f | %.2f | %.1f%% |\n", v,
+                  s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
+                  s.touchdown_error_m.median, s.touchdown_error_m.p95,
+                  s.v_rel_horizontal_m_s.median, 100.0 * s.detection_rate.median);
+      std::fflush(stdout);
+      std::ostringstream d;
+      d << v << " km/h:";
+      for (const auto& kv : s.by_detail) d << " [" << kv.first << " " << kv.second << "]";
+      details.push_back(d.str());
+      nlohmann::json js = SummaryJson(s);
+      js["speed_kmh"] = v;
+      sweep.push_back(js);
+      landed_rate = std::min(landed_rate, s.landed_rate);
+    }
+    for (const std::string& d : details) std::printf("%s\n", d.c_str());
+    j["sweep"] = sweep;
+  } else if (o.compare_features) {
+    nlohmann::json cmp;
+    landed_rate = 1.0;
+    for (const char* name : {"points", "moments"}) {
+      deck::sim::ScenarioParams pf = p;
+      pf.pipeline.ibvs.features = std::string(name) == "points"
+                                      ? deck::IbvsFeatures::kFivePoints
+                                      : deck::IbvsFeatures::kEllipseMoments;
+      const auto s = RunSet(pf, o, std::string("sim ") + name, &results);
+      PrintSummary(name, s);
+      cmp[name] = SummaryJson(s);
+      landed_rate = std::min(landed_rate, s.landed_rate);
+    }
+    j["features"] = cmp;
+  } else {
+    char label[64];
+    std::snprintf(label, sizeof(label), "sim %.0f km/h %s", o.speed_kmh, o.features.c_str());
+    const auto s = RunSet(p, o, label, &results);
+    PrintSummary(label, s);
+    j = SummaryJson(s);
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& r : results) runs.push_back(RunJson(r));
+    j["per_run"] = runs;
+    landed_rate = s.landed_rate;
+  }
+  j["config"] = {{"speed_kmh", o.speed_kmh},    {"first_seed", o.seed},
+                 {"features", o.features},      {"curvature_1_m", o.curvature},
+                 {"tracker", !o.no_tracker},    {"measured_delay", o.measured_delay},
+                 {"randomize", !o.no_randomize}};
+  if (!o.json.empty() && !WriteTextFile(o.json, j.dump(2) + "\n", &why)) {
+    std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
+    return kExitOutput;
+  }
+  if (!o.plot.empty() && !WritePlot(p, o, &why)) {
+    std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
+    return kExitOutput;
+  }
+  if (!o.video.empty() && !WriteVideo(p, o, &why)) {
+    std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
+    return kExitOutput;
+  }
+  if (o.min_landed_rate >= 0.0 && landed_rate < o.min_landed_rate) {
+    std::fprintf(stderr, "deckbench sim: landed rate %.3f below --min-landed-rate %.3f\n",
+                 landed_rate, o.min_landed_rate);
+    return kExitThreshold;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSimCommand(CLI::App& app, int* exit_code) {
+  auto opt = std::make_shared<SimOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sim",
+      "Closed-loop truck-pass simulation: a UAV hovering over a road lands on the deck of a "
+      "passing truck, running tracker -> IBVS -> mission on rendered 640x360 frames. Monte "
+      "Carlo over seeds S..S+N-1; the same seed gives the same result for any --jobs.");
+  cmd->add_option("--speed-kmh", opt->speed_kmh, "nominal truck speed, km/h")
+      ->capture_default_str();
+  cmd->add_option("--runs", opt->runs, "number of seeds")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "first seed")->capture_default_str();
+  cmd->add_option("--jobs", opt->jobs, "worker threads (one pipeline each)")->capture_default_str();
+  cmd->add_option("--json", opt->json,
+                  "write the summary: runs, landed_rate, time_to_land_s{median,p95}, "
+                  "touchdown_error_m{median,p95}, by_outcome, by_detail, per_run, ...");
+  cmd->add_option("--video", opt->video, "MJPG avi of the first seed's onboard view");
+  cmd->add_option("--frames-dir", opt->frames_dir, "also write the --video frames as PNGs here");
+  cmd->add_option("--trace", opt->trace, "CSV of the --video run (truth and commands per frame)");
+  cmd->add_option("--plot", opt->plot, "PNG: top view and altitude vs time of the first runs");
+  cmd->add_option("--plot-runs", opt->plot_runs, "runs drawn in --plot")->capture_default_str();
+  cmd->add_option("--features", opt->features, "IBVS features: points | moments")
+      ->capture_default_str();
+  cmd->add_option("--sweep", opt->sweep, "speeds (km/h) to sweep, e.g. --sweep 5 15 30 50");
+  cmd->add_flag("--compare-features", opt->compare_features,
+                "run five points and ellipse moments on the same seeds");
+  cmd->add_option("--curvature", opt->curvature, "road curvature, 1/m (0.005: gentle curve)")
+      ->capture_default_str();
+  cmd->add_flag("--no-tracker", opt->no_tracker, "detector per frame instead of the tracker");
+  cmd->add_flag("--measured-delay", opt->measured_delay,
+                "use the measured pipeline time as processing delay (not reproducible)");
+  cmd->add_flag("--no-randomize", opt->no_randomize, "nominal scenario for every seed");
+  cmd->add_flag("--apriltag", opt->apriltag, "draw an AprilTag-sized placeholder in the deck");
+  cmd->add_option("--min-landed-rate", opt->min_landed_rate,
+                  "exit 4 when the landed rate (lowest over a sweep) is below this");
+  cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });
+}
+
+}  // namespace deckbench
