@@ -93,3 +93,13 @@ deck_add_library(mission
 )
 
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------
+find_package(Threads REQUIRED)
+# Renders the scene with OpenCV (deck via deck::synth) and runs tracker -> servo -> mission.
+deck_add_library(sim
+  SOURCES
+    src/sim/scene_renderer.cpp
+    src/sim/truck_pass.cpp
+    src/sim/monte_carlo.cpp
+  PUBLIC_DEPS deck::track deck::servo deck::mission deck::synth deck::core opencv_core
+  PRIVATE_DEPS deck::detector opencv_imgproc opencv_imgcodecs Threads::Threads
+)

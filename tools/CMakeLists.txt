@@ -7,12 +7,15 @@ add_executable(deckbench
   deckbench/cmd_eval.cpp
   deckbench/cmd_run.cpp
   deckbench/cmd_synth.cpp
+  deckbench/cmd_sim.cpp
 )
 target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth CLI11::CLI11
                       nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
                       opencv_videoio Threads::Threads)
 # --track in deckbench eval (tracker module)
 target_link_libraries(deckbench PRIVATE deck::track)
+# deckbench sim (sim module)
+target_link_libraries(deckbench PRIVATE deck::sim)
 target_compile_definitions(deckbench PRIVATE DECK_VERSION="${PROJECT_VERSION}")
 deck_set_warnings(deckbench)
 find_package(Threads REQUIRED)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   deckbench::AddEvalCommand(app, &exit_code);
   deckbench::AddRunCommand(app, &exit_code);
   deckbench::AddSynthCommand(app, &exit_code);
+  deckbench::AddSimCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
