@@ -142,6 +142,8 @@ class EllipseRefiner {
   /// Refines `init` on `n` points `xy` = {x0, y0, x1, y1, ...} (px). Non-finite points are
   /// skipped. `*out` is always written (the initial ellipse when not usable); `summary` may be
   /// null. Returns summary.usable. The result is in canonical form (a >= b, theta in [0, pi)).
+  /// The refiner's Ceres problem grows to the largest n seen and keeps its size (unused
+  /// blocks still cost a little per evaluation): keep n near `num_normals`.
   bool Refine(const Ellipse& init, const double* xy, int n, Ellipse* out,
               RefineSummary* summary) noexcept;
 
