@@ -116,6 +116,7 @@ TEST(CloseRange, AprilTagAtTheCentreGivesIdCentreAndPose) {
   EXPECT_EQ(c.tag.family, TagFamily::kTag36h11);
   EXPECT_NEAR(c.center_x_px, u0, 1.5);
   EXPECT_NEAR(c.center_y_px, v0, 1.5);
+  EXPECT_FALSE(c.tag.pose_valid);  // no intrinsics given
   // Pose with the camera intrinsics.
   AprilTagFiducial tags(p.apriltag);
   CameraIntrinsics K{381.0, 381.0, 320.0, 180.0, 640, 360};

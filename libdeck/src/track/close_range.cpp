@@ -293,7 +293,10 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
   } catch (...) {
     out->cross_found = false;  // OpenCV failure on a bad frame: no cross, keep going
   }
-  if (m.tags) m.tags->Detect(image, nullptr, &out->tag);
+  if (m.tags) {
+    const bool have_k = m.p.intrinsics.IsValid(nullptr);
+    m.tags->Detect(image, have_k ? &m.p.intrinsics : nullptr, &out->tag);
+  }
   if (out->tag.found) {
     out->found = true;
     out->source = CenterSource::kAprilTag;

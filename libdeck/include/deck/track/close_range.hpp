@@ -3,11 +3,14 @@
 ///
 /// Close to the deck the ring leaves the image and the ellipse detector has nothing to fit.
 /// This stage finds the deck centre from what stays visible:
-/// - the black cross: dark pixels (Otsu) -> distance transform; the cross centre is the
-///   dark point farthest from any bright pixel (the arms cross there, the inscribed circle is
-///   about 0.7 of the arm width, against 0.5 along an arm and less on the ring); a candidate is
-///   kept when a circle around it meets 3-4 dark arms about 90 degrees apart, and its position
-///   is refined to the point about which the dark pixels of the arms' central disc balance;
+/// - the black cross: the frame is box-downscaled, split dark/bright by Otsu's threshold and
+///   a chamfer distance to the nearest bright pixel is computed (all three written here over
+///   buffers the object holds, so that nothing is allocated per frame). The cross centre is
+///   the dark point farthest from any bright pixel (where the arms cross the inscribed circle
+///   is about 0.7 of the arm width, against 0.5 along an arm and less on the ring); a
+///   candidate is kept when a circle around it meets 2-4 dark arms of the expected angular
+///   width, 90 degrees apart, and its position is refined to the point about which the dark
+///   pixels of a central disc balance (point symmetry of the cross);
 /// - the ring ellipse (whole or a border-cut arc, from the detector or the tracker) when the
 ///   cross is not found: its centre;
 /// - optionally an AprilTag at the deck centre (`AprilTagFiducial`), which wins when found.
@@ -53,6 +56,8 @@ struct CloseRangeParams {
   /// Use the AprilTag at the deck centre when found.
   bool use_apriltag = false;
   AprilTagParams apriltag;
+  /// Camera intrinsics for the tag's pose; left at zero (invalid), the pose is not computed.
+  CameraIntrinsics intrinsics;
 
   bool IsValid(std::string* why) const;
 };
