@@ -197,7 +197,7 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer)
     return cnt ? sum / cnt : -1e9f;
   };
   const int nh = na / 2;
-  float line[kMaxAngles / 2];
+  float line[kMaxAngles / 2] = {0.f};
   for (int j = 0; j < nh; ++j) {
     const float h1 = half(j), h2 = half(j + nh);
     if (h1 > -1e8f && h2 > -1e8f)
