@@ -24,58 +24,6 @@ void BindCore(py::module_& m) {
           .field("b", &Ellipse::b, "semi-axis across theta_rad, px")
           .field("theta_rad", &Ellipse::theta_rad, "orientation of axis a, rad")
           .done();
-  ellipse.def("canonical", &Ellipse::Canonical, "Same ellipse with a >= b, theta in [0, pi).")
-      .def("is_valid", &Ellipse::IsValid, "True when finite with both semi-axes positive.")
-      .def(
-          "point_at",
-          [](const Ellipse& e, double t) {
-            auto p = e.PointAt(t);
-            return py::make_tuple(p[0], p[1]);
-          },
-          py::arg("t"), "Point (x, y) on the ellipse at parameter t, rad.")
-      .def(
-          "points",
-          [](const Ellipse& e, int n) {
-            if (n < 1) throw py::value_error("points: n must be >= 1");
-            py::array_t<double> out({static_cast<py::ssize_t>(n), py::ssize_t{2}});
-            auto r = out.mutable_unchecked<2>();
-            for (int i = 0; i < n; ++i) {
-              auto p = e.PointAt(2.0 * 3.14159265358979323846 * i / n);
-              r(i, 0) = p[0];
-              r(i, 1) = p[1];
-            }
-            return out;
-          },
-          py::arg("n") = 128, "n points evenly spaced in the parameter, as an (n, 2) array.")
-      .def("scaled", &Ellipse::Scaled, py::arg("s"), "Same ellipse scaled about its centre.")
-      .def("to_annotation", &ToAnnotation,
-           "The annotation convention (full axes, degrees), as the MBZIRC files.")
-      .def("to_conic", &ToConic, "Conic coefficients A x^2 + B xy + C y^2 + D x + E y + F.")
-      .def("bounding_box", &BoundingBox, "Axis-aligned bounding box, px.")
-      .def("inside_image", &InsideImage, py::arg("width"), py::arg("height"),
-           "True when the ellipse lies wholly inside a width x height image.")
-      .def("normalized_radius", &NormalizedRadius, py::arg("x"), py::arg("y"),
-           "1 on the ellipse, < 1 inside.")
-      .def(
-          "to_array",
-          [](const Ellipse& e) {
-            py::array_t<double> a(5);
-            auto r = a.mutable_unchecked<1>();
-            r(0) = e.cx, r(1) = e.cy, r(2) = e.a, r(3) = e.b, r(4) = e.theta_rad;
-            return a;
-          },
-          "numpy array [cx, cy, a, b, theta_rad].")
-      .def_static(
-          "from_array",
-          [](py::array_t<double, py::array::c_style | py::array::forcecast> a) {
-            if (a.ndim() != 1 || a.shape(0) != 5) {
-              throw py::value_error("Ellipse.from_array: expected 5 values [cx, cy, a, b, theta]");
-            }
-            auto r = a.unchecked<1>();
-            return Ellipse{r(0), r(1), r(2), r(3), r(4)};
-          },
-          py::arg("values"), "Ellipse from [cx, cy, a, b, theta_rad].");
-
   auto box = StructBinder<Box>(m, "Box", "Axis-aligned box, px.")
                  .field("x0", &Box::x0, "left, px")
                  .field("y0", &Box::y0, "top, px")
@@ -168,6 +116,59 @@ void BindCore(py::module_& m) {
         return a;
       },
       "The 3x3 camera matrix K.");
+
+  // Ellipse methods last, so that their signatures name the Python classes.
+  ellipse.def("canonical", &Ellipse::Canonical, "Same ellipse with a >= b, theta in [0, pi).")
+      .def("is_valid", &Ellipse::IsValid, "True when finite with both semi-axes positive.")
+      .def(
+          "point_at",
+          [](const Ellipse& e, double t) {
+            auto p = e.PointAt(t);
+            return py::make_tuple(p[0], p[1]);
+          },
+          py::arg("t"), "Point (x, y) on the ellipse at parameter t, rad.")
+      .def(
+          "points",
+          [](const Ellipse& e, int n) {
+            if (n < 1) throw py::value_error("points: n must be >= 1");
+            py::array_t<double> out({static_cast<py::ssize_t>(n), py::ssize_t{2}});
+            auto r = out.mutable_unchecked<2>();
+            for (int i = 0; i < n; ++i) {
+              auto p = e.PointAt(2.0 * 3.14159265358979323846 * i / n);
+              r(i, 0) = p[0];
+              r(i, 1) = p[1];
+            }
+            return out;
+          },
+          py::arg("n") = 128, "n points evenly spaced in the parameter, as an (n, 2) array.")
+      .def("scaled", &Ellipse::Scaled, py::arg("s"), "Same ellipse scaled about its centre.")
+      .def("to_annotation", &ToAnnotation,
+           "The annotation convention (full axes, degrees), as the MBZIRC files.")
+      .def("to_conic", &ToConic, "Conic coefficients A x^2 + B xy + C y^2 + D x + E y + F.")
+      .def("bounding_box", &BoundingBox, "Axis-aligned bounding box, px.")
+      .def("inside_image", &InsideImage, py::arg("width"), py::arg("height"),
+           "True when the ellipse lies wholly inside a width x height image.")
+      .def("normalized_radius", &NormalizedRadius, py::arg("x"), py::arg("y"),
+           "1 on the ellipse, < 1 inside.")
+      .def(
+          "to_array",
+          [](const Ellipse& e) {
+            py::array_t<double> a(5);
+            auto r = a.mutable_unchecked<1>();
+            r(0) = e.cx, r(1) = e.cy, r(2) = e.a, r(3) = e.b, r(4) = e.theta_rad;
+            return a;
+          },
+          "numpy array [cx, cy, a, b, theta_rad].")
+      .def_static(
+          "from_array",
+          [](py::array_t<double, py::array::c_style | py::array::forcecast> a) {
+            if (a.ndim() != 1 || a.shape(0) != 5) {
+              throw py::value_error("Ellipse.from_array: expected 5 values [cx, cy, a, b, theta]");
+            }
+            auto r = a.unchecked<1>();
+            return Ellipse{r(0), r(1), r(2), r(3), r(4)};
+          },
+          py::arg("values"), "Ellipse from [cx, cy, a, b, theta_rad].");
 
   m.def("to_annotation", &ToAnnotation, py::arg("ellipse"),
         "Ellipse -> annotation convention (full axes, degrees).");

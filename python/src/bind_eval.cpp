@@ -31,7 +31,7 @@ void BindEval(py::module_& m) {
           .done();
   (void)match;
   m.def("match_ellipses", &MatchEllipses, py::arg("detection"), py::arg("truth"),
-        py::arg("rule") = MatchRule(),
+        py::arg_v("rule", MatchRule(), "MatchRule()"),
         "The authors' rule between two AnnotatedEllipse: centre within 0.1 min(W, H), width "
         "and height within 10% (both brought to width <= height first).");
 

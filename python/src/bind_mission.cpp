@@ -41,7 +41,7 @@ void BindMission(py::module_& m) {
              RequireValid(p, "LaserParams");
              return PassingVehicleDetector(p);
            }),
-           py::arg("params") = LaserParams())
+           py::arg_v("params", LaserParams(), "LaserParams()"))
       .def("update", &PassingVehicleDetector::Update, py::arg("reading"))
       .def("reset", &PassingVehicleDetector::Reset)
       .def_property_readonly("last", &PassingVehicleDetector::last)
@@ -168,7 +168,7 @@ void BindMission(py::module_& m) {
              RequireValid(p, "MissionParams");
              return Mission(p);
            }),
-           py::arg("params") = MissionParams())
+           py::arg_v("params", MissionParams(), "MissionParams()"))
       .def("step", &Mission::Step, py::arg("input"))
       .def("request_abort", &Mission::RequestAbort)
       .def("reset", &Mission::Reset)

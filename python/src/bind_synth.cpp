@@ -117,8 +117,9 @@ void BindSynth(py::module_& m) {
         if (out.empty()) throw py::value_error("render_deck_pattern: invalid input");
         return MatToNumpy(std::move(out));
       },
-      py::arg("spec") = S(), py::arg("size_px") = 512, py::arg("shading") = DeckShading(),
-      py::arg("background") = 0.0, "The flat deck as a size_px x size_px uint8 image.");
+      py::arg_v("spec", S(), "DeckPatternSpec()"), py::arg("size_px") = 512,
+      py::arg_v("shading", DeckShading(), "DeckShading()"), py::arg("background") = 0.0,
+      "The flat deck as a size_px x size_px uint8 image.");
   m.def(
       "project_point",
       [](const Homography& H, double x, double y) -> std::optional<py::tuple> {

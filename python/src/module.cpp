@@ -280,4 +280,9 @@ PYBIND11_MODULE(_deck, m) {
   py::module_ synth =
       m.def_submodule("synth", "Seeded synthesis of annotated MBZIRC-like deck frames.");
   BindSynth(synth);
+  // Registered so that `from deck._deck.servo import X` works like a real submodule import.
+  py::dict modules = py::module_::import("sys").attr("modules");
+  for (const char* name : {"servo", "mission", "synth"}) {
+    modules[py::str(m.attr("__name__").cast<std::string>() + "." + name)] = m.attr(name);
+  }
 }

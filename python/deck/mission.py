@@ -1,0 +1,7 @@
+"""deck.mission: see the docstring of :mod:`deck._deck.mission`."""
+
+from ._deck.mission import *  # noqa: F401,F403
+from ._deck import mission as _impl
+
+__doc__ = _impl.__doc__
+__all__ = [name for name in dir(_impl) if not name.startswith("_")]

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds and installs the Python package `deck` into a project-local venv and runs its pytest
+# suite (which also executes the notebooks). Incremental: the venv (.venv) and the CMake build
+# folder (build/py) are reused, and ccache caches the C++ objects.
+#
+#   scripts/python_tests.sh              # install + all Python tests
+#   scripts/python_tests.sh -k detector  # extra args go to pytest
+#   DECK_PY_SKIP_NOTEBOOKS=1 scripts/python_tests.sh   # skip the notebook runs
+#   DECK_DATASET_DIR=/data/mbzirc scripts/python_tests.sh
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VENV="${DECK_VENV:-$ROOT/.venv}"
+PY="${PYTHON:-python3}"
+
+if [[ ! -x "$VENV/bin/python" ]]; then
+  echo "== creating $VENV"
+  "$PY" -m venv "$VENV"
+fi
+VPY="$VENV/bin/python"
+
+# Build requirements are installed in the venv and the build runs without isolation, so
+# that the CMake cache (which records where pybind11 lives) stays valid between runs.
+need=()
+"$VPY" -c "import scikit_build_core" 2>/dev/null || need+=("scikit-build-core>=0.10")
+"$VPY" -c "import pybind11" 2>/dev/null || need+=("pybind11>=2.12")
+"$VPY" -c "import numpy, pytest, nbclient, nbformat, ipykernel, matplotlib" 2>/dev/null ||
+  need+=(numpy pytest nbclient nbformat ipykernel matplotlib)
+if ((${#need[@]})); then
+  echo "== installing ${need[*]}"
+  "$VPY" -m pip install -q --disable-pip-version-check "${need[@]}"
+fi
+
+echo "== pip install $ROOT (build folder $ROOT/build/py)"
+CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-2}" \
+  "$VPY" -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps "$ROOT"
+
+# Run from outside the source tree so that the installed package is imported, not python/.
+cd "$ROOT/python/tests"
+export DECK_REPO_ROOT="$ROOT"
+echo "== pytest"
+exec "$VPY" -m pytest -c "$ROOT/pyproject.toml" --rootdir "$ROOT" "$ROOT/python/tests" "$@"
