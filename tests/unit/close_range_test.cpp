@@ -149,7 +149,7 @@ double VisibleFraction(const synth::Homography& H, int w, int h) {
 // show at least a quarter of the deck, with a median centre error <= 2 px.
 TEST(CloseRange, SynthDescentsBar) {
   int eligible = 0, estimated = 0;
-  std::vector<double> err;
+  std::vector<double> err, err_src[4];
   int by_source[4] = {0, 0, 0, 0};
   for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     synth::SynthParams sp;
@@ -172,6 +172,7 @@ TEST(CloseRange, SynthDescentsBar) {
       ++by_source[static_cast<int>(t.center_source)];
       err.push_back(
           std::hypot(t.center_x_px - f.truth.center_x_px, t.center_y_px - f.truth.center_y_px));
+      err_src[static_cast<int>(t.center_source)].push_back(err.back());
     }
   }
   ASSERT_GT(eligible, 100);
@@ -183,6 +184,13 @@ TEST(CloseRange, SynthDescentsBar) {
       "close range: %d eligible frames (>= 1/4 of the deck visible), estimate on %d (%.3f), "
       "centre error median %.2f px, p90 %.2f px; sources cross %d ring %d tag %d\n",
       eligible, estimated, coverage, median, p90, by_source[1], by_source[2], by_source[3]);
+  for (int k = 1; k < 4; ++k) {
+    std::vector<double>& e = err_src[k];
+    if (e.empty()) continue;
+    std::sort(e.begin(), e.end());
+    std::printf("  from %s: %zu frames, median %.2f px, max %.2f px\n",
+                ToString(static_cast<CenterSource>(k)), e.size(), e[e.size() / 2], e.back());
+  }
   EXPECT_GE(coverage, 0.95);
   EXPECT_LE(median, 2.0);
 }

@@ -19,6 +19,33 @@ struct Candidate {
   int x = 0, y = 0;  // work image px
 };
 
+// Otsu's threshold over hist[lo..hi]; `gap` (may be null) receives the distance between the
+// two class means. Returns lo when the range holds a single value.
+int OtsuThreshold(const int* hist, int lo, int hi, double* gap) {
+  double total = 0, sum_all = 0;
+  for (int i = lo; i <= hi; ++i) {
+    total += hist[i];
+    sum_all += i * static_cast<double>(hist[i]);
+  }
+  double w0 = 0, sum0 = 0, best_var = -1;
+  int thr = lo;
+  double best_gap = 0;
+  for (int i = lo; i <= hi; ++i) {
+    w0 += hist[i];
+    sum0 += i * static_cast<double>(hist[i]);
+    if (w0 <= 0 || w0 >= total) continue;
+    const double m0 = sum0 / w0, m1 = (sum_all - sum0) / (total - w0);
+    const double var = w0 * (total - w0) * (m0 - m1) * (m0 - m1);
+    if (var > best_var) {
+      best_var = var;
+      thr = i;
+      best_gap = m1 - m0;
+    }
+  }
+  if (gap) *gap = best_gap;
+  return thr;
+}
+
 }  // namespace
 
 const char* ToString(CenterSource s) {
@@ -49,6 +76,8 @@ bool CloseRangeParams::IsValid(std::string* why) const {
     return fail("arm_circle_scale must be in [1.2, 4]");
   if (!(centroid_disc_scale >= 1 && centroid_disc_scale <= 4))
     return fail("centroid_disc_scale must be in [1, 4]");
+  if (!(std::isfinite(shadow_split_gap) && shadow_split_gap > 0))
+    return fail("shadow_split_gap must be > 0");
   if (max_candidates < 1 || max_candidates > 64) return fail("max_candidates must be in [1, 64]");
   if (!(max_cross_ring_offset > 0 && max_cross_ring_offset <= 2))
     return fail("max_cross_ring_offset must be in (0, 2]");
@@ -199,23 +228,13 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
         ++hist[dst[u]];
       }
     }
-    // Otsu's threshold: dark pixels (ring, cross, dark ground) are 255 in the mask.
-    const double total = static_cast<double>(ww) * wh;
-    double sum_all = 0;
-    for (int i = 0; i < 256; ++i) sum_all += i * static_cast<double>(hist[i]);
-    double w0 = 0, sum0 = 0, best_var = -1;
-    int thr = 128;
-    for (int i = 0; i < 256; ++i) {
-      w0 += hist[i];
-      sum0 += i * static_cast<double>(hist[i]);
-      if (w0 <= 0 || w0 >= total) continue;
-      const double m0 = sum0 / w0, m1 = (sum_all - sum0) / (total - w0);
-      const double var = w0 * (total - w0) * (m0 - m1) * (m0 - m1);
-      if (var > best_var) {
-        best_var = var;
-        thr = i;
-      }
-    }
+    // Otsu's threshold: dark pixels (ring, cross, dark ground) are 255 in the mask. A cast
+    // shadow adds a third, middle mode (shadowed white paint) that Otsu lumps with the paint;
+    // when the dark class itself splits into two well-separated modes, keep the darker one.
+    int thr = OtsuThreshold(hist, 0, 255, nullptr);
+    double gap = 0;
+    const int thr2 = OtsuThreshold(hist, 0, thr, &gap);
+    if (gap > m.p.shadow_split_gap) thr = thr2;
     for (int v = 0; v < wh; ++v) {
       const std::uint8_t* src = m.work.ptr<std::uint8_t>(v);
       std::uint8_t* dst = m.mask.ptr<std::uint8_t>(v);

@@ -41,6 +41,10 @@ struct CloseRangeParams {
   int work_width_px = 320;
   /// Smallest cross arm half-width accepted, px in the full image, > 0.
   double min_arm_half_width_px = 3.0;
+  /// Shadows: when the pixels below Otsu's threshold split again into two classes whose means
+  /// differ by more than this, grey levels (> 0), the darker class alone is the paint (the other
+  /// is white paint in a cast shadow).
+  double shadow_split_gap = 60.0;
   /// Fewest dark arms the circle around a cross candidate must meet, [2, 4]. 2 admits a
   /// cross whose other arms are out of view (the two seen must then be about 90 deg apart).
   int min_arms = 3;
