@@ -43,6 +43,10 @@ struct DeckDetectorParams {
   /// resolution image: recovers small or low-contrast decks at the price of a slower frame.
   /// Only used when ellipses.downscale > 1.
   bool full_res_fallback = true;
+  /// Cost bound of the fallback: skipped when more than this fraction of the reduced image is
+  /// edge pixels (dense texture such as grass, where the full-resolution pass costs several
+  /// ms and rarely finds a deck the reduced pass missed). Range (0, 1]; 1 = always.
+  double fallback_max_edge_fraction = 0.12;
   /// Refit border-cut decks jointly with the inner edge of the ring (concentric ellipses).
   bool ring_refine = true;
   /// The landing pattern (default MBZIRC; the thin gascola variant passes too).

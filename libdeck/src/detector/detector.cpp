@@ -20,6 +20,8 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
     return fail("min_confidence must be in [0, 1]");
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
   if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
+  if (!(fallback_max_edge_fraction > 0 && fallback_max_edge_fraction <= 1))
+    return fail("fallback_max_edge_fraction must be in (0, 1]");
   EllipseDetectorParams e = ellipses;
   e.min_semi_minor_px = min_semi_axis_px;
   e.polarity = kDarkInside;
@@ -130,7 +132,12 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   double verify_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
   bool fallback = false;
-  if (!best.found && impl_->params.full_res_fallback && impl_->params.ellipses.downscale > 1) {
+  const double reduced_px = static_cast<double>(image.width) * image.height /
+                            (impl_->params.ellipses.downscale * impl_->params.ellipses.downscale);
+  const bool cluttered =
+      es.edges.edge_pixels > impl_->params.fallback_max_edge_fraction * reduced_px;
+  if (!best.found && impl_->params.full_res_fallback && impl_->params.ellipses.downscale > 1 &&
+      !cluttered) {
     fallback = true;
     EllipseDetectorStats fs;
     const std::vector<ScoredEllipse>& c2 = impl_->ellipses_full.Detect(image, roi, &fs);
