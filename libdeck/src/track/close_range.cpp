@@ -156,6 +156,115 @@ struct CloseRangeEstimator::Impl {
     return arms;
   }
 
+  // Bilinear grey level of the work image; false outside.
+  bool Grey(double x, double y, double* g) const {
+    if (x < 0 || y < 0 || x > work.cols - 1.001 || y > work.rows - 1.001) return false;
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const double fx = x - x0, fy = y - y0;
+    const std::uint8_t* r0 = work.ptr<std::uint8_t>(y0) + x0;
+    const std::uint8_t* r1 = work.ptr<std::uint8_t>(y0 + 1) + x0;
+    *g = (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+    return true;
+  }
+
+  // Midpoints of chords across the arm at direction phi from (x, y), at distances
+  // [1.4 r, 3.2 r] along it; appended to (px, py). Returns the count added.
+  int ArmPoints(double x, double y, double r, double phi, double thr, double* px, double* py, int n,
+                int cap) const {
+    const double ux = std::cos(phi), uy = std::sin(phi), nx = -uy, ny = ux;
+    const double step = 0.25;
+    const int added0 = n;
+    for (double sd = 1.4 * r; sd <= 3.2 * r && n < cap; sd += 0.3 * r) {
+      const double cx = x + sd * ux, cy = y + sd * uy;
+      double g;
+      if (!Grey(cx, cy, &g) || g > thr) continue;  // the chord's centre must be on the arm
+      double ends[2];
+      bool ok = true;
+      for (int side = 0; side < 2 && ok; ++side) {
+        const double dir = side == 0 ? -1.0 : 1.0;
+        double prev = g, t = 0;
+        ok = false;
+        for (t = step; t <= 2.5 * r; t += step) {
+          double gv;
+          if (!Grey(cx + dir * t * nx, cy + dir * t * ny, &gv)) break;
+          if (gv > thr) {  // crossing between t - step and t
+            const double frac = (thr - prev) / std::max(gv - prev, 1e-6);
+            ends[side] = dir * (t - step + frac * step);
+            ok = true;
+            break;
+          }
+          prev = gv;
+        }
+      }
+      if (!ok) continue;
+      const double width = ends[1] - ends[0];
+      if (width < 0.6 * 1.41 * r || width > 2.5 * 1.41 * r) continue;
+      const double mid = 0.5 * (ends[0] + ends[1]);
+      px[n] = cx + mid * nx;
+      py[n] = cy + mid * ny;
+      ++n;
+    }
+    return n - added0;
+  }
+
+  // Total-least-squares line through points: centroid (mx, my), direction (dx, dy).
+  static bool FitLine(const double* px, const double* py, int n, double* mx, double* my, double* dx,
+                      double* dy) {
+    if (n < 3) return false;
+    double sx = 0, sy = 0;
+    for (int i = 0; i < n; ++i) {
+      sx += px[i];
+      sy += py[i];
+    }
+    *mx = sx / n;
+    *my = sy / n;
+    double sxx = 0, sxy = 0, syy = 0;
+    for (int i = 0; i < n; ++i) {
+      const double a = px[i] - *mx, b = py[i] - *my;
+      sxx += a * a;
+      sxy += a * b;
+      syy += b * b;
+    }
+    const double th = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    *dx = std::cos(th);
+    *dy = std::sin(th);
+    return sxx + syy > 1.0;
+  }
+
+  // The cross centre as the intersection of the arms' midlines (one line per pair of
+  // opposite arms, or per single arm). Unbiased by perspective and shading, unlike a
+  // centroid. Returns false when fewer than two lines are found or they are near parallel.
+  bool RefineByArms(double* x, double* y, double r, const double* angles, int arms, double thr) {
+    double lx[4], ly[4], ldx[4], ldy[4];
+    int lines = 0;
+    bool used[4] = {false, false, false, false};
+    double px[64], py[64];
+    const int na = std::min(arms, 4);
+    for (int i = 0; i < na; ++i) {
+      if (used[i]) continue;
+      used[i] = true;
+      int n = ArmPoints(*x, *y, r, angles[i], thr, px, py, 0, 64);
+      for (int j = i + 1; j < na; ++j)
+        if (!used[j] && std::fabs(std::remainder(angles[j] - angles[i], 2 * kPi)) > kPi - 0.5) {
+          used[j] = true;
+          n += ArmPoints(*x, *y, r, angles[j], thr, px, py, n, 64);
+          break;
+        }
+      if (FitLine(px, py, n, &lx[lines], &ly[lines], &ldx[lines], &ldy[lines])) ++lines;
+    }
+    if (lines < 2) return false;
+    // Intersect the first two lines: l0 + a d0 = l1 + b d1.
+    const double det = ldx[0] * (-ldy[1]) - ldy[0] * (-ldx[1]);
+    if (std::fabs(det) < 0.5) return false;  // less than 30 deg apart
+    const double bx = lx[1] - lx[0], by = ly[1] - ly[0];
+    const double a = (bx * (-ldy[1]) - by * (-ldx[1])) / det;
+    const double ix = lx[0] + a * ldx[0], iy = ly[0] + a * ldy[0];
+    if (std::hypot(ix - *x, iy - *y) > r) return false;  // not where the arms cross
+    *x = ix;
+    *y = iy;
+    return true;
+  }
+
   // Point about which the dark pixels of a disc balance (mean shift on the mask).
   void Centre(double* x, double* y, double rho) {
     const int w = mask.cols, h = mask.rows;
@@ -296,6 +405,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
       if (arms < m.p.min_arms) continue;
       double x = c.x, y = c.y;
       m.Centre(&x, &y, m.p.centroid_disc_scale * c.r);
+      if (m.p.arm_lines) m.RefineByArms(&x, &y, c.r, ang, arms, thr);
       const double fx = (x + 0.5) / sx - 0.5, fy = (y + 0.5) / sy - 0.5;
       if (ring) {
         const double off = std::hypot(fx - ring->cx, fy - ring->cy);

@@ -52,6 +52,10 @@ struct CloseRangeParams {
   double arm_circle_scale = 2.2;
   /// Radius of the centring disc, in units of the inscribed radius, [1, 4].
   double centroid_disc_scale = 2.0;
+  /// Refine the centre further as the intersection of the arms' midlines (chord midpoints
+  /// across each arm, one line per pair of opposite arms): removes the pull of perspective
+  /// and shadows on the balance point. The balance point is kept when fewer than two lines fit.
+  bool arm_lines = true;
   /// Candidates (distance-transform maxima, largest first) tested per frame, [1, 64].
   int max_candidates = 8;
   /// When a ring ellipse is given, a cross farther than this fraction of its semi-minor axis
