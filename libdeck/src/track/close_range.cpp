@@ -349,75 +349,85 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
       std::uint8_t* dst = m.mask.ptr<std::uint8_t>(v);
       for (int u = 0; u < ww; ++u) dst[u] = src[u] <= thr ? 255 : 0;
     }
-    // Chamfer distance (weights 1 and sqrt 2) to the nearest bright pixel; the frame of
-    // the padded image counts as bright, so blobs cut by the border do not win.
-    const float kD = 1.41421356f;
-    for (int v = 0; v < wh + 2; ++v) {
-      float* d = m.dist.ptr<float>(v);
-      const std::uint8_t* mk = (v >= 1 && v <= wh) ? m.mask.ptr<std::uint8_t>(v - 1) : nullptr;
-      for (int u = 0; u < ww + 2; ++u) d[u] = (mk && u >= 1 && u <= ww && mk[u - 1]) ? 1e9f : 0.f;
-    }
-    for (int v = 1; v <= wh; ++v) {
-      float* d = m.dist.ptr<float>(v);
-      const float* up = m.dist.ptr<float>(v - 1);
-      for (int u = 1; u <= ww; ++u)
-        if (d[u] > 0)
-          d[u] = std::min({d[u], d[u - 1] + 1.f, up[u] + 1.f, up[u - 1] + kD, up[u + 1] + kD});
-    }
-    for (int v = wh; v >= 1; --v) {
-      float* d = m.dist.ptr<float>(v);
-      const float* dn = m.dist.ptr<float>(v + 1);
-      for (int u = ww; u >= 1; --u)
-        if (d[u] > 0)
-          d[u] = std::min({d[u], d[u + 1] + 1.f, dn[u] + 1.f, dn[u - 1] + kD, dn[u + 1] + kD});
-    }
-    const double sx = 1.0 / f, sy = 1.0 / f;
-    // Local maxima of the distance (3x3), largest first.
-    const float rmin = static_cast<float>(m.p.min_arm_half_width_px * 1.41 * sx);
-    m.cands.clear();
-    for (int v = 1; v <= wh; ++v) {
-      const float* up = m.dist.ptr<float>(v - 1);
-      const float* d = m.dist.ptr<float>(v);
-      const float* dn = m.dist.ptr<float>(v + 1);
-      for (int u = 1; u <= ww; ++u) {
-        const float c = d[u];
-        if (c < rmin || m.cands.size() >= m.cands.capacity()) continue;
-        if (c < d[u - 1] || c < d[u + 1] || c < up[u - 1] || c < up[u] || c < up[u + 1] ||
-            c < dn[u - 1] || c < dn[u] || c < dn[u + 1])
-          continue;
-        m.cands.push_back({c, u - 1, v - 1});
+    const int passes = (ring && m.p.border_pass) ? 2 : 1;
+    for (int pass = 0; pass < passes && !out->cross_found; ++pass) {
+      const bool border_dark = pass == 1;
+      // Chamfer distance (weights 1 and sqrt 2) to the nearest bright pixel. Pass 0: the frame
+      // of the padded image counts as bright, so blobs cut by the border do not win. Pass 1
+      // (only with a ring to check against, when pass 0 found no cross): the frame counts as
+      // dark, so a cross whose centre sits at the border keeps its true width, and two arms
+      // are enough.
+      const float kD = 1.41421356f;
+      for (int v = 0; v < wh + 2; ++v) {
+        float* d = m.dist.ptr<float>(v);
+        const std::uint8_t* mk = (v >= 1 && v <= wh) ? m.mask.ptr<std::uint8_t>(v - 1) : nullptr;
+        for (int u = 0; u < ww + 2; ++u)
+          d[u] = (mk && u >= 1 && u <= ww && mk[u - 1]) ? 1e9f : (mk || !border_dark ? 0.f : 1e9f);
       }
-    }
-    std::sort(m.cands.begin(), m.cands.end(), [](const Candidate& a, const Candidate& b) {
-      return a.r != b.r ? a.r > b.r : (a.y != b.y ? a.y < b.y : a.x < b.x);
-    });
-    int tested = 0;
-    double ang[4];
-    for (size_t i = 0; i < m.cands.size() && tested < m.p.max_candidates; ++i) {
-      const Candidate& c = m.cands[i];
-      // Skip maxima next to a better one (plateaus give several).
-      bool near = false;
-      for (size_t j = 0; j < i && !near; ++j)
-        near = std::hypot(m.cands[j].x - c.x, m.cands[j].y - c.y) < 1.5 * m.cands[j].r;
-      if (near) continue;
-      ++tested;
-      const int arms = m.CountArms(c.x, c.y, m.p.arm_circle_scale * c.r, c.r, ang);
-      if (arms < m.p.min_arms) continue;
-      double x = c.x, y = c.y;
-      m.Centre(&x, &y, m.p.centroid_disc_scale * c.r);
-      if (m.p.arm_lines) m.RefineByArms(&x, &y, c.r, ang, arms, thr);
-      const double fx = (x + 0.5) / sx - 0.5, fy = (y + 0.5) / sy - 0.5;
-      if (ring) {
-        const double off = std::hypot(fx - ring->cx, fy - ring->cy);
-        if (off > m.p.max_cross_ring_offset * std::min(ring->a, ring->b)) continue;
+      for (int v = 1; v <= wh; ++v) {
+        float* d = m.dist.ptr<float>(v);
+        const float* up = m.dist.ptr<float>(v - 1);
+        for (int u = 1; u <= ww; ++u)
+          if (d[u] > 0)
+            d[u] = std::min({d[u], d[u - 1] + 1.f, up[u] + 1.f, up[u - 1] + kD, up[u + 1] + kD});
       }
-      out->cross_found = true;
-      out->cross_x_px = fx;
-      out->cross_y_px = fy;
-      out->cross_half_width_px = c.r / sx;
-      out->cross_arms = arms;
-      for (int k = 0; k < std::min(arms, 4); ++k) out->arm_angles_rad[k] = ang[k];
-      break;
+      for (int v = wh; v >= 1; --v) {
+        float* d = m.dist.ptr<float>(v);
+        const float* dn = m.dist.ptr<float>(v + 1);
+        for (int u = ww; u >= 1; --u)
+          if (d[u] > 0)
+            d[u] = std::min({d[u], d[u + 1] + 1.f, dn[u] + 1.f, dn[u - 1] + kD, dn[u + 1] + kD});
+      }
+      const double sx = 1.0 / f, sy = 1.0 / f;
+      // Local maxima of the distance (3x3), largest first.
+      const float rmin = static_cast<float>(m.p.min_arm_half_width_px * 1.41 * sx);
+      m.cands.clear();
+      for (int v = 1; v <= wh; ++v) {
+        const float* up = m.dist.ptr<float>(v - 1);
+        const float* d = m.dist.ptr<float>(v);
+        const float* dn = m.dist.ptr<float>(v + 1);
+        for (int u = 1; u <= ww; ++u) {
+          const float c = d[u];
+          if (c < rmin || m.cands.size() >= m.cands.capacity()) continue;
+          if (c < d[u - 1] || c < d[u + 1] || c < up[u - 1] || c < up[u] || c < up[u + 1] ||
+              c < dn[u - 1] || c < dn[u] || c < dn[u + 1])
+            continue;
+          m.cands.push_back({c, u - 1, v - 1});
+        }
+      }
+      std::sort(m.cands.begin(), m.cands.end(), [](const Candidate& a, const Candidate& b) {
+        return a.r != b.r ? a.r > b.r : (a.y != b.y ? a.y < b.y : a.x < b.x);
+      });
+      int tested = 0;
+      double ang[4];
+      for (size_t i = 0; i < m.cands.size() && tested < m.p.max_candidates; ++i) {
+        const Candidate& c = m.cands[i];
+        // Skip maxima next to a better one (plateaus give several).
+        bool near = false;
+        for (size_t j = 0; j < i && !near; ++j)
+          near = std::hypot(m.cands[j].x - c.x, m.cands[j].y - c.y) < 1.5 * m.cands[j].r;
+        if (near) continue;
+        ++tested;
+        const int arms = m.CountArms(c.x, c.y, m.p.arm_circle_scale * c.r, c.r, ang);
+        if (arms < (border_dark ? 2 : m.p.min_arms)) continue;
+        double x = c.x, y = c.y;
+        m.Centre(&x, &y, m.p.centroid_disc_scale * c.r);
+        if (m.p.arm_lines) m.RefineByArms(&x, &y, c.r, ang, arms, thr);
+        const double fx = (x + 0.5) / sx - 0.5, fy = (y + 0.5) / sy - 0.5;
+        if (ring) {
+          const double off = std::hypot(fx - ring->cx, fy - ring->cy);
+          // Pass 1 has less evidence (two arms): it must sit closer to the ring centre.
+          const double lim = (border_dark ? 0.5 : 1.0) * m.p.max_cross_ring_offset;
+          if (off > lim * std::min(ring->a, ring->b)) continue;
+        }
+        out->cross_found = true;
+        out->cross_x_px = fx;
+        out->cross_y_px = fy;
+        out->cross_half_width_px = c.r / sx;
+        out->cross_arms = arms;
+        for (int k = 0; k < std::min(arms, 4); ++k) out->arm_angles_rad[k] = ang[k];
+        break;
+      }
     }
   } catch (...) {
     out->cross_found = false;  // OpenCV failure on a bad frame: no cross, keep going

@@ -56,6 +56,9 @@ struct CloseRangeParams {
   /// across each arm, one line per pair of opposite arms): removes the pull of perspective
   /// and shadows on the balance point. The balance point is kept when fewer than two lines fit.
   bool arm_lines = true;
+  /// With a ring given and no cross found, search again with the image border counted as
+  /// dark and two arms enough (the cross centre at the border, half the cross out of view).
+  bool border_pass = true;
   /// Candidates (distance-transform maxima, largest first) tested per frame, [1, 64].
   int max_candidates = 8;
   /// When a ring ellipse is given, a cross farther than this fraction of its semi-minor axis
