@@ -19,7 +19,7 @@ deck_set_warnings(bench_detector)
 get_filename_component(_deck_bench_track_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc"
                        ABSOLUTE)
 add_executable(bench_track bench_track.cpp)
-target_link_libraries(bench_track PRIVATE deck::track deck::io benchmark::benchmark opencv_core
-                      opencv_imgcodecs)
+target_link_libraries(bench_track PRIVATE deck::track deck::io deck::synth benchmark::benchmark
+                      opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_track PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_track_data}")
 deck_set_warnings(bench_track)

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "deck/io/dataset.hpp"
+#include "deck/synth/synthesizer.hpp"
+#include "deck/track/close_range.hpp"
 #include "deck/track/deck_tracker.hpp"
 
 namespace {
@@ -134,6 +136,42 @@ void BM_Track_PerFrameDetectorBaseline(benchmark::State& state) {
   state.counters["ms_p99"] = Percentile(&ms, 0.99);
 }
 BENCHMARK(BM_Track_PerFrameDetectorBaseline)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The close-range estimator alone on a synthesized descent (seed 2, 60 frames, the deck from
+// 9 m down to 0.45 m): cross, ring fallback; per-call latency percentiles as counters.
+void BM_Track_CloseRangeEstimate(benchmark::State& state) {
+  deck::synth::SynthParams sp;
+  sp.seed = 2;
+  sp.frames = 60;
+  sp.close_range = true;
+  deck::synth::Synthesizer synth(sp);
+  std::vector<cv::Mat> frames;
+  deck::synth::SynthFrame f;
+  for (int i = 0; i < sp.frames; ++i) {
+    if (!synth.Render(i, &f)) {
+      state.SkipWithError("synth failed");
+      return;
+    }
+    frames.push_back(f.image.clone());
+  }
+  deck::CloseRangeEstimator est;
+  deck::CloseRangeEstimate out;
+  std::vector<double> ms;
+  for (auto _ : state) {
+    ms.clear();
+    for (const cv::Mat& g : frames) {
+      const deck::ImageView v(g.data, g.cols, g.rows, g.step);
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(est.Estimate(v, nullptr, &out));
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  state.counters["ms_median"] = Percentile(&ms, 0.5);
+  state.counters["ms_p95"] = Percentile(&ms, 0.95);
+  state.counters["ms_p99"] = Percentile(&ms, 0.99);
+}
+BENCHMARK(BM_Track_CloseRangeEstimate)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 
