@@ -81,3 +81,26 @@ def test_camera_intrinsics():
 
 def test_version():
     assert deck.__version__.count(".") == 2
+
+
+def test_stubs_and_py_typed_installed():
+    from pathlib import Path
+
+    pkg = Path(deck.__file__).parent
+    assert (pkg / "py.typed").is_file()
+    stub = (pkg / "_deck" / "__init__.pyi").read_text()
+    public = [n for n in dir(deck._deck) if not n.startswith("_")]
+    missing = [n for n in public if f"class {n}" not in stub and f"def {n}(" not in stub
+               and f"{n}:" not in stub and f"import {n}" not in stub]
+    assert not missing, f"stale stubs (run python/generate_stubs.py): {missing}"
+    for sub in ("servo", "mission", "synth"):
+        text = (pkg / "_deck" / f"{sub}.pyi").read_text()
+        mod = getattr(deck._deck, sub)
+        gone = [n for n in dir(mod) if not n.startswith("_") and n not in text]
+        assert not gone, f"stale {sub}.pyi: {gone}"
+
+
+def test_docstrings_present():
+    for name in ("DeckDetector", "imread", "Ellipse", "load_dataset", "to_gray"):
+        assert getattr(deck, name).__doc__
+    assert "luma" in deck.to_gray.__doc__ and "BGR" in deck.DeckDetector.__doc__

@@ -1,0 +1,2718 @@
+"""
+Private compiled module of the `deck` package (import `deck` instead). C++17 library for finding, tracking and landing on the MBZIRC deck.
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+from . import servo
+from . import mission
+from . import synth
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+class Ellipse:
+    """
+    An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('cx', 'cy', 'a', 'b', 'theta_rad')
+    @staticmethod
+    def from_array(values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Ellipse:
+        """
+        Ellipse from [cx, cy, a, b, theta_rad].
+        """
+    def __copy__(self) -> Ellipse:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Ellipse:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, cx: float = ..., cy: float = ..., a: float = ..., b: float = ..., theta_rad: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def bounding_box(self) -> Box:
+        """
+        Axis-aligned bounding box, px.
+        """
+    def canonical(self) -> Ellipse:
+        """
+        Same ellipse with a >= b, theta in [0, pi).
+        """
+    def inside_image(self, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        """
+        True when the ellipse lies wholly inside a width x height image.
+        """
+    def is_valid(self) -> bool:
+        """
+        True when finite with both semi-axes positive.
+        """
+    def normalized_radius(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        1 on the ellipse, < 1 inside.
+        """
+    def point_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        Point (x, y) on the ellipse at parameter t, rad.
+        """
+    def points(self, n: typing.SupportsInt | typing.SupportsIndex = 128) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        n points evenly spaced in the parameter, as an (n, 2) array.
+        """
+    def scaled(self, s: typing.SupportsFloat | typing.SupportsIndex) -> Ellipse:
+        """
+        Same ellipse scaled about its centre.
+        """
+    def to_annotation(self) -> AnnotatedEllipse:
+        """
+        The annotation convention (full axes, degrees), as the MBZIRC files.
+        """
+    def to_array(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        numpy array [cx, cy, a, b, theta_rad].
+        """
+    def to_conic(self) -> Conic:
+        """
+        Conic coefficients A x^2 + B xy + C y^2 + D x + E y + F.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def a(self) -> float:
+        """
+        semi-axis along theta_rad, px
+        """
+    @a.setter
+    def a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def b(self) -> float:
+        """
+        semi-axis across theta_rad, px
+        """
+    @b.setter
+    def b(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cx(self) -> float:
+        """
+        centre x, px
+        """
+    @cx.setter
+    def cx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cy(self) -> float:
+        """
+        centre y, px
+        """
+    @cy.setter
+    def cy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_rad(self) -> float:
+        """
+        orientation of axis a, rad
+        """
+    @theta_rad.setter
+    def theta_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Box:
+    """
+    Axis-aligned box, px.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('x0', 'y0', 'x1', 'y1')
+    def __copy__(self) -> Box:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Box:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, x0: float = ..., y0: float = ..., x1: float = ..., y1: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def x0(self) -> float:
+        """
+        left, px
+        """
+    @x0.setter
+    def x0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x1(self) -> float:
+        """
+        right, px
+        """
+    @x1.setter
+    def x1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y0(self) -> float:
+        """
+        top, px
+        """
+    @y0.setter
+    def y0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y1(self) -> float:
+        """
+        bottom, px
+        """
+    @y1.setter
+    def y1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class AnnotatedEllipse:
+    """
+    The annotation convention: an OpenCV RotatedRect as cv.fitEllipse returns it. Full axis lengths in px, angle in degrees (image y down); width is the axis along angle.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('cx', 'cy', 'width', 'height', 'angle_deg')
+    def __copy__(self) -> AnnotatedEllipse:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> AnnotatedEllipse:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, cx: float = ..., cy: float = ..., width: float = ..., height: float = ..., angle_deg: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def normalized(self) -> AnnotatedEllipse:
+        """
+        Same ellipse with width <= height and angle in [0, 180).
+        """
+    def to_array(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        numpy array [cx, cy, width, height, angle_deg].
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def to_ellipse(self) -> Ellipse:
+        """
+        The same ellipse as an `Ellipse` (semi-axes, rad).
+        """
+    @property
+    def angle_deg(self) -> float:
+        """
+        angle of the width axis, deg
+        """
+    @angle_deg.setter
+    def angle_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cx(self) -> float:
+        """
+        centre x, px
+        """
+    @cx.setter
+    def cx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cy(self) -> float:
+        """
+        centre y, px
+        """
+    @cy.setter
+    def cy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height(self) -> float:
+        """
+        full axis across angle_deg, px
+        """
+    @height.setter
+    def height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        full axis along angle_deg, px
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Conic:
+    """
+    A x^2 + B x y + C y^2 + D x + E y + F = 0.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('A', 'B', 'C', 'D', 'E', 'F')
+    def __copy__(self) -> Conic:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Conic:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, A: float = ..., B: float = ..., C: float = ..., D: float = ..., E: float = ..., F: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def to_ellipse(self) -> Ellipse | None:
+        """
+        The ellipse, or None when the conic is not a real ellipse.
+        """
+    def to_matrix(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Symmetric 3x3 matrix of the conic (p^T M p = 0 for p = (x, y, 1)).
+        """
+    @property
+    def A(self) -> float:
+        ...
+    @A.setter
+    def A(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def B(self) -> float:
+        ...
+    @B.setter
+    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def C(self) -> float:
+        ...
+    @C.setter
+    def C(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def D(self) -> float:
+        ...
+    @D.setter
+    def D(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def E(self) -> float:
+        ...
+    @E.setter
+    def E(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def F(self) -> float:
+        ...
+    @F.setter
+    def F(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RectI:
+    """
+    Integer pixel rectangle, half-open: [x, x+width) x [y, y+height).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('x', 'y', 'width', 'height')
+    def __copy__(self) -> RectI:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RectI:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, x: int = ..., y: int = ..., width: int = ..., height: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def empty(self) -> bool:
+        """
+        True when width or height is not positive.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def height(self) -> int:
+        """
+        px
+        """
+    @height.setter
+    def height(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        """
+        px
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x(self) -> int:
+        """
+        left, px
+        """
+    @x.setter
+    def x(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y(self) -> int:
+        """
+        top, px
+        """
+    @y.setter
+    def y(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class CameraIntrinsics:
+    """
+    Pinhole intrinsics of an undistorted image (px; x right, y down).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('fx', 'fy', 'cx', 'cy', 'width', 'height')
+    def __copy__(self) -> CameraIntrinsics:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CameraIntrinsics:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, fx: float = ..., fy: float = ..., cx: float = ..., cy: float = ..., width: int = ..., height: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def matrix(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The 3x3 camera matrix K.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def cx(self) -> float:
+        """
+        principal point x, px
+        """
+    @cx.setter
+    def cx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cy(self) -> float:
+        """
+        principal point y, px
+        """
+    @cy.setter
+    def cy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fx(self) -> float:
+        """
+        focal length along x, px (> 0)
+        """
+    @fx.setter
+    def fx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fy(self) -> float:
+        """
+        focal length along y, px (> 0)
+        """
+    @fy.setter
+    def fy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height(self) -> int:
+        """
+        image height, px (> 0)
+        """
+    @height.setter
+    def height(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        """
+        image width, px (> 0)
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class Polarity:
+    """
+    Which side of a curve is darker.
+    
+    Members:
+    
+      BRIGHT_INSIDE : bright inside, dark outside
+    
+      ANY : either
+    
+      DARK_INSIDE : dark inside (outer edge of the black ring)
+    """
+    ANY: typing.ClassVar[Polarity]
+    BRIGHT_INSIDE: typing.ClassVar[Polarity]
+    DARK_INSIDE: typing.ClassVar[Polarity]
+    __members__: typing.ClassVar[dict[str, Polarity]]
+    @typing.overload
+    def __eq__(self, other: Polarity) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Polarity) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EdgeParams:
+    """
+    Edge stage: Sobel + hysteresis + chaining.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('low_threshold', 'high_threshold', 'presmooth', 'min_chain_pixels')
+    def __copy__(self) -> EdgeParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EdgeParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, low_threshold: int = ..., high_threshold: int = ..., presmooth: bool = ..., min_chain_pixels: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def high_threshold(self) -> int:
+        """
+        hysteresis high threshold (seeds), >= low_threshold
+        """
+    @high_threshold.setter
+    def high_threshold(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def low_threshold(self) -> int:
+        """
+        hysteresis low threshold on |gx|+|gy| (0..2040); lower for low contrast
+        """
+    @low_threshold.setter
+    def low_threshold(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_chain_pixels(self) -> int:
+        """
+        shorter chains are dropped, >= 2
+        """
+    @min_chain_pixels.setter
+    def min_chain_pixels(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def presmooth(self) -> bool:
+        """
+        binomial 3x3 smoothing before the gradient (suppresses texture)
+        """
+    @presmooth.setter
+    def presmooth(self, arg0: bool) -> None:
+        ...
+class ArcParams:
+    """
+    Arc stage: polylines split into smooth arcs.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('polyline_tolerance_px', 'max_turn_rad', 'corner_sagitta_factor', 'min_corner_turn_rad', 'inflection_min_turn_rad', 'min_length_px', 'min_total_turn_rad', 'min_gradient_consistency')
+    def __copy__(self) -> ArcParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ArcParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, polyline_tolerance_px: float = ..., max_turn_rad: float = ..., corner_sagitta_factor: float = ..., min_corner_turn_rad: float = ..., inflection_min_turn_rad: float = ..., min_length_px: float = ..., min_total_turn_rad: float = ..., min_gradient_consistency: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def corner_sagitta_factor(self) -> float:
+        """
+        corner test factor
+        """
+    @corner_sagitta_factor.setter
+    def corner_sagitta_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflection_min_turn_rad(self) -> float:
+        """
+        smallest turn counted for an inflection, rad
+        """
+    @inflection_min_turn_rad.setter
+    def inflection_min_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_turn_rad(self) -> float:
+        """
+        largest turn at a vertex, rad
+        """
+    @max_turn_rad.setter
+    def max_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_corner_turn_rad(self) -> float:
+        """
+        long-segment corner test applies above this turn, rad
+        """
+    @min_corner_turn_rad.setter
+    def min_corner_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_gradient_consistency(self) -> float:
+        """
+        smallest share of gradients agreeing with the arc's polarity
+        """
+    @min_gradient_consistency.setter
+    def min_gradient_consistency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_length_px(self) -> float:
+        """
+        shortest arc kept, px
+        """
+    @min_length_px.setter
+    def min_length_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_total_turn_rad(self) -> float:
+        """
+        smallest total turn of an arc, rad
+        """
+    @min_total_turn_rad.setter
+    def min_total_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def polyline_tolerance_px(self) -> float:
+        """
+        Douglas-Peucker tolerance, px, (0, 5]
+        """
+    @polyline_tolerance_px.setter
+    def polyline_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GroupParams:
+    """
+    Arc grouping stage.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('max_arcs', 'max_groups', 'single_arc_min_turn_rad', 'chord_tolerance_px', 'max_pair_distance_px')
+    def __copy__(self) -> GroupParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> GroupParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, max_arcs: int = ..., max_groups: int = ..., single_arc_min_turn_rad: float = ..., chord_tolerance_px: float = ..., max_pair_distance_px: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def chord_tolerance_px(self) -> float:
+        """
+        chord test tolerance, px
+        """
+    @chord_tolerance_px.setter
+    def chord_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_arcs(self) -> int:
+        """
+        longest arcs considered
+        """
+    @max_arcs.setter
+    def max_arcs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_groups(self) -> int:
+        """
+        groups formed at most
+        """
+    @max_groups.setter
+    def max_groups(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_pair_distance_px(self) -> float:
+        """
+        largest distance between paired arcs, px
+        """
+    @max_pair_distance_px.setter
+    def max_pair_distance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def single_arc_min_turn_rad(self) -> float:
+        """
+        a single arc is fitted alone when it turns at least this, rad
+        """
+    @single_arc_min_turn_rad.setter
+    def single_arc_min_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FitParams:
+    """
+    Direct least-squares ellipse fit.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('min_points', 'max_rms_residual_px', 'min_axis_ratio')
+    def __copy__(self) -> FitParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> FitParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, min_points: int = ..., max_rms_residual_px: float = ..., min_axis_ratio: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def max_rms_residual_px(self) -> float:
+        """
+        largest RMS residual of a fit, px
+        """
+    @max_rms_residual_px.setter
+    def max_rms_residual_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_axis_ratio(self) -> float:
+        """
+        smallest b/a of a candidate
+        """
+    @min_axis_ratio.setter
+    def min_axis_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_points(self) -> int:
+        """
+        fewest points fitted
+        """
+    @min_points.setter
+    def min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class ValidationParams:
+    """
+    Support validation, refit and merging of candidates.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sample_spacing_px', 'refine_spacing_px', 'search_px', 'max_gradient_angle_rad', 'min_support', 'min_visible_fraction', 'min_coverage', 'refine_iterations', 'merge_centre_factor', 'merge_axis_tolerance')
+    def __copy__(self) -> ValidationParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ValidationParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, sample_spacing_px: float = ..., refine_spacing_px: float = ..., search_px: float = ..., max_gradient_angle_rad: float = ..., min_support: float = ..., min_visible_fraction: float = ..., min_coverage: float = ..., refine_iterations: int = ..., merge_centre_factor: float = ..., merge_axis_tolerance: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def max_gradient_angle_rad(self) -> float:
+        """
+        gradient vs normal, rad, (0, pi/2]
+        """
+    @max_gradient_angle_rad.setter
+    def max_gradient_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def merge_axis_tolerance(self) -> float:
+        """
+        duplicate axis agreement (relative)
+        """
+    @merge_axis_tolerance.setter
+    def merge_axis_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def merge_centre_factor(self) -> float:
+        """
+        duplicate centre distance / smaller semi-minor axis
+        """
+    @merge_centre_factor.setter
+    def merge_centre_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_coverage(self) -> float:
+        """
+        smallest share of visible sectors (of 16) with support, [0, 1]
+        """
+    @min_coverage.setter
+    def min_coverage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_support(self) -> float:
+        """
+        smallest supported share of visible samples, (0, 1]
+        """
+    @min_support.setter
+    def min_support(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_visible_fraction(self) -> float:
+        """
+        smallest share of the ellipse inside the region, (0, 1]
+        """
+    @min_visible_fraction.setter
+    def min_visible_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_iterations(self) -> int:
+        """
+        refits, [0, 5]
+        """
+    @refine_iterations.setter
+    def refine_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_spacing_px(self) -> float:
+        """
+        refit point spacing, px, [0.5, 10]
+        """
+    @refine_spacing_px.setter
+    def refine_spacing_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sample_spacing_px(self) -> float:
+        """
+        support sample spacing, px, [0.5, 10]
+        """
+    @sample_spacing_px.setter
+    def sample_spacing_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def search_px(self) -> float:
+        """
+        search across the curve, px, [0, 5]
+        """
+    @search_px.setter
+    def search_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class EllipseDetectorParams:
+    """
+    The general-purpose ellipse detector's stages.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('edges', 'arcs', 'grouping', 'fit', 'validation', 'min_semi_minor_px', 'max_semi_major_px', 'polarity', 'max_results')
+    def __copy__(self) -> EllipseDetectorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EllipseDetectorParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, edges: EdgeParams = ..., arcs: ArcParams = ..., grouping: GroupParams = ..., fit: FitParams = ..., validation: ValidationParams = ..., min_semi_minor_px: float = ..., max_semi_major_px: float = ..., polarity: int = ..., max_results: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def arcs(self) -> ArcParams:
+        """
+        ArcParams
+        """
+    @arcs.setter
+    def arcs(self, arg0: ArcParams) -> None:
+        ...
+    @property
+    def edges(self) -> EdgeParams:
+        """
+        EdgeParams
+        """
+    @edges.setter
+    def edges(self, arg0: EdgeParams) -> None:
+        ...
+    @property
+    def fit(self) -> FitParams:
+        """
+        FitParams
+        """
+    @fit.setter
+    def fit(self, arg0: FitParams) -> None:
+        ...
+    @property
+    def grouping(self) -> GroupParams:
+        """
+        GroupParams
+        """
+    @grouping.setter
+    def grouping(self, arg0: GroupParams) -> None:
+        ...
+    @property
+    def max_results(self) -> int:
+        """
+        most ellipses returned
+        """
+    @max_results.setter
+    def max_results(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_semi_major_px(self) -> float:
+        """
+        largest semi-major axis reported, px
+        """
+    @max_semi_major_px.setter
+    def max_semi_major_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_semi_minor_px(self) -> float:
+        """
+        smallest semi-minor axis reported, px
+        """
+    @min_semi_minor_px.setter
+    def min_semi_minor_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def polarity(self) -> int:
+        """
+        Polarity.DARK_INSIDE, BRIGHT_INSIDE or ANY (as int)
+        """
+    @polarity.setter
+    def polarity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def validation(self) -> ValidationParams:
+        """
+        ValidationParams
+        """
+    @validation.setter
+    def validation(self, arg0: ValidationParams) -> None:
+        ...
+class DeckPattern:
+    """
+    Geometry of the landing pattern, in outer-ring radii.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('ring_inner_ratio', 'cross_arm_width_ratio', 'surround_ratio', 'min_cross_angle_rad')
+    @staticmethod
+    def mbzirc() -> DeckPattern:
+        """
+        The MBZIRC 2017 deck (default).
+        """
+    @staticmethod
+    def thin_ring() -> DeckPattern:
+        """
+        The thin gascola variant.
+        """
+    def __copy__(self) -> DeckPattern:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckPattern:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, ring_inner_ratio: float = ..., cross_arm_width_ratio: float = ..., surround_ratio: float = ..., min_cross_angle_rad: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def cross_arm_width_ratio(self) -> float:
+        """
+        cross arm width / outer radius (informative)
+        """
+    @cross_arm_width_ratio.setter
+    def cross_arm_width_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_cross_angle_rad(self) -> float:
+        """
+        smallest angle between the cross lines, rad, (0, pi/2]
+        """
+    @min_cross_angle_rad.setter
+    def min_cross_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_inner_ratio(self) -> float:
+        """
+        inner / outer edge of the black ring (MBZIRC 0.81)
+        """
+    @ring_inner_ratio.setter
+    def ring_inner_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def surround_ratio(self) -> float:
+        """
+        white surround extent, outer radii, (1, 2]
+        """
+    @surround_ratio.setter
+    def surround_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class VerifyParams:
+    """
+    Thresholds of the deck verifier.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('rays', 'cross_angles', 'min_contrast', 'min_relative_contrast', 'min_ring_fraction', 'min_visible_fraction', 'min_cross_score')
+    def __copy__(self) -> VerifyParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> VerifyParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, rays: int = ..., cross_angles: int = ..., min_contrast: float = ..., min_relative_contrast: float = ..., min_ring_fraction: float = ..., min_visible_fraction: float = ..., min_cross_score: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def cross_angles(self) -> int:
+        """
+        angles per circle of the cross test, [32, 1024]
+        """
+    @cross_angles.setter
+    def cross_angles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_contrast(self) -> float:
+        """
+        white - ring contrast, grey levels, >= 0
+        """
+    @min_contrast.setter
+    def min_contrast(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_cross_score(self) -> float:
+        """
+        [0, 1]
+        """
+    @min_cross_score.setter
+    def min_cross_score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_relative_contrast(self) -> float:
+        """
+        contrast / white, [0, 1)
+        """
+    @min_relative_contrast.setter
+    def min_relative_contrast(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_ring_fraction(self) -> float:
+        """
+        share of visible rays showing the ring, (0, 1]
+        """
+    @min_ring_fraction.setter
+    def min_ring_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_visible_fraction(self) -> float:
+        """
+        share of rays inside the image, (0, 1]
+        """
+    @min_visible_fraction.setter
+    def min_visible_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rays(self) -> int:
+        """
+        rays around the ring, [16, 512]
+        """
+    @rays.setter
+    def rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class DeckDetectorParams:
+    """
+    Parameters of the deck detector; defaults suit the MBZIRC deck in 640x360 frames.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('min_semi_axis_px', 'min_confidence', 'max_verified', 'ellipses', 'pattern', 'verify')
+    def __copy__(self) -> DeckDetectorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckDetectorParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, min_semi_axis_px: float = ..., min_confidence: float = ..., max_verified: int = ..., ellipses: EllipseDetectorParams = ..., pattern: DeckPattern = ..., verify: VerifyParams = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def to_list(self) -> list[tuple[str, float]]:
+        """
+        Flat list of (name, value) pairs, as in deckbench reports.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def ellipses(self) -> EllipseDetectorParams:
+        """
+        EllipseDetectorParams (min_semi_minor_px and polarity are overridden)
+        """
+    @ellipses.setter
+    def ellipses(self, arg0: EllipseDetectorParams) -> None:
+        ...
+    @property
+    def max_verified(self) -> int:
+        """
+        candidates verified per frame, >= 1
+        """
+    @max_verified.setter
+    def max_verified(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_confidence(self) -> float:
+        """
+        lowest verification confidence reported, [0, 1]
+        """
+    @min_confidence.setter
+    def min_confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_semi_axis_px(self) -> float:
+        """
+        smallest outer-ring semi-minor axis reported, px; lower for far decks
+        """
+    @min_semi_axis_px.setter
+    def min_semi_axis_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pattern(self) -> DeckPattern:
+        """
+        DeckPattern
+        """
+    @pattern.setter
+    def pattern(self, arg0: DeckPattern) -> None:
+        ...
+    @property
+    def verify(self) -> VerifyParams:
+        """
+        VerifyParams
+        """
+    @verify.setter
+    def verify(self, arg0: VerifyParams) -> None:
+        ...
+class DeckDetection:
+    """
+    One deck found in a frame.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'confidence', 'support', 'border_cut')
+    def __copy__(self) -> DeckDetection:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckDetection:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_annotation(self) -> AnnotatedEllipse:
+        """
+        The ellipse in the annotation convention (full axes, degrees).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def border_cut(self) -> bool:
+        """
+        True when the ellipse is not wholly inside the image
+        """
+    @border_cut.setter
+    def border_cut(self, arg0: bool) -> None:
+        ...
+    @property
+    def confidence(self) -> float:
+        """
+        verification confidence, [0, 1]
+        """
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> Ellipse:
+        """
+        outer edge of the black ring, px (the edge the annotations use)
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: Ellipse) -> None:
+        ...
+    @property
+    def found(self) -> bool:
+        """
+        always True for a returned detection
+        """
+    @found.setter
+    def found(self, arg0: bool) -> None:
+        ...
+    @property
+    def support(self) -> float:
+        """
+        edge support of the ellipse, [0, 1]
+        """
+    @support.setter
+    def support(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DetectionStats:
+    """
+    Per-frame counts and times (ms) of each stage.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('total_ms', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified')
+    def __copy__(self) -> DetectionStats:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DetectionStats:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, total_ms: float = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def arcs(self) -> int:
+        ...
+    @arcs.setter
+    def arcs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def arcs_ms(self) -> float:
+        ...
+    @arcs_ms.setter
+    def arcs_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def candidates(self) -> int:
+        ...
+    @candidates.setter
+    def candidates(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def chains(self) -> int:
+        ...
+    @chains.setter
+    def chains(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_pixels(self) -> int:
+        ...
+    @edge_pixels.setter
+    def edge_pixels(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edges_ms(self) -> float:
+        ...
+    @edges_ms.setter
+    def edges_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fitting_ms(self) -> float:
+        ...
+    @fitting_ms.setter
+    def fitting_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grouping_ms(self) -> float:
+        ...
+    @grouping_ms.setter
+    def grouping_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def groups(self) -> int:
+        ...
+    @groups.setter
+    def groups(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def total_ms(self) -> float:
+        ...
+    @total_ms.setter
+    def total_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def validation_ms(self) -> float:
+        """
+        support validation, refit and merging
+        """
+    @validation_ms.setter
+    def validation_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def verified(self) -> int:
+        ...
+    @verified.setter
+    def verified(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def verify_ms(self) -> float:
+        ...
+    @verify_ms.setter
+    def verify_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DeckDetector:
+    """
+    Finds the MBZIRC landing deck in one grayscale frame. Images are numpy uint8 arrays: (H, W) grayscale are used in place (no copy) when each row is contiguous; (H, W, 3) colour is taken as BGR and converted with OpenCV's luma weights (use deck.to_gray(img, 'rgb') for RGB). The GIL is released while detecting; one detector may be shared by threads (calls are serialised), use one per thread for parallelism.
+    """
+    def __init__(self, params: DeckDetectorParams | None = None) -> None:
+        """
+        Raises ValueError naming the field when the params are invalid.
+        """
+    def __repr__(self) -> str:
+        ...
+    def detect(self, image: typing.Any, roi: RectI | None = None) -> typing.Any:
+        """
+        The deck in `image` (optionally only in `roi`, a RectI, full-image coordinates kept), or None when no deck is found.
+        """
+    def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[typing.Any, DetectionStats]:
+        """
+        (detection or None, DetectionStats).
+        """
+    @property
+    def last_stats(self) -> DetectionStats:
+        """
+        DetectionStats of the last call.
+        """
+    @property
+    def params(self) -> DeckDetectorParams:
+        """
+        A copy of the params.
+        """
+class ScoredEllipse:
+    """
+    One validated ellipse.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('ellipse', 'score', 'support', 'coverage', 'visible_fraction', 'polarity', 'points')
+    def __copy__(self) -> ScoredEllipse:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ScoredEllipse:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, ellipse: Ellipse = ..., score: float = ..., support: float = ..., coverage: float = ..., visible_fraction: float = ..., polarity: int = ..., points: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def coverage(self) -> float:
+        """
+        share of visible sectors with support
+        """
+    @coverage.setter
+    def coverage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> Ellipse:
+        """
+        canonical, full-image px
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: Ellipse) -> None:
+        ...
+    @property
+    def points(self) -> int:
+        """
+        supporting points of the final fit
+        """
+    @points.setter
+    def points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def polarity(self) -> int:
+        """
+        Polarity as int
+        """
+    @polarity.setter
+    def polarity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def score(self) -> float:
+        """
+        support x sqrt(coverage), [0, 1]
+        """
+    @score.setter
+    def score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def support(self) -> float:
+        """
+        share of visible samples with support
+        """
+    @support.setter
+    def support(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def visible_fraction(self) -> float:
+        """
+        share of the ellipse inside the processed region
+        """
+    @visible_fraction.setter
+    def visible_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class EllipseDetector:
+    """
+    General-purpose ellipse detector (the detector's first stages).
+    """
+    def __init__(self, params: EllipseDetectorParams | None = None) -> None:
+        ...
+    def detect(self, image: typing.Any, roi: RectI | None = None) -> list[ScoredEllipse]:
+        """
+        Validated ellipses, best first (list of ScoredEllipse).
+        """
+    @property
+    def params(self) -> EllipseDetectorParams:
+        ...
+class DeckVerification:
+    """
+    Result of verifying one candidate ellipse.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('accepted', 'confidence', 'ring_score', 'cross_score', 'ring_contrast', 'cross_angle_rad', 'visible_rays')
+    accepted: bool
+    def __copy__(self) -> DeckVerification:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckVerification:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, accepted: typing.Any = ..., confidence: float = ..., ring_score: float = ..., cross_score: float = ..., ring_contrast: float = ..., cross_angle_rad: float = ..., visible_rays: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def confidence(self) -> float:
+        """
+        [0, 1]: mean of ring and cross scores
+        """
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_angle_rad(self) -> float:
+        """
+        strongest cross line, normalised frame, rad
+        """
+    @cross_angle_rad.setter
+    def cross_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_score(self) -> float:
+        """
+        [0, 1]
+        """
+    @cross_score.setter
+    def cross_score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_contrast(self) -> float:
+        """
+        median white - ring, grey levels
+        """
+    @ring_contrast.setter
+    def ring_contrast(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_score(self) -> float:
+        """
+        share of visible rays showing the dark ring
+        """
+    @ring_score.setter
+    def ring_score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def visible_rays(self) -> int:
+        ...
+    @visible_rays.setter
+    def visible_rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class DeckVerifier:
+    """
+    Is this ellipse the outer edge of the deck's black ring?
+    """
+    def __init__(self, pattern: DeckPattern | None = None, params: VerifyParams | None = None) -> None:
+        ...
+    def verify(self, image: typing.Any, outer: Ellipse) -> DeckVerification:
+        """
+        Verifies `outer` (candidate outer ring edge, px) on `image`.
+        """
+    @property
+    def params(self) -> VerifyParams:
+        ...
+    @property
+    def pattern(self) -> DeckPattern:
+        ...
+class VideoReader:
+    """
+    Frames of a video file as grayscale (H, W) uint8 arrays; iterable.
+    """
+    def __init__(self, path: typing.Any) -> None:
+        ...
+    def __iter__(self) -> typing.Any:
+        ...
+    def __next__(self) -> numpy.ndarray:
+        ...
+    @property
+    def announced_frames(self) -> int:
+        ...
+    @property
+    def fps(self) -> float:
+        ...
+    @property
+    def frame_index(self) -> int:
+        ...
+class Truth:
+    """
+    What the annotations say about a frame.
+    
+    Members:
+    
+      NONE : the sequence has no annotations
+    
+      POSITIVE : HasTarget=1 with an ellipse
+    
+      NEGATIVE : HasTarget=0
+    
+      UNANNOTATED : HasTarget=1 but never annotated: excluded from metrics
+    """
+    NEGATIVE: typing.ClassVar[Truth]
+    NONE: typing.ClassVar[Truth]
+    POSITIVE: typing.ClassVar[Truth]
+    UNANNOTATED: typing.ClassVar[Truth]
+    __members__: typing.ClassVar[dict[str, Truth]]
+    @typing.overload
+    def __eq__(self, other: Truth) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Truth) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FrameEntry:
+    """
+    One frame of a sequence.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('path', 'name', 'truth', 'ellipse', 'line')
+    def __copy__(self) -> FrameEntry:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> FrameEntry:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, path: str = ..., name: str = ..., truth: Truth = ..., ellipse: AnnotatedEllipse = ..., line: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def ellipse(self) -> AnnotatedEllipse:
+        """
+        truth (AnnotatedEllipse), meaningful for Truth.POSITIVE
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def line(self) -> int:
+        """
+        1-based line in ground_truth.txt, or 0
+        """
+    @line.setter
+    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        file name inside the sequence folder
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+    @property
+    def path(self) -> str:
+        """
+        full path of the image file
+        """
+    @path.setter
+    def path(self, arg0: str) -> None:
+        ...
+    @property
+    def truth(self) -> Truth:
+        """
+        Truth
+        """
+    @truth.setter
+    def truth(self, arg0: Truth) -> None:
+        ...
+class Sequence:
+    """
+    A folder of frames.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('name', 'dir', 'annotated', 'frames')
+    def __copy__(self) -> Sequence:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Sequence:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, name: str = ..., dir: str = ..., annotated: bool = ..., frames: list[FrameEntry] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def annotated(self) -> bool:
+        """
+        has a ground_truth.txt
+        """
+    @annotated.setter
+    def annotated(self, arg0: bool) -> None:
+        ...
+    @property
+    def dir(self) -> str:
+        """
+        folder path
+        """
+    @dir.setter
+    def dir(self, arg0: str) -> None:
+        ...
+    @property
+    def frames(self) -> list[FrameEntry]:
+        """
+        list of FrameEntry, natural order
+        """
+    @frames.setter
+    def frames(self, arg0: collections.abc.Sequence[FrameEntry]) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        folder name
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+class Problem:
+    """
+    A problem found while reading.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('file', 'line', 'message')
+    file: str
+    message: str
+    def __copy__(self) -> Problem:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Problem:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, file: typing.Any = ..., line: int = ..., message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __str__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def line(self) -> int:
+        """
+        1-based, 0 when not a line
+        """
+    @line.setter
+    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class Dataset:
+    """
+    Sequences and the problems met reading them.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sequences', 'problems')
+    def __copy__(self) -> Dataset:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Dataset:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, sequences: list[Sequence] = ..., problems: list[Problem] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def problems(self) -> list[Problem]:
+        """
+        list of Problem
+        """
+    @problems.setter
+    def problems(self, arg0: collections.abc.Sequence[Problem]) -> None:
+        ...
+    @property
+    def sequences(self) -> list[Sequence]:
+        """
+        list of Sequence
+        """
+    @sequences.setter
+    def sequences(self, arg0: collections.abc.Sequence[Sequence]) -> None:
+        ...
+class MatchRule:
+    """
+    Tolerances of the matching rule (the authors' defaults).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('center_fraction', 'axis_fraction')
+    def __copy__(self) -> MatchRule:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> MatchRule:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, center_fraction: float = ..., axis_fraction: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def axis_fraction(self) -> float:
+        """
+        width and height tolerance, fraction of W and H
+        """
+    @axis_fraction.setter
+    def axis_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_fraction(self) -> float:
+        """
+        centre tolerance as a fraction of min(W, H)
+        """
+    @center_fraction.setter
+    def center_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MatchResult:
+    """
+    Outcome of the matching rule.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('match', 'center_error_px', 'width_error_pct', 'height_error_pct', 'axis_error_pct')
+    match: bool
+    def __copy__(self) -> MatchResult:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> MatchResult:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, match: typing.Any = ..., center_error_px: float = ..., width_error_pct: float = ..., height_error_pct: float = ..., axis_error_pct: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def axis_error_pct(self) -> float:
+        """
+        mean of the two relative axis errors, %
+        """
+    @axis_error_pct.setter
+    def axis_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_error_px(self) -> float:
+        """
+        distance of centres, px
+        """
+    @center_error_px.setter
+    def center_error_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height_error_pct(self) -> float:
+        """
+        |h - H| / H * 100
+        """
+    @height_error_pct.setter
+    def height_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width_error_pct(self) -> float:
+        """
+        |w - W| / W * 100
+        """
+    @width_error_pct.setter
+    def width_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FrameOutcome:
+    """
+    What happened on one frame.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('truth', 'border_cut', 'detected', 'match', 'latency_ms', 'failed')
+    detected: bool
+    def __copy__(self) -> FrameOutcome:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> FrameOutcome:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, truth: Truth = ..., border_cut: bool = ..., detected: typing.Any = ..., match: MatchResult = ..., latency_ms: float = ..., failed: bool = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def border_cut(self) -> bool:
+        """
+        positive frame whose truth leaves the image
+        """
+    @border_cut.setter
+    def border_cut(self, arg0: bool) -> None:
+        ...
+    @property
+    def failed(self) -> bool:
+        """
+        the frame could not be read
+        """
+    @failed.setter
+    def failed(self, arg0: bool) -> None:
+        ...
+    @property
+    def latency_ms(self) -> float:
+        """
+        time of the detection call
+        """
+    @latency_ms.setter
+    def latency_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def match(self) -> MatchResult:
+        """
+        MatchResult (positive and detected)
+        """
+    @match.setter
+    def match(self, arg0: MatchResult) -> None:
+        ...
+    @property
+    def truth(self) -> Truth:
+        """
+        Truth of the frame
+        """
+    @truth.setter
+    def truth(self, arg0: Truth) -> None:
+        ...
+class OutcomeKind:
+    """
+    Classification of one outcome.
+    
+    Members:
+    
+      TP
+    
+      FN
+    
+      FP_AND_FN
+    
+      FP
+    
+      TN
+    
+      UNANNOTATED
+    
+      UNSCORED
+    """
+    FN: typing.ClassVar[OutcomeKind]
+    FP: typing.ClassVar[OutcomeKind]
+    FP_AND_FN: typing.ClassVar[OutcomeKind]
+    TN: typing.ClassVar[OutcomeKind]
+    TP: typing.ClassVar[OutcomeKind]
+    UNANNOTATED: typing.ClassVar[OutcomeKind]
+    UNSCORED: typing.ClassVar[OutcomeKind]
+    __members__: typing.ClassVar[dict[str, OutcomeKind]]
+    @typing.overload
+    def __eq__(self, other: OutcomeKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: OutcomeKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LatencySummary:
+    """
+    Latency percentiles, ms.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('median', 'p95', 'p99', 'max')
+    def __copy__(self) -> LatencySummary:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> LatencySummary:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, median: float = ..., p95: float = ..., p99: float = ..., max: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def max(self) -> float:
+        ...
+    @max.setter
+    def max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def median(self) -> float:
+        ...
+    @median.setter
+    def median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p95(self) -> float:
+        ...
+    @p95.setter
+    def p95(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p99(self) -> float:
+        ...
+    @p99.setter
+    def p99(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Metrics:
+    """
+    Detection metrics over frames.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('frames', 'tp', 'fp', 'fn', 'tn', 'positives', 'negatives', 'precision', 'recall', 'f1', 'fp_rate_no_target', 'center_error_px_median', 'axis_error_pct_median', 'frames_border_cut', 'tp_border_cut', 'recall_border_cut', 'frames_unannotated', 'detected_unannotated', 'frames_failed', 'latency_ms')
+    def __copy__(self) -> Metrics:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Metrics:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, frames: int = ..., tp: int = ..., fp: int = ..., fn: int = ..., tn: int = ..., positives: int = ..., negatives: int = ..., precision: float = ..., recall: float = ..., f1: float = ..., fp_rate_no_target: float = ..., center_error_px_median: float = ..., axis_error_pct_median: float = ..., frames_border_cut: int = ..., tp_border_cut: int = ..., recall_border_cut: float = ..., frames_unannotated: int = ..., detected_unannotated: int = ..., frames_failed: int = ..., latency_ms: LatencySummary = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def axis_error_pct_median(self) -> float:
+        """
+        over TPs
+        """
+    @axis_error_pct_median.setter
+    def axis_error_pct_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_error_px_median(self) -> float:
+        """
+        over TPs
+        """
+    @center_error_px_median.setter
+    def center_error_px_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detected_unannotated(self) -> int:
+        ...
+    @detected_unannotated.setter
+    def detected_unannotated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def f1(self) -> float:
+        ...
+    @f1.setter
+    def f1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fn(self) -> int:
+        ...
+    @fn.setter
+    def fn(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fp(self) -> int:
+        ...
+    @fp.setter
+    def fp(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fp_rate_no_target(self) -> float:
+        """
+        FP on negatives / negatives
+        """
+    @fp_rate_no_target.setter
+    def fp_rate_no_target(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames(self) -> int:
+        """
+        scored frames: positives + negatives
+        """
+    @frames.setter
+    def frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_border_cut(self) -> int:
+        ...
+    @frames_border_cut.setter
+    def frames_border_cut(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_failed(self) -> int:
+        """
+        frames that could not be read
+        """
+    @frames_failed.setter
+    def frames_failed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_unannotated(self) -> int:
+        ...
+    @frames_unannotated.setter
+    def frames_unannotated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_ms(self) -> LatencySummary:
+        """
+        LatencySummary
+        """
+    @latency_ms.setter
+    def latency_ms(self, arg0: LatencySummary) -> None:
+        ...
+    @property
+    def negatives(self) -> int:
+        ...
+    @negatives.setter
+    def negatives(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def positives(self) -> int:
+        ...
+    @positives.setter
+    def positives(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def precision(self) -> float:
+        ...
+    @precision.setter
+    def precision(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def recall(self) -> float:
+        ...
+    @recall.setter
+    def recall(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def recall_border_cut(self) -> float:
+        ...
+    @recall_border_cut.setter
+    def recall_border_cut(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tn(self) -> int:
+        ...
+    @tn.setter
+    def tn(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tp(self) -> int:
+        ...
+    @tp.setter
+    def tp(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tp_border_cut(self) -> int:
+        ...
+    @tp_border_cut.setter
+    def tp_border_cut(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class MetricsAccumulator:
+    """
+    Collects one FrameOutcome per frame; compute() the metrics.
+    """
+    def __init__(self) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def add(self, outcome: FrameOutcome) -> None:
+        ...
+    def compute(self) -> Metrics:
+        ...
+    def merge(self, other: MetricsAccumulator) -> None:
+        ...
+    @property
+    def outcomes(self) -> list[FrameOutcome]:
+        ...
+class RobustLoss:
+    """
+    Robust loss on the orthogonal distance.
+    
+    Members:
+    
+      NONE : plain least squares
+    
+      HUBER : quadratic then linear
+    
+      CAUCHY : log(1 + (d/s)^2)
+    """
+    CAUCHY: typing.ClassVar[RobustLoss]
+    HUBER: typing.ClassVar[RobustLoss]
+    NONE: typing.ClassVar[RobustLoss]
+    __members__: typing.ClassVar[dict[str, RobustLoss]]
+    @typing.overload
+    def __eq__(self, other: RobustLoss) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: RobustLoss) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EdgePolarity:
+    """
+    Intensity step across the refined edge.
+    
+    Members:
+    
+      DARK_INSIDE : outer edge of the black ring
+    
+      BRIGHT_INSIDE : inner edge of the ring
+    
+      ANY : strongest gradient
+    """
+    ANY: typing.ClassVar[EdgePolarity]
+    BRIGHT_INSIDE: typing.ClassVar[EdgePolarity]
+    DARK_INSIDE: typing.ClassVar[EdgePolarity]
+    __members__: typing.ClassVar[dict[str, EdgePolarity]]
+    @typing.overload
+    def __eq__(self, other: EdgePolarity) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: EdgePolarity) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EllipseRefinerParams:
+    """
+    Parameters of the ellipse refiner.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('loss', 'loss_scale_px', 'max_iterations', 'min_points', 'min_semi_axis_px', 'search_band_px', 'refine_band_px', 'passes', 'num_normals', 'profile_step_px', 'min_gradient', 'max_normal_angle_deg', 'polarity')
+    def __copy__(self) -> EllipseRefinerParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EllipseRefinerParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, loss: RobustLoss = ..., loss_scale_px: float = ..., max_iterations: int = ..., min_points: int = ..., min_semi_axis_px: float = ..., search_band_px: float = ..., refine_band_px: float = ..., passes: int = ..., num_normals: int = ..., profile_step_px: float = ..., min_gradient: float = ..., max_normal_angle_deg: float = ..., polarity: EdgePolarity = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def loss(self) -> RobustLoss:
+        """
+        RobustLoss
+        """
+    @loss.setter
+    def loss(self, arg0: RobustLoss) -> None:
+        ...
+    @property
+    def loss_scale_px(self) -> float:
+        """
+        scale of the loss, px, > 0
+        """
+    @loss_scale_px.setter
+    def loss_scale_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        """
+        Ceres iterations per solve, [1, 1000]
+        """
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_normal_angle_deg(self) -> float:
+        """
+        deg, (0, 90]
+        """
+    @max_normal_angle_deg.setter
+    def max_normal_angle_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_gradient(self) -> float:
+        """
+        grey levels per px, >= 0
+        """
+    @min_gradient.setter
+    def min_gradient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_points(self) -> int:
+        """
+        points needed for a usable result
+        """
+    @min_points.setter
+    def min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_semi_axis_px(self) -> float:
+        """
+        semi-axis lower bound, px
+        """
+    @min_semi_axis_px.setter
+    def min_semi_axis_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def num_normals(self) -> int:
+        """
+        normals sampled, [8, 4096]
+        """
+    @num_normals.setter
+    def num_normals(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def passes(self) -> int:
+        """
+        collect-and-solve passes, [1, 5]
+        """
+    @passes.setter
+    def passes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def polarity(self) -> EdgePolarity:
+        """
+        EdgePolarity
+        """
+    @polarity.setter
+    def polarity(self, arg0: EdgePolarity) -> None:
+        ...
+    @property
+    def profile_step_px(self) -> float:
+        """
+        profile spacing, px, [0.1, 2]
+        """
+    @profile_step_px.setter
+    def profile_step_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_band_px(self) -> float:
+        """
+        half-width for later passes, px
+        """
+    @refine_band_px.setter
+    def refine_band_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def search_band_px(self) -> float:
+        """
+        half-width of the first edge search along normals, px
+        """
+    @search_band_px.setter
+    def search_band_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RefineSummary:
+    """
+    What one refinement did.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('usable', 'iterations', 'initial_cost', 'final_cost', 'rms_px', 'points_found', 'points_used', 'passes', 'message')
+    message: str
+    def __copy__(self) -> RefineSummary:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RefineSummary:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, usable: bool = ..., iterations: int = ..., initial_cost: float = ..., final_cost: float = ..., rms_px: float = ..., points_found: int = ..., points_used: int = ..., passes: int = ..., message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def brief_report(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def final_cost(self) -> float:
+        ...
+    @final_cost.setter
+    def final_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_cost(self) -> float:
+        ...
+    @initial_cost.setter
+    def initial_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        Ceres iterations, all passes
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def passes(self) -> int:
+        ...
+    @passes.setter
+    def passes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points_found(self) -> int:
+        ...
+    @points_found.setter
+    def points_found(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points_used(self) -> int:
+        ...
+    @points_used.setter
+    def points_used(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rms_px(self) -> float:
+        """
+        RMS orthogonal distance at the result, px
+        """
+    @rms_px.setter
+    def rms_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def usable(self) -> bool:
+        """
+        the result can replace the initial ellipse
+        """
+    @usable.setter
+    def usable(self, arg0: bool) -> None:
+        ...
+class EllipseRefiner:
+    """
+    Geometric (orthogonal-distance) ellipse refinement with Ceres.
+    """
+    def __init__(self, params: EllipseRefinerParams | None = None) -> None:
+        ...
+    def last_points(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Edge points of the last refine_on_image pass, (N, 2) array.
+        """
+    def refine(self, init: Ellipse, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[Ellipse, RefineSummary]:
+        """
+        (ellipse, RefineSummary) refined on (N, 2) points; the initial ellipse when not usable.
+        """
+    def refine_on_image(self, image: typing.Any, init: Ellipse) -> tuple[Ellipse, RefineSummary]:
+        """
+        (ellipse, RefineSummary): edge points searched along the normals of `init`.
+        """
+    @property
+    def params(self) -> EllipseRefinerParams:
+        ...
+def _image_view_info(image: typing.Any) -> tuple[int, int, int, int, bool]:
+    """
+    Debug helper: (data address, width, height, row stride, copied) of the grayscale view the C++ side would see for `image`.
+    """
+def classify(outcome: FrameOutcome) -> OutcomeKind:
+    """
+    OutcomeKind of a FrameOutcome.
+    """
+def dataset_dir_from_env(fallback: str) -> str:
+    """
+    $DECK_DATASET_DIR when set, else `fallback`.
+    """
+def from_annotation(annotation: AnnotatedEllipse) -> Ellipse:
+    """
+    Annotation convention -> Ellipse (semi-axes, radians).
+    """
+def imread(path: typing.Any) -> numpy.ndarray:
+    """
+    Reads an image file as an 8-bit grayscale (H, W) numpy array with deck::LoadGray: grayscale is taken as is, 8-bit BGR/BGRA is converted with OpenCV's luma weights, other depths are rejected. Raises FileNotFoundError / OSError whose message names the file.
+    """
+def is_image_file(path: str) -> bool:
+    """
+    True for the image extensions read.
+    """
+def load_dataset(paths: typing.Any) -> Dataset:
+    """
+    Loads a path (or a list of paths), each one sequence folder or a folder of sequences. Raises FileNotFoundError / OSError naming the path; problems inside files are listed in Dataset.problems and the rest is loaded.
+    """
+def load_sequence(dir: typing.Any) -> tuple[Sequence, list[Problem]]:
+    """
+    (Sequence, problems) of one sequence folder.
+    """
+def looks_like_video(path: str) -> bool:
+    """
+    True when the extension names a video file.
+    """
+def match_ellipses(detection: AnnotatedEllipse, truth: AnnotatedEllipse, rule: MatchRule = ...) -> MatchResult:
+    """
+    The authors' rule between two AnnotatedEllipse: centre within 0.1 min(W, H), width and height within 10% (both brought to width <= height first).
+    """
+def natural_sort(names: collections.abc.Sequence[str]) -> list[str]:
+    """
+    Names sorted with digit runs compared by value (frame2 < frame10).
+    """
+def parse_annotations(text: str, file: str = '<string>') -> tuple[list[FrameEntry], list[Problem]]:
+    """
+    (rows, problems) parsed from ground_truth.txt text; `file` names it in problems.
+    """
+def read_annotations(path: typing.Any) -> tuple[list[FrameEntry], list[Problem]]:
+    """
+    (rows, problems) of an annotation file.
+    """
+def signed_distance_to_ellipse(ellipse: Ellipse, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+    """
+    (signed orthogonal distance px, positive outside; ellipse parameter of the foot point).
+    """
+def summarize_latency(samples_ms: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> LatencySummary:
+    """
+    Median, p95, p99, max by linear interpolation between order statistics.
+    """
+def to_annotation(ellipse: Ellipse) -> AnnotatedEllipse:
+    """
+    Ellipse -> annotation convention (full axes, degrees).
+    """
+def to_gray(image: typing.Any, order: str = 'bgr') -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    8-bit grayscale copy of `image`: a (H, W) or (H, W, 1) uint8 array is copied as is; an (H, W, 3) or (H, W, 4) uint8 array is converted with OpenCV's BGR2GRAY luma weights (Y = 0.299 R + 0.587 G + 0.114 B, fixed point), its channels read in `order` ('bgr' as cv2.imread gives, or 'rgb' as matplotlib / PIL give); alpha is ignored.
+    """
+ANNOTATION_FILE: str = 'ground_truth.txt'
+__version__: str = '0.1.0'
