@@ -255,8 +255,8 @@ struct EllipseDetector::Impl {
       bool hit = false;
       for (int j = 0; j <= 2 * steps && !hit; ++j) {
         const int d = (j + 1) / 2 * ((j & 1) ? 1 : -1);  // 0, +1, -1, +2, -2
-        const int qx = static_cast<int>(std::lround(px + d * nx));
-        const int qy = static_cast<int>(std::lround(py + d * ny));
+        const int qx = static_cast<int>(std::floor(px + d * nx + 0.5));
+        const int qy = static_cast<int>(std::floor(py + d * ny + 0.5));
         if (!edges.IsEdge(qx, qy)) continue;
         float gx, gy;
         edges.Gradient(qx, qy, &gx, &gy);
