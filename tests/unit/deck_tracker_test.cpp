@@ -296,5 +296,31 @@ TEST(DeckTrackerData, TrackingNotWorseThanPerFrameDetection) {
   }
 }
 
+// All the shared sequences: overall F1 in track mode not below per-frame detection, and no
+// sequence with more frames left without any output than per-frame detection leaves.
+TEST(DeckTrackerData, AllSequencesOverallF1AndMisses) {
+  DECK_REQUIRE_DATASET();
+  Dataset data;
+  ASSERT_TRUE(LoadDataset({test::DatasetDir()}, &data).ok());
+  SeqScore all;
+  for (const Sequence& seq : data.sequences) {
+    if (!seq.annotated) continue;
+    const SeqScore s = ScoreSequence(seq, false);
+    std::printf("%-30s positives %3d  F1 detect %.3f track %.3f  misses detect %d track %d\n",
+                seq.name.c_str(), s.positives, F1(s.tp_detect, s.fp_detect, s.positives),
+                F1(s.tp_track, s.fp_track, s.positives), s.miss_detect, s.miss_track);
+    EXPECT_LE(s.miss_track, s.miss_detect) << seq.name;
+    all.positives += s.positives;
+    all.tp_detect += s.tp_detect;
+    all.tp_track += s.tp_track;
+    all.fp_detect += s.fp_detect;
+    all.fp_track += s.fp_track;
+  }
+  const double f1_d = F1(all.tp_detect, all.fp_detect, all.positives);
+  const double f1_t = F1(all.tp_track, all.fp_track, all.positives);
+  std::printf("overall: F1 detect %.4f track %.4f\n", f1_d, f1_t);
+  EXPECT_GE(f1_t, f1_d - 1e-9);
+}
+
 }  // namespace
 }  // namespace deck

@@ -87,7 +87,7 @@ struct DeckTrackerParams {
   /// of its in-image normals, [0, 1] (0: coast blindly), and keep at least
   /// `coast_min_inside_fraction` of its normals in the image, [0, 1]. Otherwise the track is
   /// lost at once (the deck left the view), which avoids predictions on empty frames.
-  double coast_min_support = 0.3;
+  double coast_min_support = 0.5;
   double coast_min_inside_fraction = 0.25;
   /// On a detected frame, report the (refined) measurement itself rather than the filter's
   /// posterior. On sparse or jumpy frame sequences the constant-velocity posterior lags behind
