@@ -3,7 +3,8 @@
 // Frames: every frame of every sequence under $DECK_DATASET_DIR (default: the configured
 // shared MBZIRC folder), decoded once to grayscale. Each benchmark iteration processes ONE
 // frame (cycling through all of them), so the reported time is the mean per frame; the
-// full-frame benchmark also reports the median and p99 over frames and per-stage medians.
+// full-frame benchmark also reports the median and p99 over frames (wall and thread CPU time)
+// and per-stage medians.
 // Run single-threaded: the detector itself never spawns threads.
 #include <benchmark/benchmark.h>
 #include <dirent.h>
@@ -11,7 +12,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,26 @@ const std::vector<cv::Mat>& Frames() {
   return frames;
 }
 
+// The frames reduced 2x2 (what the ellipse stages see with the default downscale = 2).
+const std::vector<cv::Mat>& HalfFrames() {
+  static const std::vector<cv::Mat> half = [] {
+    std::vector<cv::Mat> h;
+    for (const cv::Mat& f : Frames()) {
+      cv::Mat r;
+      cv::resize(f, r, cv::Size(f.cols / 2, f.rows / 2), 0, 0, cv::INTER_AREA);
+      h.push_back(r);
+    }
+    return h;
+  }();
+  return half;
+}
+
+double ThreadCpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 deck::ImageView View(const cv::Mat& m) {
   return deck::ImageView(m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step));
 }
@@ -83,9 +106,7 @@ deck::EllipseDetectorParams DeckEllipseParams() {
   return e;
 }
 
-void BM_Edges_SobelNmsHysteresis(benchmark::State& state) {
-  if (!NeedFrames(state)) return;
-  const auto& frames = Frames();
+void RunEdges(benchmark::State& state, const std::vector<cv::Mat>& frames) {
   deck::EdgeExtractor edges(DeckEllipseParams().edges);
   size_t i = 0;
   for (auto _ : state) {
@@ -94,12 +115,20 @@ void BM_Edges_SobelNmsHysteresis(benchmark::State& state) {
     benchmark::DoNotOptimize(edges.points().data());
   }
 }
-BENCHMARK(BM_Edges_SobelNmsHysteresis)->Unit(benchmark::kMillisecond);
+// Edge stage on the 2x2-reduced frames (the default pipeline) and on full frames (fallback).
+void BM_Edges_HalfRes(benchmark::State& state) {
+  if (NeedFrames(state)) RunEdges(state, HalfFrames());
+}
+BENCHMARK(BM_Edges_HalfRes)->Unit(benchmark::kMillisecond);
+void BM_Edges_FullRes(benchmark::State& state) {
+  if (NeedFrames(state)) RunEdges(state, Frames());
+}
+BENCHMARK(BM_Edges_FullRes)->Unit(benchmark::kMillisecond);
 
 // Arc extraction and grouping on precomputed edges (only the stage itself is timed).
-void BM_Arcs_SplitChains(benchmark::State& state) {
+void BM_Arcs_SplitChainsHalfRes(benchmark::State& state) {
   if (!NeedFrames(state)) return;
-  const auto& frames = Frames();
+  const auto& frames = HalfFrames();
   const deck::EllipseDetectorParams p = DeckEllipseParams();
   std::vector<deck::EdgeExtractor> edges;
   const size_t n = std::min<size_t>(frames.size(), 200);
@@ -116,11 +145,11 @@ void BM_Arcs_SplitChains(benchmark::State& state) {
     benchmark::DoNotOptimize(arcs.arcs().data());
   }
 }
-BENCHMARK(BM_Arcs_SplitChains)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Arcs_SplitChainsHalfRes)->Unit(benchmark::kMillisecond);
 
-void BM_Grouping_SinglesAndPairs(benchmark::State& state) {
+void BM_Grouping_SinglesAndPairsHalfRes(benchmark::State& state) {
   if (!NeedFrames(state)) return;
-  const auto& frames = Frames();
+  const auto& frames = HalfFrames();
   const deck::EllipseDetectorParams p = DeckEllipseParams();
   std::vector<std::vector<deck::Arc>> arcs;
   const size_t n = std::min<size_t>(frames.size(), 200);
@@ -139,7 +168,7 @@ void BM_Grouping_SinglesAndPairs(benchmark::State& state) {
     benchmark::DoNotOptimize(grouper.groups().data());
   }
 }
-BENCHMARK(BM_Grouping_SinglesAndPairs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Grouping_SinglesAndPairsHalfRes)->Unit(benchmark::kMillisecond);
 
 // Full ellipse detector (edges .. validation), dark-inside ellipses as the deck detector uses.
 void BM_Ellipses_DarkInside(benchmark::State& state) {
@@ -185,20 +214,23 @@ void BM_Detector_FullFrame(benchmark::State& state) {
   deck::DeckDetector det;
   // Warm-up: one pass so buffers reach their working size.
   for (const cv::Mat& m : frames) det.Detect(View(m));
-  std::vector<double> total, edges, arcs, grouping, fitting, validation, verify;
+  std::vector<double> total, cpu, edges, arcs, grouping, fitting, validation, verify;
   const size_t cap = 1 << 16;
-  for (auto* v : {&total, &edges, &arcs, &grouping, &fitting, &validation, &verify})
+  for (auto* v : {&total, &cpu, &edges, &arcs, &grouping, &fitting, &validation, &verify})
     v->reserve(cap);
   size_t i = 0;
   for (auto _ : state) {
     const cv::Mat& m = frames[i++ % frames.size()];
     deck::DetectionStats s;
+    const double c0 = ThreadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(det.Detect(View(m), &s));
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double cms = ThreadCpuMs() - c0;
     if (total.size() < cap) {
       total.push_back(ms);
+      cpu.push_back(cms);
       edges.push_back(s.edges_ms);
       arcs.push_back(s.arcs_ms);
       grouping.push_back(s.grouping_ms);
@@ -209,6 +241,9 @@ void BM_Detector_FullFrame(benchmark::State& state) {
   }
   state.counters["median_ms"] = Percentile(total, 0.5);
   state.counters["p99_ms"] = Percentile(total, 0.99);
+  // Thread CPU time per frame: the same statistics without time spent preempted (shared host).
+  state.counters["cpu_median_ms"] = Percentile(cpu, 0.5);
+  state.counters["cpu_p99_ms"] = Percentile(cpu, 0.99);
   state.counters["edges_ms"] = Percentile(edges, 0.5);
   state.counters["arcs_ms"] = Percentile(arcs, 0.5);
   state.counters["grouping_ms"] = Percentile(grouping, 0.5);

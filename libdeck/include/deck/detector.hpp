@@ -47,6 +47,9 @@ struct DeckDetectorParams {
   /// edge pixels (dense texture such as grass, where the full-resolution pass costs several
   /// ms and rarely finds a deck the reduced pass missed). Range (0, 1]; 1 = always.
   double fallback_max_edge_fraction = 0.12;
+  /// Arc groups fitted by the fallback pass (bounds its cost; the reduced pass uses
+  /// ellipses.grouping.max_groups). Range >= 1.
+  int fallback_max_groups = 60;
   /// Refit border-cut decks jointly with the inner edge of the ring (concentric ellipses).
   bool ring_refine = true;
   /// The landing pattern (default MBZIRC; the thin gascola variant passes too).

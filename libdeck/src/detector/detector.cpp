@@ -20,6 +20,7 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
     return fail("min_confidence must be in [0, 1]");
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
   if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
+  if (!(fallback_max_groups >= 1)) return fail("fallback_max_groups must be >= 1");
   if (!(fallback_max_edge_fraction > 0 && fallback_max_edge_fraction <= 1))
     return fail("fallback_max_edge_fraction must be in (0, 1]");
   EllipseDetectorParams e = ellipses;
@@ -63,6 +64,7 @@ EllipseDetectorParams StageParams(const DeckDetectorParams& p) {
 EllipseDetectorParams FullResParams(const DeckDetectorParams& p) {
   EllipseDetectorParams e = StageParams(p);
   e.downscale = 1;
+  e.grouping.max_groups = std::min(e.grouping.max_groups, p.fallback_max_groups);
   return e;
 }
 

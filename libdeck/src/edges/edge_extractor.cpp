@@ -42,24 +42,39 @@ inline int DirClass(int gx, int gy) {
   return ((gx ^ gy) >= 0) ? 2 : 3;
 }
 
+// One row of the 3x3 Sobel (x in [1, w-2]); separate function so that the restrict
+// qualifiers let the compiler vectorise it.
+void SobelRow(const std::uint8_t* __restrict r0, const std::uint8_t* __restrict r1,
+              const std::uint8_t* __restrict r2, std::int16_t* __restrict gxr,
+              std::int16_t* __restrict gyr, std::uint16_t* __restrict mr, int w) {
+  for (int x = 1; x < w - 1; ++x) {
+    const int gx = (r0[x + 1] - r0[x - 1]) + 2 * (r1[x + 1] - r1[x - 1]) + (r2[x + 1] - r2[x - 1]);
+    const int gy = (r2[x - 1] + 2 * r2[x] + r2[x + 1]) - (r0[x - 1] + 2 * r0[x] + r0[x + 1]);
+    gxr[x] = static_cast<std::int16_t>(gx);
+    gyr[x] = static_cast<std::int16_t>(gy);
+    mr[x] = static_cast<std::uint16_t>((gx < 0 ? -gx : gx) + (gy < 0 ? -gy : gy));
+  }
+}
+
 }  // namespace
 
 void EdgeExtractor::Smooth(const ImageView& image) {
   // Separable binomial [1 2 1] / 4 in both directions; the outer ring of pixels is copied.
   const int w = roi_.width, h = roi_.height;
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* r = image.row(roi_.y + y) + roi_.x;
-    std::uint16_t* t = tmp_.data() + static_cast<size_t>(y) * w;
+    const std::uint8_t* __restrict r = image.row(roi_.y + y) + roi_.x;
+    std::uint16_t* __restrict t = tmp_.data() + static_cast<size_t>(y) * w;
     t[0] = static_cast<std::uint16_t>(4 * r[0]);
     for (int x = 1; x < w - 1; ++x)
       t[x] = static_cast<std::uint16_t>(r[x - 1] + 2 * r[x] + r[x + 1]);
     t[w - 1] = static_cast<std::uint16_t>(4 * r[w - 1]);
   }
   for (int y = 0; y < h; ++y) {
-    const std::uint16_t* a = tmp_.data() + static_cast<size_t>(y > 0 ? y - 1 : y) * w;
-    const std::uint16_t* b = tmp_.data() + static_cast<size_t>(y) * w;
-    const std::uint16_t* c = tmp_.data() + static_cast<size_t>(y < h - 1 ? y + 1 : y) * w;
-    std::uint8_t* o = smooth_.data() + static_cast<size_t>(y) * w;
+    const std::uint16_t* __restrict a = tmp_.data() + static_cast<size_t>(y > 0 ? y - 1 : y) * w;
+    const std::uint16_t* __restrict b = tmp_.data() + static_cast<size_t>(y) * w;
+    const std::uint16_t* __restrict c =
+        tmp_.data() + static_cast<size_t>(y < h - 1 ? y + 1 : y) * w;
+    std::uint8_t* __restrict o = smooth_.data() + static_cast<size_t>(y) * w;
     for (int x = 0; x < w; ++x) o[x] = static_cast<std::uint8_t>((a[x] + 2 * b[x] + c[x] + 8) >> 4);
   }
 }
@@ -68,9 +83,9 @@ void EdgeExtractor::Gradients(const ImageView& image) {
   const int w = roi_.width, h = roi_.height;
   // Borders of the ROI get zero gradient (never edges).
   for (int y = 0; y < h; ++y) {
-    std::int16_t* gxr = dx_.data() + static_cast<size_t>(y) * w;
-    std::int16_t* gyr = dy_.data() + static_cast<size_t>(y) * w;
-    std::uint16_t* mr = mag_.data() + static_cast<size_t>(y) * w;
+    std::int16_t* __restrict gxr = dx_.data() + static_cast<size_t>(y) * w;
+    std::int16_t* __restrict gyr = dy_.data() + static_cast<size_t>(y) * w;
+    std::uint16_t* __restrict mr = mag_.data() + static_cast<size_t>(y) * w;
     const int iy = roi_.y + y;
     if (y == 0 || y == h - 1) {
       std::fill(gxr, gxr + w, 0);
@@ -78,9 +93,9 @@ void EdgeExtractor::Gradients(const ImageView& image) {
       std::fill(mr, mr + w, 0);
       continue;
     }
-    const std::uint8_t* r0;
-    const std::uint8_t* r1;
-    const std::uint8_t* r2;
+    const std::uint8_t* __restrict r0;
+    const std::uint8_t* __restrict r1;
+    const std::uint8_t* __restrict r2;
     if (params_.presmooth) {
       r1 = smooth_.data() + static_cast<size_t>(y) * w;
       r0 = r1 - w;
@@ -92,14 +107,7 @@ void EdgeExtractor::Gradients(const ImageView& image) {
     }
     gxr[0] = gyr[0] = 0;
     mr[0] = 0;
-    for (int x = 1; x < w - 1; ++x) {
-      const int gx =
-          (r0[x + 1] - r0[x - 1]) + 2 * (r1[x + 1] - r1[x - 1]) + (r2[x + 1] - r2[x - 1]);
-      const int gy = (r2[x - 1] + 2 * r2[x] + r2[x + 1]) - (r0[x - 1] + 2 * r0[x] + r0[x + 1]);
-      gxr[x] = static_cast<std::int16_t>(gx);
-      gyr[x] = static_cast<std::int16_t>(gy);
-      mr[x] = static_cast<std::uint16_t>(std::abs(gx) + std::abs(gy));
-    }
+    SobelRow(r0, r1, r2, gxr, gyr, mr, w);
     gxr[w - 1] = gyr[w - 1] = 0;
     mr[w - 1] = 0;
   }
