@@ -32,7 +32,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(DeckHelpers)
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Found here, once, so that their imported targets are visible to every folder.
 find_package(Ceres REQUIRED)
