@@ -51,6 +51,15 @@ inline bool OnInnerSide(const Arc& a, const Arc& b, float tol) {
 }  // namespace
 
 void ArcGrouper::Group(const std::vector<Arc>& arcs, int polarity, GroupStats* stats) noexcept {
+  try {
+    Run(arcs, polarity, stats);
+  } catch (...) {  // std::bad_alloc only: propose nothing
+    groups_.clear();
+    if (stats) *stats = GroupStats();
+  }
+}
+
+void ArcGrouper::Run(const std::vector<Arc>& arcs, int polarity, GroupStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   groups_.clear();
   pairs_.clear();

@@ -74,6 +74,7 @@ struct DeckDetector::Impl {
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
   internal::RingRefineBuffers ring_buf;
+  DeckDetection Run(const ImageView& image, const RectI& roi, DetectionStats* stats);
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
         ellipses(StageParams(p)),
@@ -123,28 +124,39 @@ DeckDetection DeckDetector::Detect(const ImageView& image, DetectionStats* stats
 
 DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
                                    DetectionStats* stats) noexcept {
+  if (stats) *stats = DetectionStats();
+  if (image.empty() || image.width < 8 || image.height < 8 || image.stride_bytes < image.width)
+    return DeckDetection();
+  try {
+    return impl_->Run(image, roi, stats);
+  } catch (...) {  // only std::bad_alloc can reach here; a bad frame is "not found"
+    if (stats) *stats = DetectionStats();
+    return DeckDetection();
+  }
+}
+
+DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
+                                      DetectionStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   DeckDetection best;
-  if (stats) *stats = DetectionStats();
-  if (image.empty() || image.width < 8 || image.height < 8) return best;
   EllipseDetectorStats es;
-  const std::vector<ScoredEllipse>& cands = impl_->ellipses.Detect(image, roi, &es);
+  const std::vector<ScoredEllipse>& cands = ellipses.Detect(image, roi, &es);
   auto tv = std::chrono::steady_clock::now();
-  int verified = impl_->VerifyCandidates(image, cands, &best);
+  int verified = VerifyCandidates(image, cands, &best);
   double verify_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
   bool fallback = false;
-  const double reduced_px = static_cast<double>(image.width) * image.height /
-                            (impl_->params.ellipses.downscale * impl_->params.ellipses.downscale);
-  const bool cluttered =
-      es.edges.edge_pixels > impl_->params.fallback_max_edge_fraction * reduced_px;
-  if (!best.found && impl_->params.full_res_fallback && impl_->params.ellipses.downscale > 1 &&
-      !cluttered) {
+  const int rw = std::min(image.width, roi.x + roi.width) - std::max(0, roi.x);
+  const int rh = std::min(image.height, roi.y + roi.height) - std::max(0, roi.y);
+  const double reduced_px = static_cast<double>(std::max(0, rw)) * std::max(0, rh) /
+                            (params.ellipses.downscale * params.ellipses.downscale);
+  const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * reduced_px;
+  if (!best.found && params.full_res_fallback && params.ellipses.downscale > 1 && !cluttered) {
     fallback = true;
     EllipseDetectorStats fs;
-    const std::vector<ScoredEllipse>& c2 = impl_->ellipses_full.Detect(image, roi, &fs);
+    const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(image, roi, &fs);
     tv = std::chrono::steady_clock::now();
-    verified += impl_->VerifyCandidates(image, c2, &best);
+    verified += VerifyCandidates(image, c2, &best);
     verify_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
     es.edges.ms += fs.edges.ms;
@@ -157,9 +169,9 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   if (best.found) {
     best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
     // Border-cut decks: refit the outer edge jointly with the ring's inner edge.
-    if (best.border_cut && impl_->params.ring_refine) {
+    if (best.border_cut && params.ring_refine) {
       const double r_hi = std::min(0.985, 1.0 - 1.5 / std::max(1.0, best.ellipse.b));
-      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &impl_->ring_buf);
+      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf);
     }
   }
   if (stats) {

@@ -51,8 +51,23 @@ double StrongestStep(const ImageView& im, double x0, double y0, double x1, doubl
 }
 }  // namespace
 
+namespace {
+bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
+                    RingRefineBuffers* buf);
+}  // namespace
+
 bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
                 RingRefineBuffers* buf) noexcept {
+  try {
+    return RingRefineImpl(im, e_io, r_min, r_max, buf);
+  } catch (...) {  // std::bad_alloc only: keep the ellipse as it is
+    return false;
+  }
+}
+
+namespace {
+bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
+                    RingRefineBuffers* buf) {
   const Ellipse e = *e_io;
   buf->outer.clear();
   buf->inner.clear();
@@ -115,5 +130,6 @@ bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
   *e_io = out;
   return true;
 }
+}  // namespace
 
 }  // namespace deck::internal

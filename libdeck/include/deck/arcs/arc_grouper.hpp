@@ -56,6 +56,7 @@ class ArcGrouper {
   const GroupParams& params() const { return params_; }
 
  private:
+  void Run(const std::vector<Arc>& arcs, int polarity, GroupStats* stats);
   GroupParams params_;
   std::vector<int> order_;
   std::vector<std::pair<float, ArcGroup>> pairs_;
