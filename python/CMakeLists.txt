@@ -11,11 +11,12 @@ pybind11_add_module(_deck MODULE
   src/bind_io.cpp
   src/bind_eval.cpp
   src/bind_refine.cpp
+  src/bind_track.cpp
   src/bind_servo.cpp
   src/bind_mission.cpp
   src/bind_synth.cpp
 )
-target_link_libraries(_deck PRIVATE deck::core deck::detector deck::io deck::refine deck::servo
+target_link_libraries(_deck PRIVATE deck::core deck::detector deck::io deck::refine deck::track deck::servo
                                     deck::mission deck::synth opencv_core opencv_imgproc)
 target_compile_definitions(_deck PRIVATE DECK_VERSION_STRING="${PROJECT_VERSION}")
 deck_set_warnings(_deck)

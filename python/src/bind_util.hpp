@@ -26,6 +26,7 @@ void BindDetector(py::module_& m);
 void BindIo(py::module_& m);
 void BindEval(py::module_& m);
 void BindRefine(py::module_& m);
+void BindTrack(py::module_& m);
 void BindServo(py::module_& m);
 void BindMission(py::module_& m);
 void BindSynth(py::module_& m);

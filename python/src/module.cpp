@@ -272,6 +272,7 @@ PYBIND11_MODULE(_deck, m) {
   BindIo(m);
   BindEval(m);
   BindRefine(m);
+  BindTrack(m);
   py::module_ servo = m.def_submodule("servo", "Image-based visual servoing and the gimbal law.");
   BindServo(servo);
   py::module_ mission =

@@ -9,7 +9,7 @@ import typing
 from . import servo
 from . import mission
 from . import synth
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -2645,6 +2645,503 @@ class EllipseRefiner:
         """
     @property
     def params(self) -> EllipseRefinerParams:
+        ...
+class EllipseFilterParams:
+    """
+    Constant-velocity Kalman filter on (cx, cy, a, b, theta).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('center_accel_px_s2', 'axis_accel_px_s2', 'angle_accel_rad_s2', 'center_sigma_px', 'axis_sigma_px', 'angle_sigma_rad', 'angle_roundness_rad_px', 'init_rate_sigma_px_s', 'init_angle_rate_sigma_rad_s', 'max_dt_s')
+    def __copy__(self) -> EllipseFilterParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EllipseFilterParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, center_accel_px_s2: float = ..., axis_accel_px_s2: float = ..., angle_accel_rad_s2: float = ..., center_sigma_px: float = ..., axis_sigma_px: float = ..., angle_sigma_rad: float = ..., angle_roundness_rad_px: float = ..., init_rate_sigma_px_s: float = ..., init_angle_rate_sigma_rad_s: float = ..., max_dt_s: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def angle_accel_rad_s2(self) -> float:
+        """
+        process noise, rad/s^2
+        """
+    @angle_accel_rad_s2.setter
+    def angle_accel_rad_s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def angle_roundness_rad_px(self) -> float:
+        """
+        angle noise growth for near-circles
+        """
+    @angle_roundness_rad_px.setter
+    def angle_roundness_rad_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def angle_sigma_rad(self) -> float:
+        """
+        measurement noise, rad
+        """
+    @angle_sigma_rad.setter
+    def angle_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def axis_accel_px_s2(self) -> float:
+        """
+        process noise, px/s^2
+        """
+    @axis_accel_px_s2.setter
+    def axis_accel_px_s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def axis_sigma_px(self) -> float:
+        """
+        measurement noise, px
+        """
+    @axis_sigma_px.setter
+    def axis_sigma_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_accel_px_s2(self) -> float:
+        """
+        process noise, px/s^2
+        """
+    @center_accel_px_s2.setter
+    def center_accel_px_s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_sigma_px(self) -> float:
+        """
+        measurement noise, px
+        """
+    @center_sigma_px.setter
+    def center_sigma_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def init_angle_rate_sigma_rad_s(self) -> float:
+        ...
+    @init_angle_rate_sigma_rad_s.setter
+    def init_angle_rate_sigma_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def init_rate_sigma_px_s(self) -> float:
+        ...
+    @init_rate_sigma_px_s.setter
+    def init_rate_sigma_px_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_dt_s(self) -> float:
+        """
+        longest prediction step, s (larger gaps use it)
+        """
+    @max_dt_s.setter
+    def max_dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DeckTrackerParams:
+    """
+    Tracker parameters (the commonly tuned fields are bound; the others keep their C++ defaults, see deck/track/deck_tracker.hpp).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('detector', 'filter', 'gate_mahalanobis_sq', 'max_coast_frames', 'reacquire_after_outliers', 'roi_scale', 'roi_margin_px', 'roi_sigmas', 'roi_max_area_fraction', 'fast_path', 'refine', 'refiner')
+    def __copy__(self) -> DeckTrackerParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckTrackerParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, detector: DeckDetectorParams = ..., filter: EllipseFilterParams = ..., gate_mahalanobis_sq: float = ..., max_coast_frames: int = ..., reacquire_after_outliers: int = ..., roi_scale: float = ..., roi_margin_px: float = ..., roi_sigmas: float = ..., roi_max_area_fraction: float = ..., fast_path: bool = ..., refine: bool = ..., refiner: EllipseRefinerParams = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def detector(self) -> DeckDetectorParams:
+        """
+        DeckDetectorParams of the default source
+        """
+    @detector.setter
+    def detector(self, arg0: DeckDetectorParams) -> None:
+        ...
+    @property
+    def fast_path(self) -> bool:
+        """
+        ring-edge probe before any detector call
+        """
+    @fast_path.setter
+    def fast_path(self, arg0: bool) -> None:
+        ...
+    @property
+    def filter(self) -> EllipseFilterParams:
+        """
+        EllipseFilterParams
+        """
+    @filter.setter
+    def filter(self, arg0: EllipseFilterParams) -> None:
+        ...
+    @property
+    def gate_mahalanobis_sq(self) -> float:
+        """
+        gate on the squared Mahalanobis innovation (5 dof), > 0
+        """
+    @gate_mahalanobis_sq.setter
+    def gate_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_coast_frames(self) -> int:
+        """
+        missed frames coasted, [0, 1000]
+        """
+    @max_coast_frames.setter
+    def max_coast_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reacquire_after_outliers(self) -> int:
+        """
+        [0, 100]
+        """
+    @reacquire_after_outliers.setter
+    def reacquire_after_outliers(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine(self) -> bool:
+        """
+        refine accepted detections with EllipseRefiner
+        """
+    @refine.setter
+    def refine(self, arg0: bool) -> None:
+        ...
+    @property
+    def refiner(self) -> EllipseRefinerParams:
+        """
+        EllipseRefinerParams
+        """
+    @refiner.setter
+    def refiner(self, arg0: EllipseRefinerParams) -> None:
+        ...
+    @property
+    def roi_margin_px(self) -> float:
+        """
+        >= 0
+        """
+    @roi_margin_px.setter
+    def roi_margin_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roi_max_area_fraction(self) -> float:
+        """
+        (0, 1]
+        """
+    @roi_max_area_fraction.setter
+    def roi_max_area_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roi_scale(self) -> float:
+        """
+        >= 1
+        """
+    @roi_scale.setter
+    def roi_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roi_sigmas(self) -> float:
+        """
+        >= 0
+        """
+    @roi_sigmas.setter
+    def roi_sigmas(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TrackStatus:
+    """
+    Members:
+    
+      DETECTED : a gated detection updated the track
+    
+      PREDICTED : coasting on the prediction
+    
+      LOST : no track
+    """
+    DETECTED: typing.ClassVar[TrackStatus]
+    LOST: typing.ClassVar[TrackStatus]
+    PREDICTED: typing.ClassVar[TrackStatus]
+    __members__: typing.ClassVar[dict[str, TrackStatus]]
+    @typing.overload
+    def __eq__(self, other: TrackStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: TrackStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class TrackedDeck:
+    """
+    Per-frame tracker output.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'time_ms')
+    fast_path: bool
+    full_frame_searched: bool
+    reacquired: bool
+    refined: bool
+    roi_searched: bool
+    def __copy__(self) -> TrackedDeck:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> TrackedDeck:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., time_ms: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def covariance_matrix(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The covariance as a 5x5 array.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def age_frames(self) -> int:
+        ...
+    @age_frames.setter
+    def age_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_valid(self) -> bool:
+        """
+        deck centre estimate available
+        """
+    @center_valid.setter
+    def center_valid(self, arg0: bool) -> None:
+        ...
+    @property
+    def center_x_px(self) -> float:
+        ...
+    @center_x_px.setter
+    def center_x_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_y_px(self) -> float:
+        ...
+    @center_y_px.setter
+    def center_y_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def covariance(self) -> typing.Annotated[list[float], "FixedSize(25)"]:
+        """
+        25 values, row-major 5x5 covariance of (cx, cy, a, b, theta)
+        """
+    @covariance.setter
+    def covariance(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(25)"]) -> None:
+        ...
+    @property
+    def detection(self) -> DeckDetection:
+        """
+        accepted raw DeckDetection (found=False if none)
+        """
+    @detection.setter
+    def detection(self, arg0: DeckDetection) -> None:
+        ...
+    @property
+    def ellipse(self) -> Ellipse:
+        """
+        outer ring ellipse, canonical (unless LOST)
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: Ellipse) -> None:
+        ...
+    @property
+    def innovation_mahalanobis_sq(self) -> float:
+        ...
+    @innovation_mahalanobis_sq.setter
+    def innovation_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def missed_frames(self) -> int:
+        ...
+    @missed_frames.setter
+    def missed_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roi(self) -> RectI:
+        """
+        RectI searched
+        """
+    @roi.setter
+    def roi(self, arg0: RectI) -> None:
+        ...
+    @property
+    def status(self) -> TrackStatus:
+        """
+        TrackStatus
+        """
+    @status.setter
+    def status(self, arg0: TrackStatus) -> None:
+        ...
+    @property
+    def time_ms(self) -> float:
+        """
+        wall time of this call, ms
+        """
+    @time_ms.setter
+    def time_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TrackerCounters:
+    """
+    Counters since reset.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions')
+    def __copy__(self) -> TrackerCounters:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> TrackerCounters:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def acquisitions(self) -> int:
+        ...
+    @acquisitions.setter
+    def acquisitions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detected(self) -> int:
+        ...
+    @detected.setter
+    def detected(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fast_hits(self) -> int:
+        ...
+    @fast_hits.setter
+    def fast_hits(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames(self) -> int:
+        ...
+    @frames.setter
+    def frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def full_searches(self) -> int:
+        ...
+    @full_searches.setter
+    def full_searches(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_rejections(self) -> int:
+        ...
+    @gate_rejections.setter
+    def gate_rejections(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lost(self) -> int:
+        ...
+    @lost.setter
+    def lost(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def predicted(self) -> int:
+        ...
+    @predicted.setter
+    def predicted(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roi_searches(self) -> int:
+        ...
+    @roi_searches.setter
+    def roi_searches(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_losses(self) -> int:
+        ...
+    @track_losses.setter
+    def track_losses(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class DeckTracker:
+    """
+    Temporal tracking of the deck ellipse: feed frames in time order.
+    """
+    def __init__(self, params: DeckTrackerParams | None = None) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def track(self, image: typing.Any, t_s: typing.SupportsFloat | typing.SupportsIndex) -> TrackedDeck:
+        """
+        Next frame, taken at t_s (seconds, increasing).
+        """
+    @property
+    def counters(self) -> TrackerCounters:
+        ...
+    @property
+    def params(self) -> DeckTrackerParams:
         ...
 def _image_view_info(image: typing.Any) -> tuple[int, int, int, int, bool]:
     """
