@@ -36,6 +36,8 @@ struct SimOptions {
   bool apriltag = false;
   double min_landed_rate = -1.0;
   int plot_runs = 12;
+  double lambda = -1.0, landing_pitch_deg = 1e9, touchdown_height_m = -1.0;
+  bool gimbal_track_always = false;
 };
 
 nlohmann::json QuantilesJson(const deck::sim::Quantiles& q) {
@@ -261,6 +263,11 @@ int RunSim(const SimOptions& o) {
   p.pipeline.use_measured_delay = o.measured_delay;
   p.randomize = !o.no_randomize;
   p.camera.apriltag_placeholder = o.apriltag;
+  if (o.lambda > 0) p.pipeline.ibvs.lambda = o.lambda;
+  if (o.landing_pitch_deg < 1e8)
+    p.pipeline.ibvs.landing_gimbal.pitch_rad = o.landing_pitch_deg * M_PI / 180.0;
+  if (o.touchdown_height_m > 0) p.pipeline.mission.touchdown_height_m = o.touchdown_height_m;
+  if (o.gimbal_track_always) p.pipeline.gimbal_mode = deck::sim::GimbalMode::kTrackAlways;
   if (o.features == "points") {
     p.pipeline.ibvs.features = deck::IbvsFeatures::kFivePoints;
   } else if (o.features == "moments") {
@@ -401,6 +408,13 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                 "use the measured pipeline time as processing delay (not reproducible)");
   cmd->add_flag("--no-randomize", opt->no_randomize, "nominal scenario for every seed");
   cmd->add_flag("--apriltag", opt->apriltag, "draw an AprilTag-sized placeholder in the deck");
+  cmd->add_option("--lambda", opt->lambda, "IBVS gain, 1/s (default: the sim's tuned value)");
+  cmd->add_option("--landing-pitch-deg", opt->landing_pitch_deg,
+                  "gimbal pitch at the landing pose and during the servo phase, deg");
+  cmd->add_option("--touchdown-height", opt->touchdown_height_m,
+                  "nadir range that starts the final descent, m");
+  cmd->add_flag("--gimbal-track-always", opt->gimbal_track_always,
+                "paper's gimbal law in every state (default: fixed pitch from SERVO on)");
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
                   "exit 4 when the landed rate (lowest over a sweep) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });

@@ -217,16 +217,22 @@ bool PipelineParams::IsValid(std::string* why) const {
 ScenarioParams ScenarioParams::Default() {
   ScenarioParams p;
   IbvsParams& ib = p.pipeline.ibvs;
-  ib.lambda = 1.6;
+  ib.lambda = 5.0;
   ib.control_yaw = false;
   ib.landing_gimbal.pitch_rad = -80.0 * M_PI / 180.0;
+  // Descend no faster than this under IBVS: a UAV trailing a fast truck otherwise dives
+  // along the line of sight and loses the deck at a grazing angle.
+  ib.limits.max_vertical_m_s = 0.8;
   MissionParams& m = p.pipeline.mission;
   m.deck_ahead_at_trigger_m = -p.truck.deck_from_front_m;
   m.sensing_delay_s = 0.05;
   m.command_delay_s = 0.1;
   m.accel_m_s2 = 3.0;
+  m.catch_up_extra_speed_m_s = 2.5;
   m.blind_height_m = 1.2;
-  m.blind_periods = 15;
+  m.blind_periods = 10;
+  m.touchdown_height_m = 0.8;
+  m.touchdown_descent_m_s = 1.5;
   m.contact_height_m = p.uav.legs_below_body_m + 0.03;
   return p;
 }
@@ -527,7 +533,10 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
         const bool servo_phase = mo.state == MissionState::kServo ||
                                  mo.state == MissionState::kBlind ||
                                  mo.state == MissionState::kTouchdown;
-        if (PP.gimbal_mode == GimbalMode::kFixedInServo && servo_phase) {
+        // Over the vehicle: the nadir laser sees a surface well above the ground.
+        const bool over_truck = std::isfinite(laser_last[kNadirLaser]) &&
+                                laser_last[kNadirLaser] < -p_odom[2] - PP.gimbal_fix_above_ground_m;
+        if (PP.gimbal_mode == GimbalMode::kFixedInServo && servo_phase && over_truck) {
           gimbal_queue.emplace_back(t_out, ibp.landing_gimbal.pitch_rad);
         } else if (gc.ok) {
           gimbal_queue.emplace_back(t_out, gc.pitch_setpoint_rad);

@@ -99,7 +99,7 @@ struct UavParams {
 /// Stabilised pitch gimbal (Zenmuse X3-like), roll and yaw held at 0.
 struct GimbalSimParams {
   double max_rate_rad_s = 2.0;       ///< slew-rate limit of the pitch axis, rad/s, > 0
-  double hover_pitch_rad = -1.3;     ///< pitch while hovering (looking ahead-down), rad
+  double hover_pitch_rad = -1.5;     ///< pitch while hovering (nearly straight down), rad
   double encoder_noise_rad = 0.002;  ///< noise on the reported angle, rad, >= 0
   /// Camera centre in the body frame, m (also given to the IBVS as t_body_cam_m).
   std::array<double, 3> t_body_cam_m{0.10, 0.0, 0.10};
@@ -141,14 +141,19 @@ enum class GimbalMode {
   /// offset then lives in the gimbal angle, which the constant-L IBVS only corrects along
   /// the line of sight (the UAV trails the deck; see docs/sim.md).
   kTrackAlways,
-  /// The law acquires the deck (HOVER, CATCH_UP); from SERVO on the gimbal slews to the
-  /// IBVS landing pitch and stays there, so the image error carries the horizontal offset.
+  /// The law acquires and follows the deck (HOVER, CATCH_UP, and SERVO while chasing);
+  /// once in SERVO with the nadir laser on the vehicle
+  /// (`PipelineParams::gimbal_fix_above_ground_m`) the gimbal slews to the IBVS landing pitch
+  /// and stays there, so the image error carries the horizontal offset.
   kFixedInServo,
 };
 
 /// The pipeline under test and its timing model.
 struct PipelineParams {
   GimbalMode gimbal_mode = GimbalMode::kFixedInServo;
+  /// kFixedInServo: "over the vehicle" when the nadir range is this much shorter than the
+  /// odometry altitude, m, > 0.
+  double gimbal_fix_above_ground_m = 0.8;
   /// Use deck::DeckTracker (ROI, coasting); false: DeckDetector per frame.
   bool use_tracker = true;
   DeckTrackerParams tracker;
