@@ -87,5 +87,9 @@ if(TARGET deckbench)
   set_tests_properties(robustness_deckbench PROPERTIES LABELS "e2e;robustness")
 endif()
 
+# --- sim (owned by the sim module) ---------------------------------------------------------
+# Closed-loop regression on three fixed seeds (about 15 s on two busy cores).
+deck_test(truck_pass LIBS deck::sim LABELS sim)
+
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
