@@ -150,6 +150,12 @@ void BindDetector(py::module_& m) {
                 .field("polarity", &EllipseDetectorParams::polarity,
                        "Polarity.DARK_INSIDE, BRIGHT_INSIDE or ANY (as int)")
                 .field("max_results", &EllipseDetectorParams::max_results, "most ellipses returned")
+                .field("downscale", &EllipseDetectorParams::downscale,
+                       "stages run on the image reduced by 1 or 2 (results in full-image px)")
+                .field("full_res_refine", &EllipseDetectorParams::full_res_refine,
+                       "refit each result on full-resolution gradient maxima")
+                .field("refine_search_px", &EllipseDetectorParams::refine_search_px,
+                       "half-width of the full-resolution search, px, [1, 8]")
                 .done();
   AddValidity(ep);
 

@@ -906,14 +906,14 @@ class EllipseDetectorParams:
     The general-purpose ellipse detector's stages.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('edges', 'arcs', 'grouping', 'fit', 'validation', 'min_semi_minor_px', 'max_semi_major_px', 'polarity', 'max_results')
+    _fields: typing.ClassVar[tuple] = ('edges', 'arcs', 'grouping', 'fit', 'validation', 'min_semi_minor_px', 'max_semi_major_px', 'polarity', 'max_results', 'downscale', 'full_res_refine', 'refine_search_px')
     def __copy__(self) -> EllipseDetectorParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> EllipseDetectorParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, edges: EdgeParams = ..., arcs: ArcParams = ..., grouping: GroupParams = ..., fit: FitParams = ..., validation: ValidationParams = ..., min_semi_minor_px: float = ..., max_semi_major_px: float = ..., polarity: int = ..., max_results: int = ...) -> None:
+    def __init__(self, edges: EdgeParams = ..., arcs: ArcParams = ..., grouping: GroupParams = ..., fit: FitParams = ..., validation: ValidationParams = ..., min_semi_minor_px: float = ..., max_semi_major_px: float = ..., polarity: int = ..., max_results: int = ..., downscale: int = ..., full_res_refine: bool = ..., refine_search_px: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -940,6 +940,14 @@ class EllipseDetectorParams:
     def arcs(self, arg0: ArcParams) -> None:
         ...
     @property
+    def downscale(self) -> int:
+        """
+        stages run on the image reduced by 1 or 2 (results in full-image px)
+        """
+    @downscale.setter
+    def downscale(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def edges(self) -> EdgeParams:
         """
         EdgeParams
@@ -954,6 +962,14 @@ class EllipseDetectorParams:
         """
     @fit.setter
     def fit(self, arg0: FitParams) -> None:
+        ...
+    @property
+    def full_res_refine(self) -> bool:
+        """
+        refit each result on full-resolution gradient maxima
+        """
+    @full_res_refine.setter
+    def full_res_refine(self, arg0: bool) -> None:
         ...
     @property
     def grouping(self) -> GroupParams:
@@ -994,6 +1010,14 @@ class EllipseDetectorParams:
         """
     @polarity.setter
     def polarity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_search_px(self) -> float:
+        """
+        half-width of the full-resolution search, px, [1, 8]
+        """
+    @refine_search_px.setter
+    def refine_search_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def validation(self) -> ValidationParams:
