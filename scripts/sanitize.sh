@@ -8,12 +8,16 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build-asan}"
 start=$(date +%s)
 
-if [ ! -f "$build/build.ninja" ]; then
-  # -O1: fast enough to run the suite, keeps stacks readable; -g1: line tables only.
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DDECK_SANITIZE=ON \
-    -DDECK_BUILD_BENCH=OFF >/dev/null
-fi
+# Configured every run (idempotent; ninja rebuilds only what the flags change).
+# -O1: fast enough to run the suite, keeps stacks readable; -g1: line tables only.
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: under ASan, Eigen switches to its hand-made aligned malloc
+# (it sees __SANITIZE_ADDRESS__), while the prebuilt libceres uses plain malloc; Eigen objects
+# allocated in one and freed in the other (ceres::GradientChecker results) then corrupt the
+# heap. glibc's and ASan's malloc are both 16-byte aligned on x86-64, so the release-build
+# setting is right here too.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG -DEIGEN_MALLOC_ALREADY_ALIGNED=1" \
+  -DDECK_SANITIZE=ON -DDECK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"
 built=$(date +%s)
 

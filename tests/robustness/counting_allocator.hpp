@@ -62,6 +62,18 @@ class AllocCounter {
     return false;
 #endif
   }
+  /// Checks that the replacement is in effect (a count of 0 must mean "no allocation", not
+  /// "not hooked"): one operator new and one malloc are seen. Returns false otherwise.
+  static bool SelfTest() {
+    Start();
+    int* volatile p = new int(7);
+    void* volatile m = std::malloc(24);
+    Stop();
+    const bool ok = news() >= 1 && (!malloc_counted() || mallocs() >= 2);
+    delete p;
+    std::free(m);
+    return ok;
+  }
   /// Prints the recorded stacks to stderr (no allocation: backtrace_symbols_fd).
   static void PrintStacks() {
     for (int i = 0; i < stacks_; ++i) {

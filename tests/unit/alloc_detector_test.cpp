@@ -30,6 +30,10 @@ void ExpectNoAllocations(const char* what) {
     AllocCounter::PrintStacks();
 }
 
+TEST(AllocDetector, CounterSeesAllocations) {
+  EXPECT_TRUE(AllocCounter::SelfTest()) << "the replaced operator new / malloc is not in effect";
+}
+
 TEST(AllocDetector, NoHeapAllocationPerFrameOnceWarm) {
   const std::vector<cv::Mat> frames = test::SynthFrames(12, 11);
   ASSERT_EQ(frames.size(), 12u);

@@ -13,7 +13,7 @@ namespace {
 
 using test::AllocCounter;
 
-void Run(const std::vector<cv::Mat>& frames, const char* what) {
+void CountOverFrames(const std::vector<cv::Mat>& frames, const char* what) {
   DeckTracker tracker;
   double t = 0.0;
   int tracked = 0;
@@ -35,12 +35,16 @@ void Run(const std::vector<cv::Mat>& frames, const char* what) {
     AllocCounter::PrintStacks();
 }
 
+TEST(AllocTracker, CounterSeesAllocations) {
+  EXPECT_TRUE(AllocCounter::SelfTest()) << "the replaced operator new / malloc is not in effect";
+}
+
 TEST(AllocTracker, NoHeapAllocationPerFrameOnSmoothDescent) {
-  Run(test::SynthFrames(24, 5, /*close_range=*/true), "close-range descent");
+  CountOverFrames(test::SynthFrames(24, 5, /*close_range=*/true), "close-range descent");
 }
 
 TEST(AllocTracker, NoHeapAllocationPerFrameOnJumpyViews) {
-  Run(test::SynthFrames(16, 9), "independent views");
+  CountOverFrames(test::SynthFrames(16, 9), "independent views");
 }
 
 }  // namespace
