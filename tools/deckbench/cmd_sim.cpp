@@ -38,6 +38,8 @@ struct SimOptions {
   int plot_runs = 12;
   double lambda = -1.0, landing_pitch_deg = 1e9, touchdown_height_m = -1.0;
   bool gimbal_track_always = false;
+  std::string catch_up_switch;
+  double catch_up_accel = -1.0, catch_up_extra = -1.0;
 };
 
 nlohmann::json QuantilesJson(const deck::sim::Quantiles& q) {
@@ -267,6 +269,14 @@ int RunSim(const SimOptions& o) {
   if (o.landing_pitch_deg < 1e8)
     p.pipeline.ibvs.landing_gimbal.pitch_rad = o.landing_pitch_deg * M_PI / 180.0;
   if (o.touchdown_height_m > 0) p.pipeline.mission.touchdown_height_m = o.touchdown_height_m;
+  if (o.catch_up_switch == "vision")
+    p.pipeline.mission.catch_up_switch = deck::CatchUpSwitch::kVision;
+  if (o.catch_up_switch == "timed")
+    p.pipeline.mission.catch_up_switch = deck::CatchUpSwitch::kTimed;
+  if (o.catch_up_switch == "first")
+    p.pipeline.mission.catch_up_switch = deck::CatchUpSwitch::kFirst;
+  if (o.catch_up_accel > 0) p.pipeline.mission.accel_m_s2 = o.catch_up_accel;
+  if (o.catch_up_extra > 0) p.pipeline.mission.catch_up_extra_speed_m_s = o.catch_up_extra;
   if (o.gimbal_track_always) p.pipeline.gimbal_mode = deck::sim::GimbalMode::kTrackAlways;
   if (o.features == "points") {
     p.pipeline.ibvs.features = deck::IbvsFeatures::kFivePoints;
@@ -415,6 +425,11 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                   "nadir range that starts the final descent, m");
   cmd->add_flag("--gimbal-track-always", opt->gimbal_track_always,
                 "paper's gimbal law in every state (default: fixed pitch from SERVO on)");
+  cmd->add_option("--catch-up-switch", opt->catch_up_switch,
+                  "CATCH_UP -> SERVO hand-over: first | vision | timed");
+  cmd->add_option("--catch-up-accel", opt->catch_up_accel,
+                  "acceleration assumed by the timed hand-over, m/s^2");
+  cmd->add_option("--catch-up-extra", opt->catch_up_extra, "catch-up speed above the truck's, m/s");
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
                   "exit 4 when the landed rate (lowest over a sweep) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });

@@ -217,12 +217,14 @@ bool PipelineParams::IsValid(std::string* why) const {
 ScenarioParams ScenarioParams::Default() {
   ScenarioParams p;
   IbvsParams& ib = p.pipeline.ibvs;
-  ib.lambda = 5.0;
+  ib.lambda = 7.0;
   ib.control_yaw = false;
   ib.landing_gimbal.pitch_rad = -80.0 * M_PI / 180.0;
   // Descend no faster than this under IBVS: a UAV trailing a fast truck otherwise dives
   // along the line of sight and loses the deck at a grazing angle.
   ib.limits.max_vertical_m_s = 0.8;
+  // The pitch law may raise the camera to 20 deg below the horizon, not to grazing views.
+  p.pipeline.gimbal.max_pitch_rad = -0.35;
   MissionParams& m = p.pipeline.mission;
   m.deck_ahead_at_trigger_m = -p.truck.deck_from_front_m;
   m.sensing_delay_s = 0.05;
@@ -232,7 +234,7 @@ ScenarioParams ScenarioParams::Default() {
   m.blind_height_m = 1.2;
   m.blind_periods = 10;
   m.touchdown_height_m = 0.8;
-  m.touchdown_descent_m_s = 1.5;
+  m.touchdown_descent_m_s = 2.0;
   m.contact_height_m = p.uav.legs_below_body_m + 0.03;
   return p;
 }
@@ -540,6 +542,8 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
           gimbal_queue.emplace_back(t_out, ibp.landing_gimbal.pitch_rad);
         } else if (gc.ok) {
           gimbal_queue.emplace_back(t_out, gc.pitch_setpoint_rad);
+        } else if (td.status == TrackStatus::kLost && !servo_phase) {
+          gimbal_queue.emplace_back(t_out, P.gimbal.hover_pitch_rad);  // back to searching
         }
         busy_until = t_out;
         last_frame_t = t;
