@@ -7,7 +7,9 @@ width <= height; rows with all -1 are left out; one detection per frame):
 
   * findEllipses: cv.ximgproc.findEllipses (contrib), highest-score ellipse per frame.
     Python rows are (x, y, semi-major, semi-minor, score, angle_rad).
-  * canny_contours: Canny + findContours + fitEllipse, largest plausible ellipse.
+  * findEllipses_largest: the same, keeping its largest ellipse.
+  * canny_contours: Canny + findContours + fitEllipseAMS, the largest ellipse that fits its
+    contour well (median radial residual <= 3%) with a plausible size and aspect.
 
 and compares them with ours, read from a deckbench JSON (`deckbench eval ... --json F`).
 
@@ -54,25 +56,59 @@ def matches(det, truth):
             and abs(h - th) <= 0.1 * th), math.hypot(cx - tx, cy - ty)
 
 
-def find_ellipses(gray):
+def _find_ellipses_rows(gray):
     res = cv.ximgproc.findEllipses(gray, scoreThreshold=0.7, reliabilityThreshold=0.5,
                                    centerDistanceThreshold=0.05)
     if res is None or len(res) == 0:
         return None
-    rows = np.asarray(res).reshape(-1, 6)
-    x, y, a, b, score, ang = rows[int(np.argmax(rows[:, 4]))]
+    return np.asarray(res).reshape(-1, 6)
+
+
+def _row_to_det(row):
+    x, y, a, b, _score, ang = row
     return (float(x), float(y), 2.0 * float(a), 2.0 * float(b), math.degrees(float(ang)))
 
 
+def find_ellipses(gray):
+    rows = _find_ellipses_rows(gray)
+    return None if rows is None else _row_to_det(rows[int(np.argmax(rows[:, 4]))])
+
+
+def find_ellipses_largest(gray):
+    rows = _find_ellipses_rows(gray)
+    return None if rows is None else _row_to_det(rows[int(np.argmax(rows[:, 2] * rows[:, 3]))])
+
+
+def _fit_residual(points, ellipse):
+    """Median |r - 1| of contour points in the ellipse's normalised frame."""
+    (x, y), (w, h), ang = ellipse
+    if w <= 0 or h <= 0:
+        return float("inf")
+    t = math.radians(ang)
+    c, s = math.cos(t), math.sin(t)
+    p = points.reshape(-1, 2).astype(np.float64) - (x, y)
+    u = (c * p[:, 0] + s * p[:, 1]) / (w / 2)
+    v = (-s * p[:, 0] + c * p[:, 1]) / (h / 2)
+    return float(np.median(np.abs(np.hypot(u, v) - 1.0)))
+
+
 def canny_contours(gray):
+    """The common recipe: Canny, contours, fitEllipseAMS; keep the largest ellipse that fits
+    its contour well (median radial residual <= 3%) and has a plausible size and aspect."""
     edges = cv.Canny(gray, 50, 150)
     contours, _ = cv.findContours(edges, cv.RETR_LIST, cv.CHAIN_APPROX_NONE)
     best, best_area = None, 0.0
+    rows, cols = gray.shape
     for c in contours:
-        if len(c) < 20:
+        if len(c) < 30:
             continue
-        (x, y), (w, h), ang = cv.fitEllipse(c)
-        if min(w, h) < 12 or min(w, h) / max(w, h, 1e-9) < 0.3:
+        e = cv.fitEllipseAMS(c)
+        (x, y), (w, h), ang = e
+        if not (np.isfinite(w) and np.isfinite(h)) or min(w, h) < 12:
+            continue
+        if min(w, h) / max(w, h) < 0.3 or max(w, h) > 3 * max(rows, cols):
+            continue
+        if _fit_residual(c, e) > 0.03:
             continue
         if w * h > best_area:
             best_area, best = w * h, (x, y, w, h, ang)
@@ -130,6 +166,7 @@ def main():
     if not frames:
         sys.exit("no frames under " + args.dataset)
     results = [evaluate("findEllipses", find_ellipses, frames),
+               evaluate("findEllipses_largest", find_ellipses_largest, frames),
                evaluate("canny_contours", canny_contours, frames)]
     ours = None
     if args.ours_json:
@@ -138,14 +175,14 @@ def main():
         o = j["overall"]
         ours = {"name": "deck (ours)", "f1": o["f1"], "median_ms": o["latency_ms"]["median"]}
     print(f"frames: {len(frames)} (stride {args.stride})")
-    print(f"{'method':<16} {'F1':>7} {'median ms':>10} {'TP':>5} {'FP':>5} {'FN':>5} "
+    print(f"{'method':<22} {'F1':>7} {'median ms':>10} {'TP':>5} {'FP':>5} {'FN':>5} "
           f"{'ours faster x':>14}")
     for r in results:
         ratio = r["median_ms"] / ours["median_ms"] if ours else float("nan")
-        print(f"{r['name']:<16} {r['f1']:7.4f} {r['median_ms']:10.3f} {r['tp']:5d} "
+        print(f"{r['name']:<22} {r['f1']:7.4f} {r['median_ms']:10.3f} {r['tp']:5d} "
               f"{r['fp']:5d} {r['fn']:5d} {ratio:14.1f}")
     if ours:
-        print(f"{ours['name']:<16} {ours['f1']:7.4f} {ours['median_ms']:10.3f}")
+        print(f"{ours['name']:<22} {ours['f1']:7.4f} {ours['median_ms']:10.3f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"peers": results, "ours": ours}, f, indent=2)
