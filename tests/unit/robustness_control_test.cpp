@@ -2,8 +2,8 @@
 // and the mission multiplexer emit is finite and within its limits, whatever they are fed
 // (NaN, +-inf, huge and tiny values, time going backwards, a deck lost for long stretches).
 // Seeded: the same million inputs every run. Counts: 1,000,000 gimbal steps, 1,000,000
-// mission steps, 1,000,000 Saturate calls, 1,000,000 laser updates, 200,000 IBVS steps (each
-// IBVS step is a ViSP task update and pseudo-inverse, about 100x a gimbal step).
+// mission steps, 1,000,000 Saturate calls, 1,000,000 laser updates, 1,000,000 IBVS steps
+// (500,000 per feature set; a ViSP task update and pseudo-inverse, ~4 us each in release).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -124,7 +124,7 @@ TEST(RobustnessControl, IbvsCommandsAreFiniteAndWithinLimitsOrWithheld) {
     ASSERT_NE(ibvs, nullptr) << why;
     Adversary adv(features == IbvsFeatures::kFivePoints ? 4 : 5);
     long ok = 0;
-    for (int i = 0; i < 100000; ++i) {
+    for (int i = 0; i < 500000; ++i) {
       IbvsInput in;
       in.deck_px = adv.DeckEllipse();
       in.gimbal = GimbalAngles{adv.Coin(0.9) ? 0.0 : adv.Value(-0.5, 0.5), adv.Value(-1.6, 0.5),
@@ -143,7 +143,7 @@ TEST(RobustnessControl, IbvsCommandsAreFiniteAndWithinLimitsOrWithheld) {
           << "step " << i << " status " << ToString(c.status);
       ASSERT_TRUE(std::isfinite(c.error_norm) && std::isfinite(c.lambda)) << "step " << i;
     }
-    EXPECT_GT(ok, 10000) << "too few valid inputs: the test would prove little";
+    EXPECT_GT(ok, 50000) << "too few valid inputs: the test would prove little";
   }
 }
 

@@ -1,5 +1,5 @@
-// Bounded memory over a long run: 3000 frames (16 synthesized frames re-used) through one
-// detector and one tracker; the resident set may not grow after the warm-up. Under
+// Bounded memory over a long run: 3000 frames (400 under ASan) (16 synthesized frames re-used)
+// through one detector and one tracker; the resident set may not grow after the warm-up. Under
 // AddressSanitizer the allocator's quarantine makes RSS meaningless, so the RSS bound is
 // checked in the release build only; there LeakSanitizer (at exit) is the check instead.
 #include <gtest/gtest.h>
@@ -36,7 +36,11 @@ TEST(RobustnessMemory, LongRunKeepsBoundedMemory) {
   ASSERT_EQ(frames.size(), 16u);
   DeckDetector detector;
   DeckTracker tracker;
+#ifdef DECK_UNDER_ASAN
+  const int kFrames = 400, kWarm = 200;  // ~25 ms a frame under ASan; LeakSanitizer checks
+#else
   const int kFrames = 3000, kWarm = 200;
+#endif
   long rss_warm = 0;
   double t = 0.0;
   int found = 0;
