@@ -128,7 +128,7 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   if (image.empty() || image.width < 8 || image.height < 8 || image.stride_bytes < image.width)
     return DeckDetection();
   try {
-    return impl_->Run(image, roi, stats);
+    return impl_->Run(image, ClipToImage(roi, image.width, image.height), stats);
   } catch (...) {  // only std::bad_alloc can reach here; a bad frame is "not found"
     if (stats) *stats = DetectionStats();
     return DeckDetection();

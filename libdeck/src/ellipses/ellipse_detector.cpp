@@ -421,7 +421,8 @@ EllipseDetector& EllipseDetector::operator=(EllipseDetector&&) noexcept = defaul
 const std::vector<ScoredEllipse>& EllipseDetector::Detect(const ImageView& image, const RectI& roi,
                                                           EllipseDetectorStats* stats) noexcept {
   try {
-    impl_->Run(image, roi, stats);
+    // Clipped once here, so that no stage adds unclipped user coordinates.
+    impl_->Run(image, ClipToImage(roi, image.width, image.height), stats);
   } catch (...) {  // bad_alloc only; report nothing found
     impl_->results.clear();
   }

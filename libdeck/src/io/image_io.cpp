@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -93,7 +94,7 @@ Status VideoReader::Open(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return Status::Error(path + ": no such file");
   try {
-    if (!impl_->cap.open(path, cv::CAP_ANY))
+    if (!impl_->cap.open(path, cv::CAP_FFMPEG))
       return Status::Error(path + ": cannot open as video (unknown format or codec)");
   } catch (const cv::Exception& e) {
     return Status::Error(path + ": cannot open as video (" + e.what() + ")");
@@ -126,7 +127,10 @@ bool VideoReader::Next(cv::Mat* gray) {
 }
 
 int VideoReader::announced_frames() const {
-  return impl_->cap.isOpened() ? static_cast<int>(impl_->cap.get(cv::CAP_PROP_FRAME_COUNT)) : 0;
+  if (!impl_->cap.isOpened()) return 0;
+  // Containers can announce anything (a forged header gives -9e18): keep plausible counts only.
+  const double n = impl_->cap.get(cv::CAP_PROP_FRAME_COUNT);
+  return std::isfinite(n) && n >= 0 && n <= 1e9 ? static_cast<int>(n) : 0;
 }
 double VideoReader::fps() const {
   return impl_->cap.isOpened() ? impl_->cap.get(cv::CAP_PROP_FPS) : 0.0;

@@ -34,4 +34,17 @@ struct RectI {
   bool empty() const { return width <= 0 || height <= 0; }
 };
 
+/// The part of `roi` inside a width x height image (empty when they do not overlap). Computed
+/// in 64 bits, so any int rectangle is accepted without overflow.
+inline RectI ClipToImage(const RectI& roi, int width, int height) {
+  const long long x0 = roi.x < 0 ? 0 : roi.x, y0 = roi.y < 0 ? 0 : roi.y;
+  long long x1 = static_cast<long long>(roi.x) + roi.width;
+  long long y1 = static_cast<long long>(roi.y) + roi.height;
+  if (x1 > width) x1 = width;
+  if (y1 > height) y1 = height;
+  if (x1 <= x0 || y1 <= y0) return RectI{0, 0, 0, 0};
+  return RectI{static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0),
+               static_cast<int>(y1 - y0)};
+}
+
 }  // namespace deck
