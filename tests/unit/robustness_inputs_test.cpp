@@ -4,6 +4,7 @@
 // covered by dataset_test.cpp are referenced in the catalogue, not repeated here.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -266,34 +267,66 @@ TEST_F(BadInputs, AnnotationFileThatIsAFolderOrEmpty) {
   EXPECT_TRUE(Contains(d.problems[0].message, "has no row")) << d.problems[0].ToString();
 }
 
+// Runs `check` where a mode-000 folder is really unreadable: in this process when it has no
+// CAP_DAC_OVERRIDE, else (root, as in CI) in a child that first drops to user/group nobody.
+// Returns the check's result; a child that cannot drop privileges fails the test.
+int RunWithoutDacOverride(const fs::path& locked, int (*check)(const fs::path& root),
+                          const fs::path& root) {
+  if (access(locked.c_str(), R_OK) != 0) return check(root);
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (setgid(65534) != 0 || setuid(65534) != 0) _exit(90);
+    if (access(locked.c_str(), R_OK) == 0) _exit(91);  // still readable: cannot test
+    _exit(check(root));
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return 92;
+  return WEXITSTATUS(status);
+}
+
+// 0 when loading the locked sequence fails with a message naming it.
+int CheckLockedSequence(const fs::path& root) {
+  const fs::path seq = root / "locked";
+  Dataset d;
+  const Status s = LoadDataset({seq.string()}, &d);
+  if (s.ok()) return 1;
+  if (!Contains(s.message(), seq.string())) return 2;
+  if (!Contains(s.message(), "cannot read folder")) return 3;
+  return 0;
+}
+
+// 0 when a folder of sequences loads the readable one and reports the locked one.
+int CheckLockedSubSequence(const fs::path& root) {
+  Dataset d;
+  if (!LoadDataset({root.string()}, &d).ok()) return 1;
+  if (d.sequences.size() != 1u || d.sequences[0].name != "s1") return 2;
+  for (const Problem& p : d.problems)
+    if (Contains(p.file, "s2") && Contains(p.message, "cannot read folder")) return 0;
+  return 3;  // skipped without saying so
+}
+
 TEST_F(BadInputs, UnreadableFolderIsAnErrorNamingIt) {
   const fs::path seq = root_ / "locked";
   Jpeg(seq / "frame1.jpg", cv::Mat(36, 64, CV_8UC3, cv::Scalar(90, 90, 90)));
+  fs::permissions(root_, fs::perms::owner_all | fs::perms::others_exec | fs::perms::group_exec);
   ASSERT_EQ(chmod(seq.c_str(), 0), 0);
-  if (access(seq.c_str(), R_OK) == 0) {
-    // Root (CI) reads through mode 000: the folder is readable, so it must simply load.
-    Dataset d;
-    EXPECT_TRUE(LoadDataset({seq.string()}, &d).ok());
-    GTEST_SKIP() << "running with CAP_DAC_OVERRIDE (root): a mode-000 folder is still readable; "
-                    "checked that it loads, the unreadable case needs a non-root user";
-  }
-  Dataset d;
-  const Status s = LoadDataset({seq.string()}, &d);
-  EXPECT_FALSE(s.ok());
-  EXPECT_TRUE(Contains(s.message(), seq.string())) << s.message();
-  EXPECT_TRUE(Contains(s.message(), "cannot read folder")) << s.message();
+  EXPECT_EQ(RunWithoutDacOverride(seq, &CheckLockedSequence, root_), 0)
+      << "1: loaded, 2: message does not name the folder, 3: wrong message, 9x: could not "
+         "drop privileges";
+  chmod(seq.c_str(), 0755);
 }
 
 TEST_F(BadInputs, UnreadableSequenceInAFolderOfSequencesIsSkippedWithAProblem) {
   Jpeg(root_ / "s1" / "a.jpg", cv::Mat(36, 64, CV_8UC3, cv::Scalar(90, 90, 90)));
   Jpeg(root_ / "s2" / "b.jpg", cv::Mat(36, 64, CV_8UC3, cv::Scalar(90, 90, 90)));
+  fs::permissions(root_, fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec |
+                             fs::perms::group_read | fs::perms::group_exec);
+  fs::permissions(root_ / "s1",
+                  fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec);
   ASSERT_EQ(chmod((root_ / "s2").c_str(), 0), 0);
-  if (access((root_ / "s2").c_str(), R_OK) == 0)
-    GTEST_SKIP() << "running as root: a mode-000 folder is still readable";
-  Dataset d;
-  ASSERT_TRUE(LoadDataset({root_.string()}, &d).ok());
-  ASSERT_EQ(d.sequences.size(), 1u);
-  EXPECT_EQ(d.sequences[0].name, "s1");
+  EXPECT_EQ(RunWithoutDacOverride(root_ / "s2", &CheckLockedSubSequence, root_), 0);
+  chmod((root_ / "s2").c_str(), 0755);
 }
 
 // Writes `frames` MJPG frames of 64x48 to path (false when the encoder is missing).

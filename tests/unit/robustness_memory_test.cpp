@@ -3,7 +3,9 @@
 // AddressSanitizer the allocator's quarantine makes RSS meaningless, so the RSS bound is
 // checked in the release build only; there LeakSanitizer (at exit) is the check instead.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <cstdio>
 
 #include <fstream>
 #include <vector>
@@ -54,8 +56,9 @@ TEST(RobustnessMemory, LongRunKeepsBoundedMemory) {
   EXPECT_GT(found, kFrames / 4);
   EXPECT_EQ(tracker.counters().frames, kFrames);
 #ifdef DECK_UNDER_ASAN
-  GTEST_SKIP() << "RSS not meaningful under ASan (grew " << rss_end - rss_warm
-               << " KiB); leaks are checked by LeakSanitizer at exit";
+  // Under ASan the resident size says nothing (shadow memory, quarantine); this build checks
+  // the frame loop runs and LeakSanitizer checks for leaks at exit.
+  std::printf("RSS grew %ld KiB under ASan (not checked)\n", rss_end - rss_warm);
 #else
   // 2 MiB of slack for allocator noise; a 1 KiB leak per frame would add ~2.7 MiB.
   EXPECT_LT(rss_end - rss_warm, 2048) << "RSS grew from " << rss_warm << " KiB to " << rss_end

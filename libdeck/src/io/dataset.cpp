@@ -238,7 +238,12 @@ Status LoadDataset(const std::vector<std::string>& paths, Dataset* out) {
     for (const auto& sub : subdirs) {
       const std::string d = (fs::path(path) / sub).string();
       std::vector<std::string> sub_images;
-      if (!ListImages(d, &sub_images).ok() || sub_images.empty()) continue;
+      const Status ls = ListImages(d, &sub_images);
+      if (!ls.ok()) {
+        out->problems.push_back({d, 0, ls.message() + "; sequence skipped"});
+        continue;
+      }
+      if (sub_images.empty()) continue;
       Sequence seq;
       s = LoadSequence(d, &seq, &out->problems);
       if (!s.ok()) {
