@@ -1,3 +1,4 @@
+import os
 """Shared fixtures: a drawn deck (exact truth), a blank frame, the real dataset when present."""
 
 from __future__ import annotations
@@ -39,5 +40,7 @@ def blank_image():
 def dataset_dir():
     d = deck.datasets.default_dataset_dir()
     if not d.is_dir():
+        if os.environ.get("CI"):
+            pytest.fail(f"real frames not found at {d} (DECK_DATASET_DIR); required in CI")
         pytest.skip(f"real frames not found at {d} (set DECK_DATASET_DIR)")
     return d

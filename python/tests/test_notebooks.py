@@ -17,9 +17,12 @@ NEEDS_DATA = {"detect_mbzirc.ipynb"}
 @pytest.mark.skipif(bool(os.environ.get("DECK_PY_SKIP_NOTEBOOKS")), reason="DECK_PY_SKIP_NOTEBOOKS")
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
 def test_notebook_runs(path, tmp_path):
-    nbformat = pytest.importorskip("nbformat")
-    nbclient = pytest.importorskip("nbclient")
+    import nbclient
+    import nbformat
+
     if path.name in NEEDS_DATA and not deck.datasets.default_dataset_dir().is_dir():
+        if os.environ.get("CI"):
+            pytest.fail("real frames not found (DECK_DATASET_DIR); required in CI")
         pytest.skip("real frames not found (set DECK_DATASET_DIR)")
     nb = nbformat.read(path, as_version=4)
     env_backend = os.environ.get("MPLBACKEND")
