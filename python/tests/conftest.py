@@ -1,9 +1,9 @@
-import os
 """Shared fixtures: a drawn deck (exact truth), a blank frame, the real dataset when present."""
 
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
