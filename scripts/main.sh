@@ -5,6 +5,8 @@
 # under out/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# ccache hits across clones in different folders (CI builds a fresh clone).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 "$root/scripts/setup.sh" "$root/build"
 data="${DECK_DATASET_DIR:-$root/../shared/datasets/mbzirc}"
 out="$root/out"

@@ -3,6 +3,8 @@
 # a real `pip install` (and the notebooks). Idempotent and incremental.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# ccache hits across clones in different folders (CI builds a fresh clone).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 "$root/scripts/setup.sh" "$root/build"
 export DECK_DATASET_DIR="${DECK_DATASET_DIR:-$root/../shared/datasets/mbzirc}"
 (cd "$root/build" && ctest --output-on-failure -j"$(nproc)" --timeout 900)
