@@ -38,6 +38,7 @@ struct SimOptions {
   int plot_runs = 12;
   double lambda = -1.0, landing_pitch_deg = 1e9, touchdown_height_m = -1.0;
   bool gimbal_track_always = false;
+  std::string trigger = "auto";
   std::string catch_up_switch;
   double catch_up_accel = -1.0, catch_up_extra = -1.0;
 };
@@ -253,13 +254,15 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
   return true;
 }
 
-int RunSim(const SimOptions& o) {
-  if (o.runs < 1 || o.jobs < 1) {
-    std::fprintf(stderr, "deckbench sim: --runs and --jobs must be >= 1\n");
-    return kExitUsage;
+deck::sim::ScenarioParams MakeScenario(const SimOptions& o, double speed_kmh) {
+  deck::sim::ScenarioParams p = deck::sim::ScenarioParams::ForSpeed(speed_kmh);
+  if (o.trigger == "laser" || o.trigger == "vision") {
+    const bool laser = o.trigger == "laser";
+    p.pipeline.mission.laser_trigger = laser;
+    p.pipeline.mission.deck_ahead_at_trigger_m = laser ? -p.truck.deck_from_front_m : 0.0;
   }
-  deck::sim::ScenarioParams p = deck::sim::ScenarioParams::Default();
-  p.truck.speed_kmh = o.speed_kmh;
+  p.pipeline.ibvs.features = o.features == "moments" ? deck::IbvsFeatures::kEllipseMoments
+                                                     : deck::IbvsFeatures::kFivePoints;
   p.road.curvature_1_m = o.curvature;
   p.pipeline.use_tracker = !o.no_tracker;
   p.pipeline.use_measured_delay = o.measured_delay;
@@ -278,6 +281,19 @@ int RunSim(const SimOptions& o) {
   if (o.catch_up_accel > 0) p.pipeline.mission.accel_m_s2 = o.catch_up_accel;
   if (o.catch_up_extra > 0) p.pipeline.mission.catch_up_extra_speed_m_s = o.catch_up_extra;
   if (o.gimbal_track_always) p.pipeline.gimbal_mode = deck::sim::GimbalMode::kTrackAlways;
+  return p;
+}
+
+int RunSim(const SimOptions& o) {
+  if (o.runs < 1 || o.jobs < 1) {
+    std::fprintf(stderr, "deckbench sim: --runs and --jobs must be >= 1\n");
+    return kExitUsage;
+  }
+  deck::sim::ScenarioParams p = MakeScenario(o, o.speed_kmh);
+  if (o.trigger != "auto" && o.trigger != "laser" && o.trigger != "vision") {
+    std::fprintf(stderr, "deckbench sim: --trigger must be auto, laser or vision\n");
+    return kExitUsage;
+  }
   if (o.features == "points") {
     p.pipeline.ibvs.features = deck::IbvsFeatures::kFivePoints;
   } else if (o.features == "moments") {
@@ -310,8 +326,7 @@ int RunSim(const SimOptions& o) {
     std::vector<std::string> details;
     landed_rate = 1.0;
     for (double v : o.sweep) {
-      deck::sim::ScenarioParams pv = p;
-      pv.truck.speed_kmh = v;
+      deck::sim::ScenarioParams pv = MakeScenario(o, v);
       if (!pv.IsValid(&why)) {
         std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
         return kExitUsage;
@@ -430,6 +445,9 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--catch-up-accel", opt->catch_up_accel,
                   "acceleration assumed by the timed hand-over, m/s^2");
   cmd->add_option("--catch-up-extra", opt->catch_up_extra, "catch-up speed above the truck's, m/s");
+  cmd->add_option("--trigger", opt->trigger,
+                  "landing trigger: auto (lasers from 10 km/h, vision below) | laser | vision")
+      ->capture_default_str();
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
                   "exit 4 when the landed rate (lowest over a sweep) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });

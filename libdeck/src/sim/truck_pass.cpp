@@ -226,6 +226,7 @@ ScenarioParams ScenarioParams::Default() {
   // The pitch law may raise the camera to 20 deg below the horizon, not to grazing views.
   p.pipeline.gimbal.max_pitch_rad = -0.35;
   MissionParams& m = p.pipeline.mission;
+  m.laser_trigger = true;  // the cab trips the lasers first, 2.2 m ahead of the deck
   m.deck_ahead_at_trigger_m = -p.truck.deck_from_front_m;
   m.sensing_delay_s = 0.05;
   m.command_delay_s = 0.1;
@@ -236,6 +237,18 @@ ScenarioParams ScenarioParams::Default() {
   m.touchdown_height_m = 0.8;
   m.touchdown_descent_m_s = 2.0;
   m.contact_height_m = p.uav.legs_below_body_m + 0.03;
+  return p;
+}
+
+ScenarioParams ScenarioParams::ForSpeed(double speed_kmh) {
+  ScenarioParams p = Default();
+  p.truck.speed_kmh = speed_kmh;
+  if (speed_kmh < 10.0) {
+    // Slow truck: trigger on the deck seen below. On the cab-triggered lasers the catch-up
+    // starts while the deck is still 2.2 m behind and the UAV flies away from it.
+    p.pipeline.mission.laser_trigger = false;
+    p.pipeline.mission.deck_ahead_at_trigger_m = 0.0;
+  }
   return p;
 }
 

@@ -190,6 +190,9 @@ struct ScenarioParams {
 
   /// The defaults: the paper's set-up with the sim's tuned pipeline (see docs/sim.md).
   static ScenarioParams Default();
+  /// Default() at `speed_kmh`, with the trigger the paper suggests for that speed: the
+  /// lasers (on the cab) from 10 km/h up, the deck seen by the camera below that.
+  static ScenarioParams ForSpeed(double speed_kmh);
   bool IsValid(std::string* why) const;
 };
 
