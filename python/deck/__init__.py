@@ -22,7 +22,8 @@ Example::
         print(d.ellipse, d.to_annotation(), d.to_dict())
 
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
-state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.datasets`
+state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
+truck-pass simulation), :mod:`deck.datasets`
 (dataset location and evaluation helpers).
 """
 
@@ -93,6 +94,6 @@ from ._deck import (  # noqa: F401
     to_annotation,
     to_gray,
 )
-from . import datasets, mission, servo, synth  # noqa: E402,F401
+from . import datasets, mission, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

@@ -30,6 +30,7 @@ void BindTrack(py::module_& m);
 void BindServo(py::module_& m);
 void BindMission(py::module_& m);
 void BindSynth(py::module_& m);
+void BindSim(py::module_& m);
 
 // Adds __init__(*args, **kwargs), __repr__, to_dict, __eq__ and copy support to a struct
 // class whose public fields are `names` (in declaration order).

@@ -281,9 +281,12 @@ PYBIND11_MODULE(_deck, m) {
   py::module_ synth =
       m.def_submodule("synth", "Seeded synthesis of annotated MBZIRC-like deck frames.");
   BindSynth(synth);
+  py::module_ sim = m.def_submodule(
+      "sim", "Seeded closed-loop truck-pass simulation: the real pipeline on rendered frames.");
+  BindSim(sim);
   // Registered so that `from deck._deck.servo import X` works like a real submodule import.
   py::dict modules = py::module_::import("sys").attr("modules");
-  for (const char* name : {"servo", "mission", "synth"}) {
+  for (const char* name : {"servo", "mission", "synth", "sim"}) {
     modules[py::str(m.attr("__name__").cast<std::string>() + "." + name)] = m.attr(name);
   }
 }

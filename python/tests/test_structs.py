@@ -93,7 +93,7 @@ def test_stubs_and_py_typed_installed():
     missing = [n for n in public if f"class {n}" not in stub and f"def {n}(" not in stub
                and f"{n}:" not in stub and f"import {n}" not in stub]
     assert not missing, f"stale stubs (run python/generate_stubs.py): {missing}"
-    for sub in ("servo", "mission", "synth"):
+    for sub in ("servo", "mission", "synth", "sim"):
         text = (pkg / "_deck" / f"{sub}.pyi").read_text()
         mod = getattr(deck._deck, sub)
         gone = [n for n in dir(mod) if not n.startswith("_") and n not in text]

@@ -1,0 +1,1371 @@
+"""
+Seeded closed-loop truck-pass simulation: the real pipeline on rendered frames.
+"""
+from __future__ import annotations
+import collections.abc
+import deck._deck
+import deck._deck.mission
+import deck._deck.servo
+import numpy
+import typing
+__all__: list[str] = ['CameraSimParams', 'GimbalMode', 'GimbalSimParams', 'LaserSimParams', 'MonteCarloSummary', 'Outcome', 'PipelineParams', 'Quantiles', 'RoadParams', 'RunResult', 'ScenarioParams', 'Trace', 'TruckParams', 'UavParams', 'run_monte_carlo', 'run_truck_pass', 'run_truck_pass_traced', 'summarize']
+class RoadParams:
+    """
+    The road: straight or a constant-curvature arc.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('width_m', 'curvature_1_m')
+    def __copy__(self) -> RoadParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RoadParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, width_m: float = ..., curvature_1_m: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def curvature_1_m(self) -> float:
+        """
+        centreline curvature, 1/m, |k| <= 0.02 (positive turns right)
+        """
+    @curvature_1_m.setter
+    def curvature_1_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width_m(self) -> float:
+        """
+        asphalt width, m, > 0
+        """
+    @width_m.setter
+    def width_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TruckParams:
+    """
+    The truck carrying the deck on its rear.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('speed_kmh', 'speed_bias', 'speed_variation', 'speed_variation_tau_s', 'length_m', 'width_m', 'height_m', 'deck_from_front_m', 'lateral_offset_max_m', 'lead_time_s', 'lead_time_jitter_s')
+    def __copy__(self) -> TruckParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> TruckParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, speed_kmh: float = ..., speed_bias: float = ..., speed_variation: float = ..., speed_variation_tau_s: float = ..., length_m: float = ..., width_m: float = ..., height_m: float = ..., deck_from_front_m: float = ..., lateral_offset_max_m: float = ..., lead_time_s: float = ..., lead_time_jitter_s: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def deck_from_front_m(self) -> float:
+        """
+        deck centre behind the front of the body, m, (0, length_m)
+        """
+    @deck_from_front_m.setter
+    def deck_from_front_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height_m(self) -> float:
+        """
+        deck height above the ground, m
+        """
+    @height_m.setter
+    def height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lateral_offset_max_m(self) -> float:
+        """
+        lane offset, +-, m, >= 0
+        """
+    @lateral_offset_max_m.setter
+    def lateral_offset_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lead_time_jitter_s(self) -> float:
+        """
+        +- this, s, [0, lead_time_s)
+        """
+    @lead_time_jitter_s.setter
+    def lead_time_jitter_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lead_time_s(self) -> float:
+        """
+        front passes under the hover point after this, s, > 0
+        """
+    @lead_time_s.setter
+    def lead_time_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length_m(self) -> float:
+        """
+        body length, m
+        """
+    @length_m.setter
+    def length_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_bias(self) -> float:
+        """
+        per-run mean offset, +- fraction, [0, 0.5)
+        """
+    @speed_bias.setter
+    def speed_bias(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_kmh(self) -> float:
+        """
+        nominal speed, known to the UAV, km/h, (0, 100]
+        """
+    @speed_kmh.setter
+    def speed_kmh(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_variation(self) -> float:
+        """
+        Ornstein-Uhlenbeck std-dev, fraction, [0, 0.5)
+        """
+    @speed_variation.setter
+    def speed_variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_variation_tau_s(self) -> float:
+        """
+        correlation time, s, > 0
+        """
+    @speed_variation_tau_s.setter
+    def speed_variation_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width_m(self) -> float:
+        """
+        body width, m
+        """
+    @width_m.setter
+    def width_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class UavParams:
+    """
+    Velocity-controlled quadrotor and its odometry.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('tau_xy_s', 'tau_z_s', 'tau_yaw_s', 'max_accel_m_s2', 'command_latency_s', 'command_latency_jitter_s', 'limits', 'hover_altitude_m', 'hover_altitude_jitter_m', 'hover_lateral_max_m', 'yaw_offset_max_rad', 'legs_below_body_m', 'odom_pos_noise_m', 'odom_pos_walk_m_sqrt_s', 'odom_yaw_noise_rad', 'odom_yaw_bias_max_rad')
+    def __copy__(self) -> UavParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> UavParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, tau_xy_s: float = ..., tau_z_s: float = ..., tau_yaw_s: float = ..., max_accel_m_s2: float = ..., command_latency_s: float = ..., command_latency_jitter_s: float = ..., limits: deck._deck.servo.VelocityLimits = ..., hover_altitude_m: float = ..., hover_altitude_jitter_m: float = ..., hover_lateral_max_m: float = ..., yaw_offset_max_rad: float = ..., legs_below_body_m: float = ..., odom_pos_noise_m: float = ..., odom_pos_walk_m_sqrt_s: float = ..., odom_yaw_noise_rad: float = ..., odom_yaw_bias_max_rad: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def command_latency_jitter_s(self) -> float:
+        """
+        + uniform [0, this), s
+        """
+    @command_latency_jitter_s.setter
+    def command_latency_jitter_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def command_latency_s(self) -> float:
+        """
+        command to actuation, s, >= 0
+        """
+    @command_latency_s.setter
+    def command_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hover_altitude_jitter_m(self) -> float:
+        """
+        uniform +-, m
+        """
+    @hover_altitude_jitter_m.setter
+    def hover_altitude_jitter_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hover_altitude_m(self) -> float:
+        """
+        above ground, m
+        """
+    @hover_altitude_m.setter
+    def hover_altitude_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hover_lateral_max_m(self) -> float:
+        """
+        off the road centre, +-, m
+        """
+    @hover_lateral_max_m.setter
+    def hover_lateral_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def legs_below_body_m(self) -> float:
+        """
+        legs below the body origin, m
+        """
+    @legs_below_body_m.setter
+    def legs_below_body_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def limits(self) -> deck._deck.servo.VelocityLimits:
+        """
+        servo.VelocityLimits of the flight controller
+        """
+    @limits.setter
+    def limits(self, arg0: deck._deck.servo.VelocityLimits) -> None:
+        ...
+    @property
+    def max_accel_m_s2(self) -> float:
+        """
+        horizontal acceleration limit, m/s^2
+        """
+    @max_accel_m_s2.setter
+    def max_accel_m_s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odom_pos_noise_m(self) -> float:
+        """
+        white position noise, m
+        """
+    @odom_pos_noise_m.setter
+    def odom_pos_noise_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odom_pos_walk_m_sqrt_s(self) -> float:
+        """
+        position bias random walk, m/sqrt(s)
+        """
+    @odom_pos_walk_m_sqrt_s.setter
+    def odom_pos_walk_m_sqrt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odom_yaw_bias_max_rad(self) -> float:
+        """
+        constant yaw bias, +-, rad
+        """
+    @odom_yaw_bias_max_rad.setter
+    def odom_yaw_bias_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odom_yaw_noise_rad(self) -> float:
+        """
+        white yaw noise, rad
+        """
+    @odom_yaw_noise_rad.setter
+    def odom_yaw_noise_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tau_xy_s(self) -> float:
+        """
+        horizontal velocity response, s, > 0
+        """
+    @tau_xy_s.setter
+    def tau_xy_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tau_yaw_s(self) -> float:
+        """
+        yaw rate, s, > 0
+        """
+    @tau_yaw_s.setter
+    def tau_yaw_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tau_z_s(self) -> float:
+        """
+        vertical, s, > 0
+        """
+    @tau_z_s.setter
+    def tau_z_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_offset_max_rad(self) -> float:
+        """
+        initial yaw offset, +-, rad
+        """
+    @yaw_offset_max_rad.setter
+    def yaw_offset_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GimbalSimParams:
+    """
+    Stabilised pitch gimbal.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('max_rate_rad_s', 'hover_pitch_rad', 'encoder_noise_rad', 't_body_cam_m')
+    def __copy__(self) -> GimbalSimParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> GimbalSimParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, max_rate_rad_s: float = ..., hover_pitch_rad: float = ..., encoder_noise_rad: float = ..., t_body_cam_m: typing.Annotated[list[float], "FixedSize(3)"] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def encoder_noise_rad(self) -> float:
+        """
+        reported angle noise, rad
+        """
+    @encoder_noise_rad.setter
+    def encoder_noise_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hover_pitch_rad(self) -> float:
+        """
+        pitch while hovering, rad
+        """
+    @hover_pitch_rad.setter
+    def hover_pitch_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_rate_rad_s(self) -> float:
+        """
+        pitch slew-rate limit, rad/s, > 0
+        """
+    @max_rate_rad_s.setter
+    def max_rate_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_body_cam_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        camera centre in the body frame, m
+        """
+    @t_body_cam_m.setter
+    def t_body_cam_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+class LaserSimParams:
+    """
+    Three point lasers (nadir and +-side angle).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('rate_hz', 'side_angle_rad', 'noise_m', 'dropout_probability', 'max_range_m')
+    def __copy__(self) -> LaserSimParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> LaserSimParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, rate_hz: float = ..., side_angle_rad: float = ..., noise_m: float = ..., dropout_probability: float = ..., max_range_m: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def dropout_probability(self) -> float:
+        """
+        [0, 1)
+        """
+    @dropout_probability.setter
+    def dropout_probability(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_range_m(self) -> float:
+        """
+        no return beyond, m
+        """
+    @max_range_m.setter
+    def max_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_m(self) -> float:
+        """
+        range noise std-dev, m
+        """
+    @noise_m.setter
+    def noise_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        sample rate, Hz, (0, 1000]
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def side_angle_rad(self) -> float:
+        """
+        outward skew of the side lasers, rad
+        """
+    @side_angle_rad.setter
+    def side_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CameraSimParams:
+    """
+    Onboard camera and image effects.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('K', 'fps', 'exposure_s', 'noise_sigma_min', 'noise_sigma_max', 'illumination_min', 'illumination_max', 'illumination_drift', 'glare_probability', 'glare_max_level', 'shadow', 'jpeg_quality', 'deck_supersample', 'apriltag_placeholder')
+    def __copy__(self) -> CameraSimParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CameraSimParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, K: deck._deck.CameraIntrinsics = ..., fps: float = ..., exposure_s: float = ..., noise_sigma_min: float = ..., noise_sigma_max: float = ..., illumination_min: float = ..., illumination_max: float = ..., illumination_drift: float = ..., glare_probability: float = ..., glare_max_level: float = ..., shadow: bool = ..., jpeg_quality: int = ..., deck_supersample: int = ..., apriltag_placeholder: bool = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def K(self) -> deck._deck.CameraIntrinsics:
+        """
+        CameraIntrinsics (640x360 by default)
+        """
+    @K.setter
+    def K(self, arg0: deck._deck.CameraIntrinsics) -> None:
+        ...
+    @property
+    def apriltag_placeholder(self) -> bool:
+        """
+        grey square in the centre
+        """
+    @apriltag_placeholder.setter
+    def apriltag_placeholder(self, arg0: bool) -> None:
+        ...
+    @property
+    def deck_supersample(self) -> int:
+        """
+        [1, 8]
+        """
+    @deck_supersample.setter
+    def deck_supersample(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def exposure_s(self) -> float:
+        """
+        exposure for motion blur, s (0 = none)
+        """
+    @exposure_s.setter
+    def exposure_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fps(self) -> float:
+        """
+        frame rate, Hz, (0, 240]
+        """
+    @fps.setter
+    def fps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def glare_max_level(self) -> float:
+        """
+        grey levels
+        """
+    @glare_max_level.setter
+    def glare_max_level(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def glare_probability(self) -> float:
+        """
+        glossy deck probability
+        """
+    @glare_probability.setter
+    def glare_probability(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def illumination_drift(self) -> float:
+        """
+        [0, 0.5]
+        """
+    @illumination_drift.setter
+    def illumination_drift(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def illumination_max(self) -> float:
+        ...
+    @illumination_max.setter
+    def illumination_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def illumination_min(self) -> float:
+        """
+        global gain range, > 0
+        """
+    @illumination_min.setter
+    def illumination_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jpeg_quality(self) -> int:
+        """
+        [1, 100]; 0 = no JPEG round trip
+        """
+    @jpeg_quality.setter
+    def jpeg_quality(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_sigma_max(self) -> float:
+        """
+        grey levels, >= min
+        """
+    @noise_sigma_max.setter
+    def noise_sigma_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_sigma_min(self) -> float:
+        """
+        grey levels
+        """
+    @noise_sigma_min.setter
+    def noise_sigma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def shadow(self) -> bool:
+        """
+        draw the UAV's shadow
+        """
+    @shadow.setter
+    def shadow(self, arg0: bool) -> None:
+        ...
+class GimbalMode:
+    """
+    How the gimbal is driven during the servo phase.
+    
+    Members:
+    
+      TRACK_ALWAYS : pitch law keeps the deck centred
+    
+      FIXED_IN_SERVO : fixed landing pitch once over the vehicle in SERVO
+    """
+    FIXED_IN_SERVO: typing.ClassVar[GimbalMode]
+    TRACK_ALWAYS: typing.ClassVar[GimbalMode]
+    __members__: typing.ClassVar[dict[str, GimbalMode]]
+    @typing.overload
+    def __eq__(self, other: GimbalMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GimbalMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class PipelineParams:
+    """
+    The pipeline under test and its timing model.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('gimbal_mode', 'gimbal_fix_above_ground_m', 'use_tracker', 'tracker', 'ibvs', 'gimbal', 'mission', 'lasers', 'servo_on_prediction', 'processing_delay_s', 'processing_delay_jitter_s', 'use_measured_delay')
+    def __copy__(self) -> PipelineParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> PipelineParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, gimbal_mode: GimbalMode = ..., gimbal_fix_above_ground_m: float = ..., use_tracker: bool = ..., tracker: deck._deck.DeckTrackerParams = ..., ibvs: deck._deck.servo.IbvsParams = ..., gimbal: deck._deck.servo.GimbalParams = ..., mission: deck._deck.mission.MissionParams = ..., lasers: deck._deck.mission.LaserParams = ..., servo_on_prediction: bool = ..., processing_delay_s: float = ..., processing_delay_jitter_s: float = ..., use_measured_delay: bool = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def gimbal(self) -> deck._deck.servo.GimbalParams:
+        """
+        servo.GimbalParams
+        """
+    @gimbal.setter
+    def gimbal(self, arg0: deck._deck.servo.GimbalParams) -> None:
+        ...
+    @property
+    def gimbal_fix_above_ground_m(self) -> float:
+        """
+        m, > 0
+        """
+    @gimbal_fix_above_ground_m.setter
+    def gimbal_fix_above_ground_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gimbal_mode(self) -> GimbalMode:
+        """
+        GimbalMode
+        """
+    @gimbal_mode.setter
+    def gimbal_mode(self, arg0: GimbalMode) -> None:
+        ...
+    @property
+    def ibvs(self) -> deck._deck.servo.IbvsParams:
+        """
+        servo.IbvsParams (radius and camera offset overwritten)
+        """
+    @ibvs.setter
+    def ibvs(self, arg0: deck._deck.servo.IbvsParams) -> None:
+        ...
+    @property
+    def lasers(self) -> deck._deck.mission.LaserParams:
+        """
+        mission.LaserParams
+        """
+    @lasers.setter
+    def lasers(self, arg0: deck._deck.mission.LaserParams) -> None:
+        ...
+    @property
+    def mission(self) -> deck._deck.mission.MissionParams:
+        """
+        mission.MissionParams
+        """
+    @mission.setter
+    def mission(self, arg0: deck._deck.mission.MissionParams) -> None:
+        ...
+    @property
+    def processing_delay_jitter_s(self) -> float:
+        """
+        + uniform, s
+        """
+    @processing_delay_jitter_s.setter
+    def processing_delay_jitter_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def processing_delay_s(self) -> float:
+        """
+        modelled per-frame delay, s, [0, 1)
+        """
+    @processing_delay_s.setter
+    def processing_delay_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def servo_on_prediction(self) -> bool:
+        """
+        servo on the tracker's coasted predictions too
+        """
+    @servo_on_prediction.setter
+    def servo_on_prediction(self, arg0: bool) -> None:
+        ...
+    @property
+    def tracker(self) -> deck._deck.DeckTrackerParams:
+        """
+        DeckTrackerParams
+        """
+    @tracker.setter
+    def tracker(self, arg0: deck._deck.DeckTrackerParams) -> None:
+        ...
+    @property
+    def use_measured_delay(self) -> bool:
+        """
+        measured wall time instead (non-deterministic)
+        """
+    @use_measured_delay.setter
+    def use_measured_delay(self, arg0: bool) -> None:
+        ...
+    @property
+    def use_tracker(self) -> bool:
+        """
+        DeckTracker (True) or DeckDetector per frame
+        """
+    @use_tracker.setter
+    def use_tracker(self, arg0: bool) -> None:
+        ...
+class ScenarioParams:
+    """
+    A truck-pass scenario. The plain constructor gives the C++ field defaults; ScenarioParams.default() the tuned set-up.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('road', 'truck', 'uav', 'gimbal', 'lasers', 'camera', 'deck', 'pipeline', 'physics_dt_s', 'max_time_s', 'randomize')
+    @staticmethod
+    def default() -> ScenarioParams:
+        """
+        The paper's set-up with the sim's tuned pipeline (15 km/h).
+        """
+    @staticmethod
+    def for_speed(speed_kmh: typing.SupportsFloat | typing.SupportsIndex) -> ScenarioParams:
+        """
+        default() at speed_kmh with the suggested trigger (lasers from 10 km/h up, the camera below).
+        """
+    def __copy__(self) -> ScenarioParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ScenarioParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, road: RoadParams = ..., truck: TruckParams = ..., uav: UavParams = ..., gimbal: GimbalSimParams = ..., lasers: LaserSimParams = ..., camera: CameraSimParams = ..., deck: deck._deck.synth.DeckPatternSpec = ..., pipeline: PipelineParams = ..., physics_dt_s: float = ..., max_time_s: float = ..., randomize: bool = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def camera(self) -> CameraSimParams:
+        """
+        CameraSimParams
+        """
+    @camera.setter
+    def camera(self, arg0: CameraSimParams) -> None:
+        ...
+    @property
+    def deck(self) -> deck._deck.synth.DeckPatternSpec:
+        """
+        synth.DeckPatternSpec
+        """
+    @deck.setter
+    def deck(self, arg0: deck._deck.synth.DeckPatternSpec) -> None:
+        ...
+    @property
+    def gimbal(self) -> GimbalSimParams:
+        """
+        GimbalSimParams
+        """
+    @gimbal.setter
+    def gimbal(self, arg0: GimbalSimParams) -> None:
+        ...
+    @property
+    def lasers(self) -> LaserSimParams:
+        """
+        LaserSimParams
+        """
+    @lasers.setter
+    def lasers(self, arg0: LaserSimParams) -> None:
+        ...
+    @property
+    def max_time_s(self) -> float:
+        """
+        run time-out, s, > 0
+        """
+    @max_time_s.setter
+    def max_time_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def physics_dt_s(self) -> float:
+        """
+        integration step, s, (0, 0.01]
+        """
+    @physics_dt_s.setter
+    def physics_dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pipeline(self) -> PipelineParams:
+        """
+        PipelineParams
+        """
+    @pipeline.setter
+    def pipeline(self, arg0: PipelineParams) -> None:
+        ...
+    @property
+    def randomize(self) -> bool:
+        """
+        randomise the ranges from the seed
+        """
+    @randomize.setter
+    def randomize(self, arg0: bool) -> None:
+        ...
+    @property
+    def road(self) -> RoadParams:
+        """
+        RoadParams
+        """
+    @road.setter
+    def road(self, arg0: RoadParams) -> None:
+        ...
+    @property
+    def truck(self) -> TruckParams:
+        """
+        TruckParams (speed_kmh sets the speed)
+        """
+    @truck.setter
+    def truck(self, arg0: TruckParams) -> None:
+        ...
+    @property
+    def uav(self) -> UavParams:
+        """
+        UavParams
+        """
+    @uav.setter
+    def uav(self, arg0: UavParams) -> None:
+        ...
+class Outcome:
+    """
+    How a run ended.
+    
+    Members:
+    
+      LANDED : legs touched the deck square
+    
+      ABORTED : the mission aborted (see abort_reason)
+    
+      MISSED : contact elsewhere (roof, side, ground)
+    
+      TIMEOUT : nothing happened before max_time_s
+    """
+    ABORTED: typing.ClassVar[Outcome]
+    LANDED: typing.ClassVar[Outcome]
+    MISSED: typing.ClassVar[Outcome]
+    TIMEOUT: typing.ClassVar[Outcome]
+    __members__: typing.ClassVar[dict[str, Outcome]]
+    @typing.overload
+    def __eq__(self, other: Outcome) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Outcome) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class RunResult:
+    """
+    Score of one run (ground truth used here only).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('seed', 'outcome', 'abort_reason', 'detail', 'final_state', 'trigger', 't_trigger_s', 't_first_detection_s', 't_end_s', 'time_to_land_s', 'touchdown_dx_m', 'touchdown_dy_m', 'touchdown_error_m', 'v_rel_horizontal_m_s', 'v_rel_vertical_m_s', 'frames', 'frames_skipped', 'frames_deck_visible', 'frames_detected', 'detection_rate', 'truck_speed_mean_m_s', 'mean_pipeline_ms')
+    def __copy__(self) -> RunResult:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RunResult:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, seed: int = ..., outcome: Outcome = ..., abort_reason: deck._deck.mission.AbortReason = ..., detail: str = ..., final_state: deck._deck.mission.MissionState = ..., trigger: deck._deck.mission.TriggerSource = ..., t_trigger_s: float = ..., t_first_detection_s: float = ..., t_end_s: float = ..., time_to_land_s: float = ..., touchdown_dx_m: float = ..., touchdown_dy_m: float = ..., touchdown_error_m: float = ..., v_rel_horizontal_m_s: float = ..., v_rel_vertical_m_s: float = ..., frames: int = ..., frames_skipped: int = ..., frames_deck_visible: int = ..., frames_detected: int = ..., detection_rate: float = ..., truck_speed_mean_m_s: float = ..., mean_pipeline_ms: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def landed(self) -> bool:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def abort_reason(self) -> deck._deck.mission.AbortReason:
+        """
+        mission.AbortReason
+        """
+    @abort_reason.setter
+    def abort_reason(self, arg0: deck._deck.mission.AbortReason) -> None:
+        ...
+    @property
+    def detail(self) -> str:
+        """
+        e.g. 'deck', 'truck roof', 'ground', abort reason
+        """
+    @detail.setter
+    def detail(self, arg0: str) -> None:
+        ...
+    @property
+    def detection_rate(self) -> float:
+        """
+        detected / visible
+        """
+    @detection_rate.setter
+    def detection_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def final_state(self) -> deck._deck.mission.MissionState:
+        """
+        mission.MissionState
+        """
+    @final_state.setter
+    def final_state(self, arg0: deck._deck.mission.MissionState) -> None:
+        ...
+    @property
+    def frames(self) -> int:
+        """
+        frames processed
+        """
+    @frames.setter
+    def frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_deck_visible(self) -> int:
+        ...
+    @frames_deck_visible.setter
+    def frames_deck_visible(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_detected(self) -> int:
+        ...
+    @frames_detected.setter
+    def frames_detected(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames_skipped(self) -> int:
+        """
+        dropped while busy
+        """
+    @frames_skipped.setter
+    def frames_skipped(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mean_pipeline_ms(self) -> float:
+        """
+        measured wall time per frame (not deterministic)
+        """
+    @mean_pipeline_ms.setter
+    def mean_pipeline_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def outcome(self) -> Outcome:
+        """
+        Outcome
+        """
+    @outcome.setter
+    def outcome(self, arg0: Outcome) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_end_s(self) -> float:
+        """
+        contact, abort or time-out, s
+        """
+    @t_end_s.setter
+    def t_end_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_first_detection_s(self) -> float:
+        """
+        s (-1: none)
+        """
+    @t_first_detection_s.setter
+    def t_first_detection_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_trigger_s(self) -> float:
+        """
+        s (-1: none)
+        """
+    @t_trigger_s.setter
+    def t_trigger_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def time_to_land_s(self) -> float:
+        """
+        first detection to touchdown (landed only, else -1), s
+        """
+    @time_to_land_s.setter
+    def time_to_land_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_dx_m(self) -> float:
+        """
+        body origin in the deck frame, m
+        """
+    @touchdown_dx_m.setter
+    def touchdown_dx_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_dy_m(self) -> float:
+        ...
+    @touchdown_dy_m.setter
+    def touchdown_dy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_error_m(self) -> float:
+        """
+        horizontal distance, m (contact only, else -1)
+        """
+    @touchdown_error_m.setter
+    def touchdown_error_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def trigger(self) -> deck._deck.mission.TriggerSource:
+        """
+        mission.TriggerSource
+        """
+    @trigger.setter
+    def trigger(self, arg0: deck._deck.mission.TriggerSource) -> None:
+        ...
+    @property
+    def truck_speed_mean_m_s(self) -> float:
+        ...
+    @truck_speed_mean_m_s.setter
+    def truck_speed_mean_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_rel_horizontal_m_s(self) -> float:
+        """
+        UAV minus truck velocity at contact, horizontal norm, m/s
+        """
+    @v_rel_horizontal_m_s.setter
+    def v_rel_horizontal_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_rel_vertical_m_s(self) -> float:
+        """
+        vertical (down +), m/s
+        """
+    @v_rel_vertical_m_s.setter
+    def v_rel_vertical_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Quantiles:
+    """
+    Quantiles of a sample.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('n', 'median', 'p95', 'mean', 'max')
+    def __copy__(self) -> Quantiles:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Quantiles:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, n: int = ..., median: float = ..., p95: float = ..., mean: float = ..., max: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def max(self) -> float:
+        ...
+    @max.setter
+    def max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mean(self) -> float:
+        ...
+    @mean.setter
+    def mean(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def median(self) -> float:
+        ...
+    @median.setter
+    def median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> int:
+        ...
+    @n.setter
+    def n(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p95(self) -> float:
+        ...
+    @p95.setter
+    def p95(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MonteCarloSummary:
+    """
+    Summary of Monte Carlo runs.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('runs', 'landed', 'aborted', 'missed', 'timeout', 'landed_rate', 'time_to_land_s', 'touchdown_error_m', 'v_rel_horizontal_m_s', 'v_rel_vertical_m_s', 'detection_rate', 'by_detail')
+    def __copy__(self) -> MonteCarloSummary:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> MonteCarloSummary:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, runs: int = ..., landed: int = ..., aborted: int = ..., missed: int = ..., timeout: int = ..., landed_rate: float = ..., time_to_land_s: Quantiles = ..., touchdown_error_m: Quantiles = ..., v_rel_horizontal_m_s: Quantiles = ..., v_rel_vertical_m_s: Quantiles = ..., detection_rate: Quantiles = ..., by_detail: list[tuple[str, int]] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def aborted(self) -> int:
+        ...
+    @aborted.setter
+    def aborted(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def by_detail(self) -> list[tuple[str, int]]:
+        """
+        ("outcome: detail", count), sorted
+        """
+    @by_detail.setter
+    def by_detail(self, arg0: collections.abc.Sequence[tuple[str, typing.SupportsInt | typing.SupportsIndex]]) -> None:
+        ...
+    @property
+    def detection_rate(self) -> Quantiles:
+        """
+        runs with a visible deck
+        """
+    @detection_rate.setter
+    def detection_rate(self, arg0: Quantiles) -> None:
+        ...
+    @property
+    def landed(self) -> int:
+        ...
+    @landed.setter
+    def landed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def landed_rate(self) -> float:
+        ...
+    @landed_rate.setter
+    def landed_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def missed(self) -> int:
+        ...
+    @missed.setter
+    def missed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def runs(self) -> int:
+        ...
+    @runs.setter
+    def runs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def time_to_land_s(self) -> Quantiles:
+        """
+        landed runs
+        """
+    @time_to_land_s.setter
+    def time_to_land_s(self, arg0: Quantiles) -> None:
+        ...
+    @property
+    def timeout(self) -> int:
+        ...
+    @timeout.setter
+    def timeout(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_error_m(self) -> Quantiles:
+        """
+        landed runs
+        """
+    @touchdown_error_m.setter
+    def touchdown_error_m(self, arg0: Quantiles) -> None:
+        ...
+    @property
+    def v_rel_horizontal_m_s(self) -> Quantiles:
+        """
+        landed runs
+        """
+    @v_rel_horizontal_m_s.setter
+    def v_rel_horizontal_m_s(self, arg0: Quantiles) -> None:
+        ...
+    @property
+    def v_rel_vertical_m_s(self) -> Quantiles:
+        """
+        landed runs
+        """
+    @v_rel_vertical_m_s.setter
+    def v_rel_vertical_m_s(self, arg0: Quantiles) -> None:
+        ...
+class Trace:
+    """
+    Trace of one run as numpy arrays. Physics samples (true states, world frame x forward, y right, z down, m): t_s (N,), uav_w (N, 3), deck_w (N, 3), state (N,) int MissionState. Processed frames: frame_t_s (M,), gimbal_pitch_rad, height_above_deck_m, uav_in_deck_m (M, 3), v_rel_w_m_s (M, 3), track_status / mission_state (int), servo_ok (bool).
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The arrays as a dict of numpy arrays.
+        """
+    @property
+    def deck_w(self) -> numpy.ndarray:
+        ...
+    @property
+    def frame_t_s(self) -> numpy.ndarray:
+        ...
+    @property
+    def gimbal_pitch_rad(self) -> numpy.ndarray:
+        ...
+    @property
+    def height_above_deck_m(self) -> numpy.ndarray:
+        ...
+    @property
+    def mission_state(self) -> numpy.ndarray:
+        ...
+    @property
+    def servo_ok(self) -> numpy.ndarray:
+        ...
+    @property
+    def state(self) -> numpy.ndarray:
+        ...
+    @property
+    def t_s(self) -> numpy.ndarray:
+        ...
+    @property
+    def track_status(self) -> numpy.ndarray:
+        ...
+    @property
+    def uav_in_deck_m(self) -> numpy.ndarray:
+        ...
+    @property
+    def uav_w(self) -> numpy.ndarray:
+        ...
+    @property
+    def v_rel_w_m_s(self) -> numpy.ndarray:
+        ...
+def run_monte_carlo(params: ScenarioParams, first_seed: typing.SupportsInt | typing.SupportsIndex, runs: typing.SupportsInt | typing.SupportsIndex, jobs: typing.SupportsInt | typing.SupportsIndex = 1) -> list[RunResult]:
+    """
+    Runs seeds first_seed .. first_seed + runs - 1 on `jobs` threads; results in seed order, identical for any `jobs`.
+    """
+def run_truck_pass(params: ScenarioParams, seed: typing.SupportsInt | typing.SupportsIndex) -> RunResult:
+    """
+    Runs one seeded truck pass; the result depends only on (params, seed). Raises ValueError naming the field for invalid params.
+    """
+def run_truck_pass_traced(params: ScenarioParams, seed: typing.SupportsInt | typing.SupportsIndex, sample_every: typing.SupportsInt | typing.SupportsIndex = 10) -> tuple[RunResult, Trace]:
+    """
+    run_truck_pass that also records a Trace (a physics sample every `sample_every` steps of physics_dt_s, and every processed frame); returns (RunResult, Trace).
+    """
+def summarize(results: collections.abc.Sequence[RunResult]) -> MonteCarloSummary:
+    """
+    MonteCarloSummary of a list of RunResult.
+    """

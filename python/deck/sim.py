@@ -1,0 +1,7 @@
+"""deck.sim: see the docstring of :mod:`deck._deck.sim`."""
+
+from ._deck.sim import *  # noqa: F401,F403
+from ._deck import sim as _impl
+
+__doc__ = _impl.__doc__
+__all__ = [name for name in dir(_impl) if not name.startswith("_")]
