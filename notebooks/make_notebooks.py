@@ -149,3 +149,56 @@ ax.set_xlim(0, K.width); ax.set_ylim(K.height, 0); ax.set_aspect("equal"); ax.le
 ax.set_title("Deck centre in the image")
 plt.show()""",
 ], str(HERE / "ibvs_moving_deck.ipynb"))
+
+nb([
+"""md:# A simulated truck pass at 15 km/h
+
+`deck.sim` runs the closed loop of the C++ library on rendered frames: a UAV hovers over a
+straight road, the truck with the deck passes under it, the lasers trigger the mission, and
+tracker -> IBVS + gimbal law -> mission drive a velocity-controlled quadrotor until touchdown.
+A run depends only on (params, seed). World frame: x along the road, y to the right, z down (m).""",
+"""import numpy as np
+import matplotlib.pyplot as plt
+import deck
+from deck import sim
+
+params = sim.ScenarioParams.for_speed(15.0)
+result, trace = sim.run_truck_pass_traced(params, seed=7, sample_every=10)
+print(result.outcome, "|", result.detail, "| trigger:", result.trigger)
+print(f"time to land {result.time_to_land_s:.2f} s, touchdown error {result.touchdown_error_m:.3f} m, "
+      f"v_rel {result.v_rel_horizontal_m_s:.2f} m/s horizontal, {result.v_rel_vertical_m_s:.2f} m/s vertical, "
+      f"detection rate {result.detection_rate:.2f}")
+print(trace)""",
+"""md:## Trajectories (top view), position error and altitude
+The error is the horizontal distance between the UAV's body origin and the deck centre (true
+states); the dotted line marks the mission trigger.""",
+"""t, uav, dk = trace.t_s, trace.uav_w, trace.deck_w
+err = np.hypot(*(uav[:, :2] - dk[:, :2]).T)
+fig, ax = plt.subplots(1, 3, figsize=(17, 4.2))
+ax[0].plot(dk[:, 0], dk[:, 1], "tab:orange", lw=2, label="deck")
+ax[0].plot(uav[:, 0], uav[:, 1], "tab:blue", lw=1.5, label="UAV")
+ax[0].plot(uav[0, 0], uav[0, 1], "bo", label="UAV start")
+ax[0].plot(uav[-1, 0], uav[-1, 1], "kx", ms=10, label="end")
+ax[0].set_xlabel("x along the road, m"); ax[0].set_ylabel("y (right), m"); ax[0].invert_yaxis()
+ax[0].legend(fontsize=8); ax[0].set_title("Top view")
+ax[1].plot(t, err, "tab:red")
+ax[1].set_xlabel("t, s"); ax[1].set_ylabel("m"); ax[1].set_title("Horizontal UAV - deck distance")
+ax[2].plot(t, -uav[:, 2], "tab:blue", label="UAV")
+ax[2].plot(t, -dk[:, 2], "tab:orange", label="deck")
+ax[2].set_xlabel("t, s"); ax[2].set_ylabel("altitude above ground, m"); ax[2].legend(); ax[2].set_title("Altitude")
+for a in ax[1:]:
+    if result.t_trigger_s >= 0:
+        a.axvline(result.t_trigger_s, color="k", ls=":", lw=1)
+plt.tight_layout(); plt.show()""",
+"""md:## What the pipeline saw
+Per processed frame: the UAV's position in the deck frame (truth) and whether the tracker
+detected the deck.""",
+"""ft = trace.frame_t_s
+detected = trace.track_status == int(deck.TrackStatus.DETECTED)
+fig, ax = plt.subplots(figsize=(10, 3.6))
+for i, name in enumerate(("x (forward)", "y (right)", "z (down)")):
+    ax.plot(ft, trace.uav_in_deck_m[:, i], label=name)
+ax.plot(ft[detected], np.zeros(detected.sum()), "g|", ms=8, label="deck detected")
+ax.set_xlabel("t, s"); ax.set_ylabel("m"); ax.legend(fontsize=8); ax.set_title("UAV in the deck frame")
+plt.tight_layout(); plt.show()""",
+], str(HERE / "sim_truck_pass.ipynb"))
