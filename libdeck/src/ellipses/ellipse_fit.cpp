@@ -7,6 +7,32 @@
 
 namespace deck {
 
+namespace {
+// The reduced eigen-problem of the direct least-squares fit: the eigenvector of C1^-1 M that
+// satisfies the ellipse constraint 4AC - B^2 > 0 (best conditioned one when several do).
+bool SolveConstrainedEigen(const Eigen::Matrix3d& M, Eigen::Vector3d* a1) {
+  Eigen::Matrix3d Mp;
+  Mp.row(0) = M.row(2) * 0.5;
+  Mp.row(1) = -M.row(1);
+  Mp.row(2) = M.row(0) * 0.5;
+  Eigen::EigenSolver<Eigen::Matrix3d> es(Mp, true);
+  if (es.info() != Eigen::Success) return false;
+  int best = -1;
+  double best_cond = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
+    const double cond = 4.0 * v(0) * v(2) - v(1) * v(1);
+    if (cond > best_cond) {
+      best_cond = cond;
+      best = k;
+    }
+  }
+  if (best < 0) return false;
+  *a1 = es.eigenvectors().col(best).real();
+  return true;
+}
+}  // namespace
+
 bool FitParams::IsValid(std::string* why) const {
   auto fail = [why](const char* m) {
     if (why) *why = m;
@@ -50,24 +76,8 @@ bool FitEllipse(const Point2f* pts, int n, Ellipse* out) noexcept {
   if (!(std::abs(det3) > 1e-12 * n * n * n)) return false;
   const Eigen::Matrix3d T = -S3.inverse() * S2.transpose();
   const Eigen::Matrix3d M = S1 + S2 * T;
-  Eigen::Matrix3d Mp;
-  Mp.row(0) = M.row(2) * 0.5;
-  Mp.row(1) = -M.row(1);
-  Mp.row(2) = M.row(0) * 0.5;
-  Eigen::EigenSolver<Eigen::Matrix3d> es(Mp, true);
-  if (es.info() != Eigen::Success) return false;
-  int best = -1;
-  double best_cond = 0;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
-    const double cond = 4.0 * v(0) * v(2) - v(1) * v(1);
-    if (cond > best_cond) {
-      best_cond = cond;
-      best = k;
-    }
-  }
-  if (best < 0) return false;
-  const Eigen::Vector3d a1 = es.eigenvectors().col(best).real();
+  Eigen::Vector3d a1;
+  if (!SolveConstrainedEigen(M, &a1)) return false;
   const Eigen::Vector3d a2 = T * a1;
   const double A = a1(0), B = a1(1), C = a1(2), D = a2(0), E = a2(1), F = a2(2);
   Conic q;
@@ -118,24 +128,8 @@ bool FitConcentricEllipses(const Point2f* po, int no, const Point2f* pi, int ni,
   if (!lu.isInvertible()) return false;
   const Eigen::Matrix<double, 4, 3> T = -lu.inverse() * S2.transpose();
   const Eigen::Matrix3d M = S1 + S2 * T;
-  Eigen::Matrix3d Mp;
-  Mp.row(0) = M.row(2) * 0.5;
-  Mp.row(1) = -M.row(1);
-  Mp.row(2) = M.row(0) * 0.5;
-  Eigen::EigenSolver<Eigen::Matrix3d> es(Mp, true);
-  if (es.info() != Eigen::Success) return false;
-  int best = -1;
-  double best_cond = 0;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
-    const double cond = 4.0 * v(0) * v(2) - v(1) * v(1);
-    if (cond > best_cond) {
-      best_cond = cond;
-      best = k;
-    }
-  }
-  if (best < 0) return false;
-  const Eigen::Vector3d a1 = es.eigenvectors().col(best).real();
+  Eigen::Vector3d a1;
+  if (!SolveConstrainedEigen(M, &a1)) return false;
   const Eigen::Vector4d a2 = T * a1;
   auto denorm = [&](double F) {
     const double A = a1(0), B = a1(1), C = a1(2), D = a2(0), E = a2(1);
