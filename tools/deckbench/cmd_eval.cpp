@@ -341,7 +341,7 @@ int RunEval(const EvalOptions& opt) {
     }
     std::printf(
         "overlays: %s (green frame = correct, red = miss or false detection, "
-        "orange = never annotated)\n",
+        "blue = never annotated)\n",
         opt.overlays_dir.c_str());
   }
 
