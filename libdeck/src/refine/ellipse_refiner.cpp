@@ -101,6 +101,24 @@ struct EllipseRefiner::Impl {
   bool params_ok = false;
   std::string params_why;
 
+  // The preconditions shared by both entry points; on failure says why in s->message.
+  bool CheckCall(const Ellipse& init, Ellipse* out, RefineSummary* s) const {
+    if (out != nullptr) *out = init;
+    if (out == nullptr) {
+      s->message = "out is null";
+      return false;
+    }
+    if (!params_ok) {
+      s->message = "invalid params: " + params_why;
+      return false;
+    }
+    if (!init.IsValid()) {
+      s->message = "initial ellipse is not valid";
+      return false;
+    }
+    return true;
+  }
+
   std::unique_ptr<ceres::LossFunction> loss;  // null for kNone; shared by all residual blocks
   std::vector<std::unique_ptr<PointDistanceCost>> costs;  // pool, grows to the largest frame
   std::vector<double> points;                             // x0, y0, x1, y1, ...
@@ -322,19 +340,7 @@ bool EllipseRefiner::Refine(const Ellipse& init, const double* xy, int n, Ellips
   RefineSummary& s = summary != nullptr ? *summary : local;
   s = RefineSummary();
   try {
-    if (out != nullptr) *out = init;
-    if (out == nullptr) {
-      s.message = "out is null";
-      return false;
-    }
-    if (!impl_->params_ok) {
-      s.message = "invalid params: " + impl_->params_why;
-      return false;
-    }
-    if (!init.IsValid()) {
-      s.message = "initial ellipse is not valid";
-      return false;
-    }
+    if (!impl_->CheckCall(init, out, &s)) return false;
     if (xy == nullptr || n <= 0) {
       s.message = "no points";
       return false;
@@ -361,19 +367,7 @@ bool EllipseRefiner::RefineOnImage(const ImageView& img, const Ellipse& init, El
   RefineSummary& s = summary != nullptr ? *summary : local;
   s = RefineSummary();
   try {
-    if (out != nullptr) *out = init;
-    if (out == nullptr) {
-      s.message = "out is null";
-      return false;
-    }
-    if (!impl_->params_ok) {
-      s.message = "invalid params: " + impl_->params_why;
-      return false;
-    }
-    if (!init.IsValid()) {
-      s.message = "initial ellipse is not valid";
-      return false;
-    }
+    if (!impl_->CheckCall(init, out, &s)) return false;
     if (img.empty() || img.width < 4 || img.height < 4) {
       s.message = "empty image";
       return false;
