@@ -441,16 +441,19 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
     out->source = CenterSource::kAprilTag;
     out->center_x_px = out->tag.center_x_px;
     out->center_y_px = out->tag.center_y_px;
+    out->center_std_px = 0.5;  // sub-pixel corners, four of them
   } else if (out->cross_found) {
     out->found = true;
     out->source = CenterSource::kCross;
     out->center_x_px = out->cross_x_px;
     out->center_y_px = out->cross_y_px;
+    out->center_std_px = std::max(0.5, 0.25 * out->cross_half_width_px);
   } else if (ring && ring->IsValid()) {
     out->found = true;
     out->source = CenterSource::kRing;
     out->center_x_px = ring->cx;
     out->center_y_px = ring->cy;
+    out->center_std_px = std::max(1.0, 0.05 * std::min(ring->a, ring->b));
   }
   out->time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -80,6 +80,9 @@ const char* ToString(CenterSource s);
 struct CloseRangeEstimate {
   bool found = false;
   double center_x_px = 0.0, center_y_px = 0.0;  ///< the deck centre, full-image px
+  /// 1-sigma uncertainty of the centre, px (isotropic), > 0 when found. The tracker weighs
+  /// the close-range centre by it in its Kalman update.
+  double center_std_px = 0.0;
   CenterSource source = CenterSource::kNone;
   // The cross, when found.
   bool cross_found = false;
