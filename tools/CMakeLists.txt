@@ -14,6 +14,8 @@ target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth CLI1
                       opencv_videoio Threads::Threads)
 # --track in deckbench eval (tracker module)
 target_link_libraries(deckbench PRIVATE deck::track)
+# deckbench eval --track --overlays: track pictures and timelines
+target_sources(deckbench PRIVATE deckbench/track_pictures.cpp)
 # deckbench sim (sim module)
 target_link_libraries(deckbench PRIVATE deck::sim)
 target_compile_definitions(deckbench PRIVATE DECK_VERSION="${PROJECT_VERSION}")

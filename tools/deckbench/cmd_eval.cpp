@@ -19,6 +19,7 @@
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
 #include "deck/track/deck_tracker.hpp"
+#include "track_pictures.hpp"
 
 namespace deckbench {
 namespace {
@@ -40,6 +41,7 @@ struct FrameResult {
   std::string error;  // set when the frame could not be read
   cv::Mat thumb;      // for the contact sheet, with --overlays
   deck::TrackStatus track_status = deck::TrackStatus::kLost;  // with --track
+  TimelineFrame timeline;                                     // with --track --overlays
 };
 
 // --track: per-sequence tracker counters, for the table and the JSON.
@@ -184,7 +186,7 @@ int RunEval(const EvalOptions& opt) {
   auto track_worker = [&]() {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
-    cv::Mat gray;
+    cv::Mat gray, bgr;
     for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
       deck::DeckTracker tracker(tparams);
       TrackSeqResult& tr = track_results[si];
@@ -197,6 +199,7 @@ int RunEval(const EvalOptions& opt) {
         if (!ls.ok()) {
           r.error = ls.message();
           r.outcome.failed = true;
+          r.timeline.failed = true;
           ++done;
           continue;
         }
@@ -217,6 +220,28 @@ int RunEval(const EvalOptions& opt) {
           if (r.detection.found)
             r.outcome.match =
                 deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+        }
+        if (!opt.overlays_dir.empty()) {
+          TimelineFrame& tl = r.timeline;
+          tl.truth = f.truth;
+          tl.outcome = deck::Classify(r.outcome);
+          tl.status = t.status;
+          tl.fast_path = t.fast_path;
+          tl.roi_searched = t.roi_searched;
+          tl.full_frame_searched = t.full_frame_searched;
+          tl.reacquired = t.reacquired;
+          tl.time_ms = t.time_ms;
+          cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+          if (f.truth == deck::Truth::kPositive)
+            DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+          const cv::Mat pic = DrawTrackOverlay(bgr, t, f.name + "  " + deck::ToString(tl.outcome));
+          const std::string out =
+              (fs::path(opt.overlays_dir) / seq.name / (fs::path(f.name).stem().string() + ".jpg"))
+                  .string();
+          if (!cv::imwrite(out, pic)) r.error = out + ": cannot write overlay";
+          // The thumbnail shows the frame only, not the legend band.
+          cv::resize(pic(cv::Rect(0, 0, bgr.cols, bgr.rows)), r.thumb, cv::Size(192, 108), 0, 0,
+                     cv::INTER_AREA);
         }
         const size_t d = ++done;
         if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
@@ -339,10 +364,34 @@ int RunEval(const EvalOptions& opt) {
         return kExitOutput;
       }
     }
+    // --track: one timeline per sequence (frames that could not be read shown black).
+    for (size_t si = 0; opt.track && si < data.sequences.size(); ++si) {
+      const deck::Sequence& seq = data.sequences[si];
+      if (seq.frames.empty()) continue;
+      std::vector<TimelineFrame> frames;
+      for (size_t k = seq_begin[si]; k < seq_begin[si + 1]; ++k)
+        frames.push_back(results[k].timeline);
+      const TrackSeqResult& tr = track_results[si];
+      const std::string title = seq.name + "  (" + std::to_string(frames.size()) +
+                                " frames: " + std::to_string(tr.counters.detected) + " detected, " +
+                                std::to_string(tr.counters.predicted) + " predicted, " +
+                                std::to_string(tr.counters.lost) + " lost, " +
+                                std::to_string(tr.counters.track_losses) + " losses)";
+      const std::string timeline =
+          (fs::path(opt.overlays_dir) / (seq.name + "_timeline.png")).string();
+      if (!cv::imwrite(timeline, TrackTimeline(title, "outcome (track)", frames))) {
+        std::cerr << "deckbench eval: " << timeline << ": cannot write timeline\n";
+        return kExitOutput;
+      }
+    }
     std::printf(
         "overlays: %s (green frame = correct, red = miss or false detection, "
         "blue = never annotated)\n",
         opt.overlays_dir.c_str());
+    if (opt.track)
+      std::printf(
+          "track pictures: ellipse magenta = detected, orange dashed = predicted, ROI cyan, "
+          "centre white diamond; <sequence>_timeline.png per sequence\n");
   }
 
   if (!opt.json_path.empty()) {
@@ -413,7 +462,13 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--csv", opt->csv_path, "write one row per frame as CSV");
   cmd->add_option("--overlays", opt->overlays_dir,
                   "write each frame with truth (green) and detection (red), and a contact sheet "
-                  "per sequence");
+                  "per sequence (frames framed green = correct, red = wrong, blue = never "
+                  "annotated). With --track the frames show the track instead: its ellipse "
+                  "magenta when detected, orange dashed when predicted (coasting), the ROI "
+                  "searched in cyan, the deck centre (white diamond, labelled ring/cross/tag), the "
+                  "close-range cross and tag, and a legend (status, age, missed frames, "
+                  "Mahalanobis d2, search, ms); plus <sequence>_timeline.png: truth, outcome, "
+                  "track status, search and latency per frame");
   cmd->add_option("--jobs", opt->jobs,
                   "frames processed in parallel (latency is only "
                   "meaningful with 1)")
