@@ -43,6 +43,69 @@ PY
 [ "$(head -1 "$work/e.csv" | cut -d, -f1-5)" = "sequence,file,truth,border_cut,found" ] || fail "csv header"
 [ "$(wc -l <"$work/e.csv")" -eq 25 ] || fail "csv rows"
 ls "$work/ov/"*_sheet.png >/dev/null || fail "no contact sheet"
+if ls "$work/ov/"*_timeline.png >/dev/null 2>&1; then fail "per-frame eval wrote a timeline"; fi
+
+# eval --track --overlays: one picture per frame (the frame plus a legend band below it), a
+# contact sheet and a timeline per sequence, each a complete image a decoder can read.
+"$deckbench" eval "$work/a" --quiet --track --overlays "$work/tov" >/dev/null
+python3 - "$work/ov/a" "$work/tov" 24 <<'PY' || fail "track pictures missing or unreadable"
+import pathlib, struct, sys, zlib
+per_frame_dir, track_dir, frames = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), int(sys.argv[3])
+
+def png_size(path):
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: not a PNG"
+    pos, idat, size = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        crc, = struct.unpack(">I", data[pos + 8 + n:pos + 12 + n])
+        assert zlib.crc32(kind + body) == crc, f"{path}: bad {kind} chunk"
+        if kind == b"IHDR":
+            size = struct.unpack(">II", body[:8])
+            assert body[8] == 8 and body[9] == 2, f"{path}: expected 8-bit RGB"
+        idat += body if kind == b"IDAT" else b""
+        pos += 12 + n
+        if kind == b"IEND":
+            break
+    else:
+        raise AssertionError(f"{path}: no IEND (truncated)")
+    w, h = size
+    pixels = zlib.decompress(idat)
+    assert w > 0 and h > 0 and len(pixels) == h * (1 + 3 * w), f"{path}: bad pixel data"
+    assert len(set(pixels)) > 8, f"{path}: blank image"
+    return w, h
+
+def jpeg_size(path):
+    data = path.read_bytes()
+    assert data[:2] == b"\xff\xd8" and data.rstrip(b"\0")[-2:] == b"\xff\xd9", f"{path}: not a whole JPEG"
+    pos = 2
+    while pos + 4 <= len(data):
+        assert data[pos] == 0xFF, f"{path}: bad marker at {pos}"
+        marker, n = data[pos + 1], struct.unpack(">H", data[pos + 2:pos + 4])[0]
+        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
+            h, w = struct.unpack(">HH", data[pos + 5:pos + 9])
+            assert w > 0 and h > 0, f"{path}: empty"
+            return w, h
+        pos += 2 + n
+    raise AssertionError(f"{path}: no frame header")
+
+seqs = [d for d in track_dir.iterdir() if d.is_dir()]
+assert len(seqs) == 1, f"expected one sequence folder in {track_dir}, got {seqs}"
+pictures = sorted(seqs[0].glob("*.jpg"))
+assert len(pictures) == frames, f"{len(pictures)} track frame pictures, expected {frames}"
+plain = {p.name: jpeg_size(p) for p in per_frame_dir.glob("*.jpg")}
+for p in pictures:
+    w, h = jpeg_size(p)
+    pw, ph = plain[p.name]
+    assert w == pw and h > ph, f"{p}: {w}x{h}, expected the {pw}x{ph} frame plus a legend band"
+sheet = track_dir / f"{seqs[0].name}_sheet.png"
+timeline = track_dir / f"{seqs[0].name}_timeline.png"
+for f in (sheet, timeline):
+    assert f.is_file(), f"missing {f}"
+    w, h = png_size(f)
+    assert w >= 200 and h >= 100, f"{f}: only {w}x{h}"
+PY
 
 # run: CSV with the documented columns.
 "$deckbench" run "$work/a" --quiet --csv "$work/r.csv" >/dev/null
