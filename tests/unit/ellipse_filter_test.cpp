@@ -122,5 +122,76 @@ TEST(EllipseFilter, Deterministic) {
   EXPECT_EQ(a.theta_rad, b.theta_rad);
 }
 
+// Centre-only update: the 2x2 Kalman gain on the centre is P / (P + r^2) per axis (the
+// centre's prior covariance is diagonal right after Init), the axes do not move (no
+// correlation yet), and the centre's variance shrinks to P r^2 / (P + r^2).
+TEST(EllipseFilter, CenterOnlyUpdateMatchesTheScalarKalmanGain) {
+  EllipseFilter f;
+  f.Init(0.0, Ellipse{300, 200, 60, 40, 0.3});
+  const EllipseCovariance before = f.covariance();
+  const double p = before[0], r = 3.0;
+  ASSERT_GT(p, 0.0);
+  const double d2 = f.CenterMahalanobisSq(310, 196, r);
+  EXPECT_NEAR(d2, (100.0 + 16.0) / (p + r * r), 1e-9);
+  f.CorrectCenter(310, 196, r);
+  const Ellipse e = f.ellipse_raw();
+  const double k = p / (p + r * r);
+  EXPECT_NEAR(e.cx, 300 + 10 * k, 1e-9);
+  EXPECT_NEAR(e.cy, 200 - 4 * k, 1e-9);
+  EXPECT_NEAR(e.a, 60, 1e-9);
+  EXPECT_NEAR(e.b, 40, 1e-9);
+  const EllipseCovariance after = f.covariance();
+  EXPECT_NEAR(after[0], p * r * r / (p + r * r), 1e-9);
+  EXPECT_NEAR(after[12], before[12], 1e-9);  // a's variance untouched
+  // Bad inputs change nothing and gate out.
+  f.CorrectCenter(std::nan(""), 0, 1);
+  f.CorrectCenter(0, 0, 0.0);
+  EXPECT_EQ(f.ellipse_raw().cx, e.cx);
+  EXPECT_GT(f.CenterMahalanobisSq(0, 0, -1), 1e100);
+}
+
+// After a track builds velocity, a centre update also corrects the centre rate.
+TEST(EllipseFilter, CenterUpdatesMoveTheRate) {
+  EllipseFilter f;
+  f.Init(0.0, Ellipse{100, 100, 50, 30, 0.0});
+  for (int k = 1; k <= 10; ++k) {
+    f.Predict(0.1 * k);
+    f.Correct(Ellipse{100.0 + 5 * k, 100, 50, 30, 0.0});
+  }
+  const double v0 = f.center_rate_px_s()[0];
+  EXPECT_NEAR(v0, 50.0, 5.0);
+  for (int k = 11; k <= 20; ++k) {  // ring out of view, the cross says it stopped
+    f.Predict(0.1 * k);
+    f.CorrectCenter(150.0, 100.0, 1.0);
+  }
+  EXPECT_LT(std::abs(f.center_rate_px_s()[0]), 0.3 * v0);
+  EXPECT_NEAR(f.ellipse().cx, 150.0, 3.0);
+}
+
+// Scaling the measurement noise up makes the same innovation less surprising and the update
+// smaller; factors below 1 or not finite count as 1.
+TEST(EllipseFilter, MeasurementNoiseScaleWeakensTheUpdate) {
+  const Ellipse start{300, 200, 60, 40, 0.3}, meas{306, 204, 70, 44, 0.35};
+  EllipseFilter nominal, cut, clamped;
+  for (EllipseFilter* f : {&nominal, &cut, &clamped}) {
+    f->Init(0.0, start);
+    f->Predict(0.1);
+  }
+  MeasurementNoiseScale k;
+  k.center = k.axes = k.angle = 4.0;
+  MeasurementNoiseScale below;
+  below.center = 0.1;
+  below.axes = std::nan("");
+  EXPECT_LT(cut.MahalanobisSq(meas, k), nominal.MahalanobisSq(meas));
+  EXPECT_DOUBLE_EQ(clamped.MahalanobisSq(meas, below), nominal.MahalanobisSq(meas));
+  nominal.Correct(meas);
+  cut.Correct(meas, k);
+  clamped.Correct(meas, below);
+  EXPECT_LT(std::abs(cut.ellipse_raw().cx - start.cx),
+            std::abs(nominal.ellipse_raw().cx - start.cx));
+  EXPECT_LT(std::abs(cut.ellipse_raw().a - start.a), std::abs(nominal.ellipse_raw().a - start.a));
+  EXPECT_DOUBLE_EQ(clamped.ellipse_raw().cx, nominal.ellipse_raw().cx);
+}
+
 }  // namespace
 }  // namespace deck

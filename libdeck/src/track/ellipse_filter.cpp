@@ -15,6 +15,14 @@ constexpr int kStates = 10;
 constexpr int kMeas = 5;
 
 bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
+double Sq(double v) { return v * v; }
+
+// Noise factors below 1 (or not finite) are taken as 1: a measurement is never trusted more
+// than the nominal noise.
+MeasurementNoiseScale Sanitized(const MeasurementNoiseScale& k) {
+  auto f = [](double v) { return std::isfinite(v) && v > 1.0 ? std::min(v, 1e6) : 1.0; };
+  return MeasurementNoiseScale{f(k.center), f(k.axes), f(k.angle)};
+}
 
 // theta + k*pi closest to ref.
 double UnwrapPi(double theta, double ref) { return theta - kPi * std::round((theta - ref) / kPi); }
@@ -59,12 +67,13 @@ struct EllipseFilter::Impl {
     return p.angle_sigma_rad + p.angle_roundness_rad_px / std::max(std::abs(a - b), 0.5);
   }
 
-  void SetMeasurementNoise(double a, double b) {
+  void SetMeasurementNoise(double a, double b,
+                           const MeasurementNoiseScale& k = MeasurementNoiseScale()) {
     cv::Mat& R = kf.measurementNoiseCov;
     R.setTo(0.0);
-    const double c2 = p.center_sigma_px * p.center_sigma_px;
-    const double a2 = p.axis_sigma_px * p.axis_sigma_px;
-    const double s = AngleSigma(a, b);
+    const double c2 = Sq(p.center_sigma_px * k.center);
+    const double a2 = Sq(p.axis_sigma_px * k.axes);
+    const double s = AngleSigma(a, b) * k.angle;
     R.at<double>(0, 0) = c2;
     R.at<double>(1, 1) = c2;
     R.at<double>(2, 2) = a2;
@@ -165,9 +174,11 @@ void EllipseFilter::Predict(double t_s) noexcept {
   m.kf.statePre.at<double>(3) = x[3];
 }
 
-double EllipseFilter::MahalanobisSq(const Ellipse& measured) const noexcept {
+double EllipseFilter::MahalanobisSq(const Ellipse& measured,
+                                    const MeasurementNoiseScale& scale) const noexcept {
   Impl& m = *impl_;
   if (!m.init) return 0.0;
+  const MeasurementNoiseScale k = Sanitized(scale);
   m.Align(measured);
   const double* x = m.kf.statePost.ptr<double>();
   const double* zz = m.z.ptr<double>();
@@ -177,9 +188,9 @@ double EllipseFilter::MahalanobisSq(const Ellipse& measured) const noexcept {
     y(i) = zz[i] - x[i];
     for (int j = 0; j < kMeas; ++j) S(i, j) = m.kf.errorCovPost.at<double>(i, j);
   }
-  const double sa = m.AngleSigma(x[2], x[3]);
-  const double c2 = m.p.center_sigma_px * m.p.center_sigma_px;
-  const double a2 = m.p.axis_sigma_px * m.p.axis_sigma_px;
+  const double sa = m.AngleSigma(x[2], x[3]) * k.angle;
+  const double c2 = Sq(m.p.center_sigma_px * k.center);
+  const double a2 = Sq(m.p.axis_sigma_px * k.axes);
   S(0, 0) += c2;
   S(1, 1) += c2;
   S(2, 2) += a2;
@@ -190,7 +201,7 @@ double EllipseFilter::MahalanobisSq(const Ellipse& measured) const noexcept {
   return std::isfinite(d2) ? d2 : 1e300;
 }
 
-void EllipseFilter::Correct(const Ellipse& measured) noexcept {
+void EllipseFilter::Correct(const Ellipse& measured, const MeasurementNoiseScale& scale) noexcept {
   Impl& m = *impl_;
   if (!m.init) {
     Init(m.t_s, measured);
@@ -198,7 +209,7 @@ void EllipseFilter::Correct(const Ellipse& measured) noexcept {
   }
   m.Align(measured);
   const double* x = m.kf.statePost.ptr<double>();
-  m.SetMeasurementNoise(x[2], x[3]);
+  m.SetMeasurementNoise(x[2], x[3], Sanitized(scale));
   // predict() left statePre == statePost; keep them equal when Correct follows a Correct.
   m.kf.statePost.copyTo(m.kf.statePre);
   m.kf.errorCovPost.copyTo(m.kf.errorCovPre);
@@ -206,6 +217,55 @@ void EllipseFilter::Correct(const Ellipse& measured) noexcept {
   double* xp = m.kf.statePost.ptr<double>();
   xp[2] = std::max(xp[2], 1.0);
   xp[3] = std::max(xp[3], 1.0);
+}
+
+double EllipseFilter::CenterMahalanobisSq(double x_px, double y_px, double std_px) const noexcept {
+  const Impl& m = *impl_;
+  if (!m.init || !(std::isfinite(x_px) && std::isfinite(y_px) && Positive(std_px))) return 1e300;
+  const cv::Mat& P = m.kf.errorCovPost;
+  const double* x = m.kf.statePost.ptr<double>();
+  const cv::Matx22d S(P.at<double>(0, 0) + Sq(std_px), P.at<double>(0, 1), P.at<double>(1, 0),
+                      P.at<double>(1, 1) + Sq(std_px));
+  const cv::Vec2d y(x_px - x[0], y_px - x[1]);
+  const double d2 = (y.t() * S.inv(cv::DECOMP_CHOLESKY) * y)(0);
+  return std::isfinite(d2) ? d2 : 1e300;
+}
+
+void EllipseFilter::CorrectCenter(double x_px, double y_px, double std_px) noexcept {
+  Impl& m = *impl_;
+  if (!m.init || !(std::isfinite(x_px) && std::isfinite(y_px) && Positive(std_px))) return;
+  // H = [I2 0]: S = P[0:2, 0:2] + R, K = P[:, 0:2] S^-1, x += K y, P -= K P[0:2, :].
+  cv::Mat& P = m.kf.errorCovPost;
+  double* x = m.kf.statePost.ptr<double>();
+  const cv::Matx22d S(P.at<double>(0, 0) + Sq(std_px), P.at<double>(0, 1), P.at<double>(1, 0),
+                      P.at<double>(1, 1) + Sq(std_px));
+  const cv::Matx22d Si = S.inv(cv::DECOMP_CHOLESKY);
+  if (!std::isfinite(Si(0, 0))) return;
+  const cv::Vec2d y(x_px - x[0], y_px - x[1]);
+  cv::Matx<double, kStates, 2> K;
+  for (int i = 0; i < kStates; ++i) {
+    const double p0 = P.at<double>(i, 0), p1 = P.at<double>(i, 1);
+    K(i, 0) = p0 * Si(0, 0) + p1 * Si(1, 0);
+    K(i, 1) = p0 * Si(0, 1) + p1 * Si(1, 1);
+  }
+  for (int i = 0; i < kStates; ++i) x[i] += K(i, 0) * y(0) + K(i, 1) * y(1);
+  cv::Matx<double, 2, kStates> top;  // rows 0, 1 of P before the update
+  for (int j = 0; j < kStates; ++j) {
+    top(0, j) = P.at<double>(0, j);
+    top(1, j) = P.at<double>(1, j);
+  }
+  for (int i = 0; i < kStates; ++i)
+    for (int j = 0; j < kStates; ++j)
+      P.at<double>(i, j) -= K(i, 0) * top(0, j) + K(i, 1) * top(1, j);
+  for (int i = 0; i < kStates; ++i)  // keep it symmetric
+    for (int j = i + 1; j < kStates; ++j) {
+      const double v = 0.5 * (P.at<double>(i, j) + P.at<double>(j, i));
+      P.at<double>(i, j) = P.at<double>(j, i) = v;
+    }
+  x[2] = std::max(x[2], 1.0);
+  x[3] = std::max(x[3], 1.0);
+  m.kf.statePost.copyTo(m.kf.statePre);
+  P.copyTo(m.kf.errorCovPre);
 }
 
 Ellipse EllipseFilter::ellipse_raw() const noexcept {

@@ -17,8 +17,8 @@
 ///   deck::Ellipse e = f.ellipse();               // canonical (a >= b, theta in [0, pi))
 /// \endcode
 ///
-/// After Init, Predict / MahalanobisSq / Correct allocate nothing and throw nothing (OpenCV's
-/// Kalman filter works in matrices it holds; the gate uses fixed-size `cv::Matx`).
+/// After Init, Predict / MahalanobisSq / Correct / CorrectCenter allocate nothing and throw nothing
+/// (OpenCV's Kalman filter works in matrices it holds; the gate uses fixed-size `cv::Matx`).
 #pragma once
 
 #include <array>
@@ -61,6 +61,15 @@ struct EllipseFilterParams {
 /// 5x5 covariance over (cx, cy, a, b, theta), row-major; px^2, px*rad, rad^2.
 using EllipseCovariance = std::array<double, 25>;
 
+/// Factors (>= 1) on the measurement noise standard deviations of one measurement. A ring cut
+/// by the image border constrains its centre and shape less than a whole one: the tracker
+/// scales them up by how much of the ring is out of view.
+struct MeasurementNoiseScale {
+  double center = 1.0;
+  double axes = 1.0;
+  double angle = 1.0;
+};
+
 class EllipseFilter {
  public:
   /// Params must be valid (DECK_ENSURE).
@@ -78,9 +87,17 @@ class EllipseFilter {
   void Predict(double t_s) noexcept;
   /// Squared Mahalanobis distance of a measurement from the prediction, using the innovation
   /// covariance H P H^T + R (5 degrees of freedom: chi2 0.999 is about 20.5).
-  double MahalanobisSq(const Ellipse& measured) const noexcept;
+  double MahalanobisSq(const Ellipse& measured,
+                       const MeasurementNoiseScale& scale = MeasurementNoiseScale()) const noexcept;
   /// Kalman update with a measurement (after Predict).
-  void Correct(const Ellipse& measured) noexcept;
+  void Correct(const Ellipse& measured,
+               const MeasurementNoiseScale& scale = MeasurementNoiseScale()) noexcept;
+  /// Centre-only measurement (e.g. the cross or an AprilTag at the deck centre when the ring
+  /// is out of view), isotropic 1-sigma `std_px` (> 0): squared Mahalanobis distance of its
+  /// innovation (2 dof: chi2 0.999 is about 13.8) and the Kalman update. The update moves the
+  /// axes and angle only through their correlation with the centre.
+  double CenterMahalanobisSq(double x_px, double y_px, double std_px) const noexcept;
+  void CorrectCenter(double x_px, double y_px, double std_px) noexcept;
 
   /// Current estimate, canonical form.
   Ellipse ellipse() const noexcept;
