@@ -42,7 +42,7 @@ deck_test(synthesizer LIBS deck::synth deck::io opencv_imgproc)
 
 # --- track / refine -----------------------------------------------------------------------
 deck_test(ellipse_filter LIBS deck::track)
-deck_test(deck_tracker LIBS deck::track deck::io opencv_imgcodecs opencv_imgproc LABELS data)
+deck_test(deck_tracker LIBS deck::track deck::io deck::synth opencv_imgcodecs opencv_imgproc LABELS data)
 deck_test(close_range LIBS deck::track deck::synth apriltag::apriltag opencv_imgproc)
 deck_test(ellipse_refiner LIBS deck::refine deck::synth Ceres::ceres)
 # The Jacobian test reaches the (uninstalled) cost function in libdeck/src/refine.

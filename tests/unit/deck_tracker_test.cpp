@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -10,6 +12,7 @@
 
 #include "deck/eval/matching.hpp"
 #include "deck/io/dataset.hpp"
+#include "deck/synth/synthesizer.hpp"
 #include "test_support.hpp"
 
 namespace deck {
@@ -233,11 +236,74 @@ TEST(DeckTracker, EmptyImageGivesLostWithoutCrash) {
   EXPECT_EQ(t.status, TrackStatus::kLost);
 }
 
+// ---- close range: the cross carries the track when the ring leaves the view -------------
+
+struct DescentScore {
+  int no_ring = 0;             // frames with the deck centre in view and no ring detection
+  int alive = 0;               // ... of which the track is not lost
+  int updates = 0;             // close-range centres taken by the filter
+  std::vector<double> err_px;  // centre error on the no-ring frames with a centre
+};
+
+DescentScore RunDescents(const DeckTrackerParams& p) {
+  DescentScore s;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    synth::SynthParams sp;
+    sp.seed = seed;
+    sp.frames = 60;
+    sp.close_range = true;
+    synth::Synthesizer synth(sp);
+    DeckTracker tracker(p);
+    synth::SynthFrame f;
+    for (int i = 0; i < sp.frames; ++i) {
+      if (!synth.Render(i, &f)) break;
+      const ImageView v(f.image.data, f.image.cols, f.image.rows, f.image.step);
+      const TrackedDeck t = tracker.Track(v, i / 10.0);
+      s.updates += t.close_range_updated;
+      const bool centre_in_view = f.truth.center_valid && f.truth.center_x_px >= 0 &&
+                                  f.truth.center_y_px >= 0 && f.truth.center_x_px < v.width &&
+                                  f.truth.center_y_px < v.height;
+      if (!centre_in_view || t.status == TrackStatus::kDetected) continue;
+      ++s.no_ring;
+      s.alive += t.status != TrackStatus::kLost;
+      if (t.center_valid)
+        s.err_px.push_back(
+            std::hypot(t.center_x_px - f.truth.center_x_px, t.center_y_px - f.truth.center_y_px));
+    }
+  }
+  std::sort(s.err_px.begin(), s.err_px.end());
+  return s;
+}
+
+TEST(DeckTracker, CloseRangeCentreKeepsTheTrackWhenTheRingLeaves) {
+  DeckTrackerParams with;
+  DeckTrackerParams without;
+  without.close_range_update = false;
+  const DescentScore a = RunDescents(with), b = RunDescents(without);
+  auto median = [](const std::vector<double>& e) { return e.empty() ? 1e9 : e[e.size() / 2]; };
+  auto p90 = [](const std::vector<double>& e) { return e.empty() ? 1e9 : e[e.size() * 9 / 10]; };
+  std::printf(
+      "no-ring frames: %d (with update) / %d (without); track alive %d / %d; filter updates %d; "
+      "centre error median %.2f / %.2f px, p90 %.2f / %.2f px\n",
+      a.no_ring, b.no_ring, a.alive, b.alive, a.updates, median(a.err_px), median(b.err_px),
+      p90(a.err_px), p90(b.err_px));
+  ASSERT_GT(a.no_ring, 20);
+  EXPECT_GT(a.updates, 20);
+  EXPECT_EQ(b.updates, 0);
+  EXPECT_GE(a.alive, 0.9 * a.no_ring);
+  EXPECT_GT(a.alive, b.alive);
+  EXPECT_LE(median(a.err_px), 2.0);
+}
+
 // ---- sequence regression on the real frames ---------------------------------------------
 
 struct SeqScore {
   int positives = 0, tp_detect = 0, tp_track = 0, fp_detect = 0, fp_track = 0;
   int miss_detect = 0, miss_track = 0;  // positive frames with no output at all
+  // Gap frames: positive frames without a per-frame detection after the deck was detected in
+  // the same pass (no negative frame in between): the frames a tracker can coast through.
+  // A miss on a deck's first frames (entering the view) is not a gap.
+  int gap_frames = 0, gap_miss_track = 0;
 };
 
 SeqScore ScoreSequence(const Sequence& seq, bool refine) {
@@ -247,6 +313,7 @@ SeqScore ScoreSequence(const Sequence& seq, bool refine) {
   DeckTracker tracker(p);
   SeqScore s;
   int k = 0;
+  bool seen = false;  // the deck was detected since the last negative frame
   for (const FrameEntry& f : seq.frames) {
     const cv::Mat gray = cv::imread(f.path, cv::IMREAD_GRAYSCALE);
     if (gray.empty()) continue;
@@ -264,10 +331,16 @@ SeqScore ScoreSequence(const Sequence& seq, bool refine) {
       s.fp_track += tracked && !mt;
       s.miss_detect += !d.found;
       s.miss_track += !tracked;
+      if (!d.found && seen) {
+        ++s.gap_frames;
+        s.gap_miss_track += !tracked;
+      }
     } else if (f.truth == Truth::kNegative) {
       s.fp_detect += d.found;
       s.fp_track += tracked;
+      seen = false;
     }
+    if (d.found && f.truth != Truth::kNegative) seen = true;
   }
   return s;
 }
@@ -296,20 +369,29 @@ TEST(DeckTrackerData, TrackingNotWorseThanPerFrameDetection) {
   }
 }
 
-// All the shared sequences: overall F1 in track mode not below per-frame detection, and no
-// sequence with more frames left without any output than per-frame detection leaves.
+// All the shared sequences: overall F1 in track mode not below per-frame detection; no
+// sequence with more frames left without any output than per-frame detection leaves, and
+// strictly fewer on every sequence with gaps (see SeqScore).
 TEST(DeckTrackerData, AllSequencesOverallF1AndMisses) {
   DECK_REQUIRE_DATASET();
   Dataset data;
   ASSERT_TRUE(LoadDataset({test::DatasetDir()}, &data).ok());
   SeqScore all;
+  int sequences_with_gaps = 0;
   for (const Sequence& seq : data.sequences) {
     if (!seq.annotated) continue;
     const SeqScore s = ScoreSequence(seq, false);
-    std::printf("%-30s positives %3d  F1 detect %.3f track %.3f  misses detect %d track %d\n",
-                seq.name.c_str(), s.positives, F1(s.tp_detect, s.fp_detect, s.positives),
-                F1(s.tp_track, s.fp_track, s.positives), s.miss_detect, s.miss_track);
+    std::printf(
+        "%-30s positives %3d  F1 detect %.3f track %.3f  misses detect %d track %d  gap frames %d "
+        "(track misses %d)\n",
+        seq.name.c_str(), s.positives, F1(s.tp_detect, s.fp_detect, s.positives),
+        F1(s.tp_track, s.fp_track, s.positives), s.miss_detect, s.miss_track, s.gap_frames,
+        s.gap_miss_track);
     EXPECT_LE(s.miss_track, s.miss_detect) << seq.name;
+    if (s.gap_frames > 0) {
+      EXPECT_LT(s.miss_track, s.miss_detect) << seq.name;
+      ++sequences_with_gaps;
+    }
     all.positives += s.positives;
     all.tp_detect += s.tp_detect;
     all.tp_track += s.tp_track;
@@ -318,7 +400,8 @@ TEST(DeckTrackerData, AllSequencesOverallF1AndMisses) {
   }
   const double f1_d = F1(all.tp_detect, all.fp_detect, all.positives);
   const double f1_t = F1(all.tp_track, all.fp_track, all.positives);
-  std::printf("overall: F1 detect %.4f track %.4f\n", f1_d, f1_t);
+  std::printf("overall: F1 detect %.4f track %.4f; %d sequences with gaps\n", f1_d, f1_t,
+              sequences_with_gaps);
   EXPECT_GE(f1_t, f1_d - 1e-9);
 }
 

@@ -12,6 +12,20 @@ namespace {
 
 bool Finite(double v) { return std::isfinite(v); }
 
+// Fraction of the ellipse's outline (sampled at equal angle steps) inside the image.
+double VisibleFraction(const Ellipse& e, int w, int h) {
+  constexpr int kSamples = 72;
+  const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
+  int inside = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = 2.0 * 3.14159265358979323846 * i / kSamples;
+    const double u = e.a * std::cos(t), v = e.b * std::sin(t);
+    const double x = e.cx + c * u - s * v, y = e.cy + s * u + c * v;
+    if (x >= 0.0 && y >= 0.0 && x <= w - 1.0 && y <= h - 1.0) ++inside;
+  }
+  return static_cast<double>(inside) / kSamples;
+}
+
 // The default source: a DeckDetector.
 class DetectorSource final : public DeckDetectionSource {
  public:
@@ -80,6 +94,11 @@ bool DeckTrackerParams::IsValid(std::string* why) const {
   if (!(Finite(close_range_min_axis_fraction) && close_range_min_axis_fraction >= 0 &&
         close_range_min_axis_fraction <= 10))
     return fail("close_range_min_axis_fraction must be in [0, 10]");
+  if (!(Finite(close_range_gate_mahalanobis_sq) && close_range_gate_mahalanobis_sq > 0))
+    return fail("close_range_gate_mahalanobis_sq must be > 0");
+  if (close_range_max_frames < 0 || close_range_max_frames > 100000)
+    return fail("close_range_max_frames must be in [0, 100000]");
+  if (!(Finite(cut_noise_gain) && cut_noise_gain >= 0)) return fail("cut_noise_gain must be >= 0");
   if (!(Finite(refine_max_shift_px) && refine_max_shift_px > 0))
     return fail("refine_max_shift_px must be > 0");
   return true;
@@ -96,6 +115,8 @@ struct DeckTracker::Impl {
   CloseRangeEstimator close_range;
   bool tracking = false;
   int age = 0, missed = 0, outliers = 0;
+  int close_range_run = 0;  // frames carried by close-range centres since the last ring
+  int blind = 0;            // consecutive frames with neither a ring nor a close-range centre
   TrackerCounters counters;
 
   explicit Impl(const DeckTrackerParams& params)
@@ -124,6 +145,15 @@ struct DeckTracker::Impl {
     r.width = static_cast<int>(x1 - x0);
     r.height = static_cast<int>(y1 - y0);
     return r;
+  }
+
+  // Measurement noise factors for a detection whose outline is `f` in the image.
+  MeasurementNoiseScale CutScale(double f) const {
+    MeasurementNoiseScale k;
+    if (p.cut_noise_gain <= 0.0 || f >= 1.0) return k;
+    const double g = 1.0 + p.cut_noise_gain * (1.0 - f) / std::max(f, 0.05);
+    k.center = k.axes = k.angle = g;
+    return k;
   }
 
   // Refines when enabled; returns the ellipse to feed the filter.
@@ -160,7 +190,7 @@ DeckTracker& DeckTracker::operator=(DeckTracker&&) noexcept = default;
 
 void DeckTracker::Reset() noexcept {
   impl_->tracking = false;
-  impl_->age = impl_->missed = impl_->outliers = 0;
+  impl_->age = impl_->missed = impl_->outliers = impl_->close_range_run = impl_->blind = 0;
   impl_->counters = TrackerCounters();
 }
 
@@ -173,37 +203,48 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
   TrackedDeck out;
   ++m.counters.frames;
   const bool valid_image = !image.empty();
+  const int w = image.width, h = image.height;
 
   bool accepted = false;
   Ellipse accepted_ellipse;
+  MeasurementNoiseScale accepted_scale;
+  bool coast_evidence = true;  // the predicted ring still shows in the image
   if (m.tracking) {
     m.filter.Predict(t_s);
     if (valid_image) {
       const Ellipse pred = m.filter.ellipse();
       const EllipseCovariance cov = m.filter.covariance();
       const double band = m.ProbeBand(pred, cov);
+      // Gate a candidate with the noise of its own visibility; keeps the winner's scale.
+      auto gate = [&](const Ellipse& e, double* d2_out, MeasurementNoiseScale* k_out) {
+        const MeasurementNoiseScale k = m.CutScale(VisibleFraction(e, w, h));
+        const double d2 = m.filter.MahalanobisSq(e, k);
+        *d2_out = d2;
+        out.innovation_mahalanobis_sq = d2;
+        if (d2 > m.p.gate_mahalanobis_sq) return false;
+        *k_out = k;
+        return true;
+      };
+      double d2 = 0.0;
       // 0. Fast path: the ring's outer edge near the prediction.
       if (m.p.fast_path) {
         const track_internal::ProbeResult pr =
             m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, true);
         if (pr.fitted && pr.support >= m.p.fast_min_support && pr.rms_px <= m.p.fast_max_rms_px &&
-            pr.normals_inside >= m.p.fast_min_inside_fraction * pr.normals) {
-          const double d2 = m.filter.MahalanobisSq(pr.ellipse);
-          out.innovation_mahalanobis_sq = d2;
-          if (d2 <= m.p.gate_mahalanobis_sq) {
-            accepted = true;
-            out.fast_path = true;
-            ++m.counters.fast_hits;
-            out.detection.found = true;
-            out.detection.ellipse = pr.ellipse;
-            out.detection.confidence = pr.support;
-            out.detection.support = pr.support;
-            out.detection.border_cut = !InsideImage(pr.ellipse, image.width, image.height);
-          }
+            pr.normals_inside >= m.p.fast_min_inside_fraction * pr.normals &&
+            gate(pr.ellipse, &d2, &accepted_scale)) {
+          accepted = true;
+          out.fast_path = true;
+          ++m.counters.fast_hits;
+          out.detection.found = true;
+          out.detection.ellipse = pr.ellipse;
+          out.detection.confidence = pr.support;
+          out.detection.support = pr.support;
+          out.detection.border_cut = !InsideImage(pr.ellipse, w, h);
         }
       }
-      const RectI roi = m.RoiFor(pred, cov, image.width, image.height);
-      const double image_area = static_cast<double>(image.width) * image.height;
+      const RectI roi = m.RoiFor(pred, cov, w, h);
+      const double image_area = static_cast<double>(w) * h;
       // 1. ROI around the prediction.
       if (!accepted && !roi.empty() &&
           static_cast<double>(roi.width) * roi.height <= m.p.roi_max_area_fraction * image_area) {
@@ -212,9 +253,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         ++m.counters.roi_searches;
         const DeckDetection d = m.source->Detect(image, &roi);
         if (d.found && d.ellipse.IsValid()) {
-          const double d2 = m.filter.MahalanobisSq(d.ellipse);
-          out.innovation_mahalanobis_sq = d2;
-          if (d2 <= m.p.gate_mahalanobis_sq) {
+          if (gate(d.ellipse, &d2, &accepted_scale)) {
             accepted = true;
             out.detection = d;
           } else {
@@ -228,9 +267,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         ++m.counters.full_searches;
         const DeckDetection d = m.source->Detect(image, nullptr);
         if (d.found && d.ellipse.IsValid()) {
-          const double d2 = m.filter.MahalanobisSq(d.ellipse);
-          out.innovation_mahalanobis_sq = d2;
-          if (d2 <= m.p.gate_mahalanobis_sq) {
+          if (gate(d.ellipse, &d2, &accepted_scale)) {
             accepted = true;
             out.detection = d;
           } else {
@@ -240,9 +277,10 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
               bool refined = false;
               const Ellipse e = m.MaybeRefine(image, d.ellipse, &refined);
               accepted_ellipse = e;
+              accepted_scale = MeasurementNoiseScale();
               m.filter.Init(t_s, e);
               m.age = 0;
-              m.missed = 0;
+              m.missed = m.blind = m.close_range_run = 0;
               m.outliers = 0;
               out.reacquired = true;
               out.refined = refined;
@@ -258,14 +296,14 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         const track_internal::ProbeResult pr =
             m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, false);
         const double inside = static_cast<double>(pr.normals_inside) / std::max(1, pr.normals);
-        if (inside < m.p.coast_min_inside_fraction || pr.support < m.p.coast_min_support)
-          m.missed = m.p.max_coast_frames;  // lost below
+        coast_evidence =
+            inside >= m.p.coast_min_inside_fraction && pr.support >= m.p.coast_min_support;
       }
       if (accepted && !out.reacquired) {
         bool refined = false;
         accepted_ellipse = m.MaybeRefine(image, out.detection.ellipse, &refined);
         out.refined = refined;
-        m.filter.Correct(accepted_ellipse);
+        m.filter.Correct(accepted_ellipse, accepted_scale);
         m.outliers = 0;
       }
     }
@@ -280,7 +318,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       m.filter.Init(t_s, e);
       m.tracking = true;
       m.age = 0;
-      m.missed = 0;
+      m.missed = m.blind = m.close_range_run = 0;
       m.outliers = 0;
       out.reacquired = true;
       out.refined = refined;
@@ -289,25 +327,73 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       accepted = true;
     }
   }
+  if (accepted) out.visible_fraction = VisibleFraction(accepted_ellipse, w, h);
+
+  // Close range: the cross / square / tag locate the deck centre when the ring is large, cut
+  // by the border or out of view; their centre also updates the filter.
+  const bool cut_measurement = accepted && out.visible_fraction < 1.0;
+  if (m.p.close_range && valid_image) {
+    const Ellipse current = accepted ? accepted_ellipse.Canonical() : m.filter.ellipse();
+    const bool have = m.tracking;
+    const bool big =
+        have && std::max(current.a, current.b) >= m.p.close_range_min_axis_fraction * h;
+    const bool cut = have && !InsideImage(current, w, h);
+    if (!have || big || cut) {
+      out.close_range_ran = true;
+      m.close_range.Estimate(image, have ? &current : nullptr, &out.close_range);
+      const CloseRangeEstimate& c = out.close_range;
+      // Only without a ring measurement: the ellipse's centre is not the image of the deck
+      // centre under perspective (they differ by px at close range), so the two are not
+      // fused into one state; the cross carries the track while the ring is out of view.
+      if (have && !accepted && m.p.close_range_update && c.found &&
+          c.source != CenterSource::kRing && c.center_std_px > 0.0 &&
+          m.filter.CenterMahalanobisSq(c.center_x_px, c.center_y_px, c.center_std_px) <=
+              m.p.close_range_gate_mahalanobis_sq) {
+        m.filter.CorrectCenter(c.center_x_px, c.center_y_px, c.center_std_px);
+        out.close_range_updated = true;
+        ++m.counters.close_range_updates;
+      }
+    }
+  }
 
   if (m.tracking) {
     if (accepted) {
-      m.missed = 0;
+      m.missed = m.blind = m.close_range_run = 0;
       out.status = TrackStatus::kDetected;
       ++m.counters.detected;
-    } else if (++m.missed > m.p.max_coast_frames) {
-      m.tracking = false;
-      m.outliers = 0;
-      ++m.counters.track_losses;
     } else {
-      out.status = TrackStatus::kPredicted;
-      ++m.counters.predicted;
+      ++m.missed;
+      // A frame carried by the close-range centre is not blind; while such frames go on, the
+      // ring is expected to be out of view, so its missing edge does not end the track.
+      const bool carried = out.close_range_updated;
+      const bool in_close_run = m.close_range_run > 0;
+      if (carried) {
+        m.blind = 0;
+        ++m.close_range_run;
+      } else {
+        ++m.blind;
+      }
+      const bool lost = (!coast_evidence && !in_close_run && !carried) ||
+                        m.blind > m.p.max_coast_frames ||
+                        m.close_range_run > m.p.close_range_max_frames;
+      if (lost) {
+        m.tracking = false;
+        m.outliers = 0;
+        m.close_range_run = 0;
+        ++m.counters.track_losses;
+      } else {
+        out.status = TrackStatus::kPredicted;
+        ++m.counters.predicted;
+      }
     }
   }
   if (m.tracking) {
     ++m.age;
     out.ellipse = m.filter.ellipse();
-    if (out.status == TrackStatus::kDetected && m.p.output_measurement)
+    // A whole ring's measurement is reported as is (the constant-velocity posterior lags on
+    // jumpy sequences); a border-cut one is fused with the prediction.
+    if (out.status == TrackStatus::kDetected && m.p.output_measurement &&
+        !(cut_measurement && m.p.cut_noise_gain > 0.0 && !out.reacquired))
       out.ellipse = accepted_ellipse.Canonical();
     out.covariance = m.filter.covariance();
     out.age_frames = m.age;
@@ -320,26 +406,23 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     ++m.counters.lost;
   }
   if (!out.detection.found) out.detection = DeckDetection();
-  // The deck centre; close to the deck from the cross (or tag) rather than the ellipse.
+  // The deck centre: the close-range estimate when it found one (cross, square, tag; or the
+  // ring fallback without a track), else the tracked ellipse's centre.
   if (out.status != TrackStatus::kLost) {
     out.center_valid = true;
     out.center_x_px = out.ellipse.cx;
     out.center_y_px = out.ellipse.cy;
     out.center_source = CenterSource::kRing;
   }
-  if (m.p.close_range && valid_image) {
-    const bool lost = out.status == TrackStatus::kLost;
-    const bool big = !lost && std::max(out.ellipse.a, out.ellipse.b) >=
-                                  m.p.close_range_min_axis_fraction * image.height;
-    const bool cut = !lost && !InsideImage(out.ellipse, image.width, image.height);
-    if (lost || big || cut) {
-      out.close_range_ran = true;
-      if (m.close_range.Estimate(image, lost ? nullptr : &out.ellipse, &out.close_range)) {
-        out.center_valid = true;
-        out.center_x_px = out.close_range.center_x_px;
-        out.center_y_px = out.close_range.center_y_px;
-        out.center_source = out.close_range.source;
-      }
+  if (out.close_range_ran && out.close_range.found) {
+    const CloseRangeEstimate& c = out.close_range;
+    out.center_valid = true;
+    out.center_source = c.source;
+    // The measured centre rather than the filter's (which lags it by a fraction of a px
+    // on a descent); the filter's is in `ellipse`.
+    if (out.status == TrackStatus::kLost || c.source != CenterSource::kRing) {
+      out.center_x_px = c.center_x_px;
+      out.center_y_px = c.center_y_px;
     }
   }
   out.time_ms =

@@ -100,6 +100,21 @@ struct DeckTrackerParams {
   bool close_range = true;
   double close_range_min_axis_fraction = 0.3;
   CloseRangeParams close_range_params;
+  /// Feed the close-range centre (cross, square, tag; not the ring's own centre) into the
+  /// filter as a centre-only measurement weighted by its `center_std_px`, when it passes the
+  /// gate on its squared Mahalanobis distance (2 dof, > 0; 13.8 is chi2 0.999). A frame
+  /// carried by such a centre is not a blind one: the track stays `kPredicted` while they keep
+  /// coming (the ring is out of view, the deck is not), the missing ring edge does not end it,
+  /// and only `max_coast_frames` consecutive frames with neither a ring nor a centre do, or
+  /// more than `close_range_max_frames` carried frames since the last ring, [0, 100000].
+  bool close_range_update = true;
+  double close_range_gate_mahalanobis_sq = 13.8;
+  int close_range_max_frames = 300;
+  /// A ring cut by the image border constrains its shape and centre poorly. Its measurement
+  /// noise is scaled by 1 + cut_noise_gain * (1 - f) / f, f = the fraction of its outline in
+  /// the image (>= 0; 0 turns it off), and on such frames the tracker reports the filter's
+  /// posterior (prediction fused with the cut measurement) instead of the raw measurement.
+  double cut_noise_gain = 2.0;
   /// Refine each accepted detection with `EllipseRefiner::RefineOnImage` before the update.
   bool refine = false;
   EllipseRefinerParams refiner;
@@ -134,9 +149,13 @@ struct TrackedDeck {
   bool roi_searched = false;         ///< an ROI search was run
   bool full_frame_searched = false;  ///< a full-frame search was run
   bool reacquired = false;           ///< the track (re)started on this frame
-  bool refined = false;              ///< the refiner's result was used
-  bool fast_path = false;            ///< the detection came from the ring-edge fast path
-  RectI roi;                         ///< the ROI searched (when roi_searched)
+  /// Fraction of the accepted ellipse's outline inside the image (1 when not border-cut).
+  double visible_fraction = 1.0;
+  /// The close-range centre updated the filter this frame (`close_range_update`).
+  bool close_range_updated = false;
+  bool refined = false;    ///< the refiner's result was used
+  bool fast_path = false;  ///< the detection came from the ring-edge fast path
+  RectI roi;               ///< the ROI searched (when roi_searched)
   /// The deck centre, px: the close-range estimate when it ran and found one, else the centre
   /// of the tracked ellipse (when not lost). Close to the deck it exists without an ellipse.
   bool center_valid = false;
@@ -152,8 +171,9 @@ struct TrackerCounters {
   int frames = 0, detected = 0, predicted = 0, lost = 0;
   int fast_hits = 0, roi_searches = 0, full_searches = 0;
   int gate_rejections = 0;
-  int track_losses = 0;  ///< transitions to kLost after coasting out
-  int acquisitions = 0;  ///< track starts (first and re-acquisitions)
+  int track_losses = 0;         ///< transitions to kLost after coasting out
+  int acquisitions = 0;         ///< track starts (first and re-acquisitions)
+  int close_range_updates = 0;  ///< frames whose close-range centre updated the filter
 };
 
 class DeckTracker {
