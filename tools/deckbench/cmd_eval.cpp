@@ -49,6 +49,14 @@ struct TrackSeqResult {
   deck::TrackerCounters counters;
   int positives = 0, positives_covered = 0;  // positive frames with a detected/predicted deck
   std::vector<double> latency_ms;
+  // Side by side with per-frame detection of the same frames (the detector alone, run in the
+  // same loop outside the tracker's timing).
+  deck::MetricsAccumulator per_frame;
+  int misses_per_frame = 0, misses_track = 0;  // positive frames with no output at all
+  // Gap frames: positive frames the detector alone misses after it saw the deck in the same
+  // pass (no negative frame in between), i.e. where a tracker can coast; a miss on a deck's
+  // first frames in view is not a gap.
+  int gap_frames = 0, gap_misses_track = 0;
 };
 
 std::string Fmt(double v, int digits = 3) {
@@ -187,9 +195,11 @@ int RunEval(const EvalOptions& opt) {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
     cv::Mat gray, bgr;
+    deck::DeckDetector alone(params);
     for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
       deck::DeckTracker tracker(tparams);
       TrackSeqResult& tr = track_results[si];
+      bool seen = false;  // the detector alone saw the deck since the last negative frame
       const deck::Sequence& seq = data.sequences[si];
       for (size_t fi = 0; fi < seq.frames.size(); ++fi) {
         const deck::FrameEntry& f = seq.frames[fi];
@@ -212,6 +222,10 @@ int RunEval(const EvalOptions& opt) {
         r.detection.ellipse = t.ellipse;
         r.detection.confidence = t.detection.confidence;
         r.outcome.detected = r.detection.found;
+        const deck::DeckDetection pf = alone.Detect(deck::ViewOf(gray));
+        deck::FrameOutcome pfo;
+        pfo.truth = f.truth;
+        pfo.detected = pf.found;
         if (f.truth == deck::Truth::kPositive) {
           ++tr.positives;
           tr.positives_covered += r.detection.found ? 1 : 0;
@@ -220,7 +234,19 @@ int RunEval(const EvalOptions& opt) {
           if (r.detection.found)
             r.outcome.match =
                 deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+          pfo.border_cut = r.outcome.border_cut;
+          if (pf.found) pfo.match = deck::MatchEllipses(deck::ToAnnotation(pf.ellipse), f.ellipse);
+          tr.misses_per_frame += pf.found ? 0 : 1;
+          tr.misses_track += r.detection.found ? 0 : 1;
+          if (!pf.found && seen) {
+            ++tr.gap_frames;
+            tr.gap_misses_track += r.detection.found ? 0 : 1;
+          }
+        } else if (f.truth == deck::Truth::kNegative) {
+          seen = false;
         }
+        if (pf.found && f.truth != deck::Truth::kNegative) seen = true;
+        tr.per_frame.Add(pfo);
         if (!opt.overlays_dir.empty()) {
           TimelineFrame& tl = r.timeline;
           tl.truth = f.truth;
@@ -292,19 +318,32 @@ int RunEval(const EvalOptions& opt) {
     // Tracking summary: coverage = positive frames with a detected or predicted deck.
     std::printf("\ntracking (frames in order, dt %.3f s): status counts, losses and latency\n",
                 opt.track_dt_s);
-    std::printf("%-30s %6s %6s %6s %6s %8s %6s %6s %7s %7s %7s\n", "sequence", "det", "pred",
-                "lost", "cover", "losses", "acq", "gate", "ms_med", "ms_p95", "ms_p99");
+    std::printf("%-30s %6s %6s %6s %6s %8s %6s %6s %7s %7s %7s | %6s %6s %5s %5s %5s %5s\n",
+                "sequence", "det", "pred", "lost", "cover", "losses", "acq", "gate", "ms_med",
+                "ms_p95", "ms_p99", "F1_pf", "F1_trk", "m_pf", "m_trk", "gaps", "g_trk");
     deck::TrackerCounters tot;
     int pos = 0, cov = 0;
     std::vector<double> all_ms;
+    TrackSeqResult sum;  // per-frame comparison, summed
     auto track_line = [&](const std::string& name, const deck::TrackerCounters& c, int p, int cv,
-                          const std::vector<double>& ms) {
+                          const std::vector<double>& ms, const TrackSeqResult& cmp,
+                          const deck::Metrics& track_metrics) {
       const deck::LatencySummary l = deck::SummarizeLatency(ms);
       const double coverage = p > 0 ? static_cast<double>(cv) / p : 1.0;
-      std::printf("%-30.30s %6d %6d %6d %6.3f %8d %6d %6d %7.3f %7.3f %7.3f\n", name.c_str(),
-                  c.detected, c.predicted, c.lost, coverage, c.track_losses, c.acquisitions,
-                  c.gate_rejections, l.median, l.p95, l.p99);
+      const deck::Metrics pfm = cmp.per_frame.Compute();
+      std::printf(
+          "%-30.30s %6d %6d %6d %6.3f %8d %6d %6d %7.3f %7.3f %7.3f | %6.3f %6.3f %5d %5d %5d "
+          "%5d\n",
+          name.c_str(), c.detected, c.predicted, c.lost, coverage, c.track_losses, c.acquisitions,
+          c.gate_rejections, l.median, l.p95, l.p99, pfm.f1, track_metrics.f1, cmp.misses_per_frame,
+          cmp.misses_track, cmp.gap_frames, cmp.gap_misses_track);
       nlohmann::json j;
+      j["per_frame_f1"] = pfm.f1;
+      j["track_f1"] = track_metrics.f1;
+      j["misses_per_frame"] = cmp.misses_per_frame;
+      j["misses_track"] = cmp.misses_track;
+      j["gap_frames"] = cmp.gap_frames;
+      j["gap_misses_track"] = cmp.gap_misses_track;
       j["detected"] = c.detected;
       j["predicted"] = c.predicted;
       j["lost"] = c.lost;
@@ -320,8 +359,14 @@ int RunEval(const EvalOptions& opt) {
     track_json["dt_s"] = opt.track_dt_s;
     for (size_t si = 0; si < data.sequences.size(); ++si) {
       const TrackSeqResult& tr = track_results[si];
-      track_json["sequences"][data.sequences[si].name] = track_line(
-          data.sequences[si].name, tr.counters, tr.positives, tr.positives_covered, tr.latency_ms);
+      track_json["sequences"][data.sequences[si].name] =
+          track_line(data.sequences[si].name, tr.counters, tr.positives, tr.positives_covered,
+                     tr.latency_ms, tr, per_seq[si].Compute());
+      sum.per_frame.Merge(tr.per_frame);
+      sum.misses_per_frame += tr.misses_per_frame;
+      sum.misses_track += tr.misses_track;
+      sum.gap_frames += tr.gap_frames;
+      sum.gap_misses_track += tr.gap_misses_track;
       tot.detected += tr.counters.detected;
       tot.predicted += tr.counters.predicted;
       tot.lost += tr.counters.lost;
@@ -334,7 +379,11 @@ int RunEval(const EvalOptions& opt) {
       cov += tr.positives_covered;
       all_ms.insert(all_ms.end(), tr.latency_ms.begin(), tr.latency_ms.end());
     }
-    track_json["overall"] = track_line("overall", tot, pos, cov, all_ms);
+    track_json["overall"] = track_line("overall", tot, pos, cov, all_ms, sum, overall);
+    std::printf(
+        "F1_pf / m_pf: the detector alone on the same frames; m_*: positive frames with no "
+        "output; gaps: positive frames the detector alone misses after it saw the deck in the "
+        "same pass, g_trk: of those, frames the track leaves without output\n");
   }
 
   if (!opt.overlays_dir.empty()) {
