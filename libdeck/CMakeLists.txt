@@ -56,6 +56,8 @@ deck_add_library(track
     src/track/ring_probe.cpp
     src/track/close_range.cpp
     src/track/apriltag_fiducial.cpp
+    src/track/square_outline.cpp
+    src/track/fusion_center.cpp
   PUBLIC_DEPS deck::detector deck::refine deck::core
   PRIVATE_DEPS opencv_video opencv_core apriltag::apriltag
 )

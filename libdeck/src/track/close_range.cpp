@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "deck/core/status.hpp"
+#include "fusion_center.hpp"
+#include "square_outline.hpp"
 
 namespace deck {
 namespace {
@@ -58,6 +60,8 @@ const char* ToString(CenterSource s) {
       return "ring";
     case CenterSource::kAprilTag:
       return "apriltag";
+    case CenterSource::kSquare:
+      return "square";
   }
   return "?";
 }
@@ -81,6 +85,30 @@ bool CloseRangeParams::IsValid(std::string* why) const {
   if (max_candidates < 1 || max_candidates > 64) return fail("max_candidates must be in [1, 64]");
   if (!(max_cross_ring_offset > 0 && max_cross_ring_offset <= 2))
     return fail("max_cross_ring_offset must be in (0, 2]");
+  if (!(min_square_side_px >= 8 && min_square_side_px <= 4096))
+    return fail("min_square_side_px must be in [8, 4096]");
+  if (!(square_min_contrast > 0 && square_min_contrast < 255))
+    return fail("square_min_contrast must be in (0, 255)");
+  if (!(fusion_gate_sigmas >= 1 && fusion_gate_sigmas <= 20))
+    return fail("fusion_gate_sigmas must be in [1, 20]");
+  const struct {
+    const char* name;
+    double v;
+    bool positive;
+  } stds[] = {{"cross_std_floor_px", cross_std_floor_px, true},
+              {"cross_std_per_hw2", cross_std_per_hw2, false},
+              {"ring_std_floor_px", ring_std_floor_px, true},
+              {"ring_std_per_axis2", ring_std_per_axis2, false},
+              {"square4_std_floor_px", square4_std_floor_px, true},
+              {"square4_std_per_side", square4_std_per_side, false},
+              {"square3_std_per_side", square3_std_per_side, true},
+              {"tag_std_px", tag_std_px, true}};
+  for (const auto& e : stds)
+    if (!(std::isfinite(e.v) && (e.positive ? e.v > 0 : e.v >= 0) && e.v <= 100))
+      return fail(std::string(e.name) +
+                  (e.positive ? " must be in (0, 100]" : " must be in [0, 100]"));
+  if (!(square_side_per_ring_radius > 1 && square_side_per_ring_radius <= 10))
+    return fail("square_side_per_ring_radius must be in (1, 10]");
   std::string sub;
   if (use_apriltag && !apriltag.IsValid(&sub)) return fail("apriltag." + sub);
   return true;
@@ -91,10 +119,22 @@ struct CloseRangeEstimator::Impl {
   cv::Mat work, mask, dist;  // created once per image size
   std::vector<Candidate> cands;
   std::unique_ptr<AprilTagFiducial> tags;
+  track_internal::SquareFinder square;
   int run_start[kCircleSamples], run_len[kCircleSamples];
   signed char ring_state[kCircleSamples];  // 1 dark, 0 bright, -1 outside the image
 
-  explicit Impl(const CloseRangeParams& params) : p(params) {
+  static track_internal::SquareFinderParams SquareParams(const CloseRangeParams& p) {
+    track_internal::SquareFinderParams s;
+    s.min_side_len_px = p.min_square_side_px;
+    s.min_contrast = p.square_min_contrast;
+    s.std_four_sides_px = p.square4_std_floor_px;
+    s.std_four_sides_frac = p.square4_std_per_side;
+    s.std_three_sides_frac = p.square3_std_per_side;
+    s.side_per_ring_radius = p.square_side_per_ring_radius;
+    return s;
+  }
+
+  explicit Impl(const CloseRangeParams& params) : p(params), square(SquareParams(params)) {
     cands.reserve(4096);
     if (p.use_apriltag) tags = std::make_unique<AprilTagFiducial>(p.apriltag);
   }
@@ -429,31 +469,68 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
         break;
       }
     }
+    if (m.p.use_square) {
+      track_internal::SquareHints hints;
+      hints.cross = out->cross_found;
+      hints.cross_x_px = out->cross_x_px;
+      hints.cross_y_px = out->cross_y_px;
+      hints.cross_half_width_px = out->cross_half_width_px;
+      hints.ring = (ring && ring->IsValid()) ? ring : nullptr;
+      track_internal::SquareOutline sq;
+      m.square.Find(m.work, m.mask, f, thr, hints, image.width, image.height, &sq);
+      out->square_sides = sq.sides;
+      out->square_corners = sq.corners;
+      for (int k = 0; k < sq.corners; ++k) {
+        out->square_corners_px[k][0] = sq.corner_px[k][0];
+        out->square_corners_px[k][1] = sq.corner_px[k][1];
+        out->square_corner_in_view[k] = sq.corner_in_view[k];
+      }
+      if (sq.center_found) {
+        CenterCandidate& c = out->by_source[static_cast<int>(CenterSource::kSquare)];
+        c.available = true;
+        c.x_px = sq.center_x_px;
+        c.y_px = sq.center_y_px;
+        c.std_px = sq.center_std_px;
+      }
+    }
   } catch (...) {
     out->cross_found = false;  // OpenCV failure on a bad frame: no cross, keep going
+    out->by_source[static_cast<int>(CenterSource::kSquare)] = CenterCandidate();
   }
   if (m.tags) {
     const bool have_k = m.p.intrinsics.IsValid(nullptr);
     m.tags->Detect(image, have_k ? &m.p.intrinsics : nullptr, &out->tag);
   }
+  // Every source's own centre, then the gated inverse-variance fusion.
+  CenterCandidate* by = out->by_source;
   if (out->tag.found) {
+    CenterCandidate& c = by[static_cast<int>(CenterSource::kAprilTag)];
+    c = {true, out->tag.center_x_px, out->tag.center_y_px, m.p.tag_std_px};
+  }
+  if (out->cross_found) {
+    CenterCandidate& c = by[static_cast<int>(CenterSource::kCross)];
+    c = {true, out->cross_x_px, out->cross_y_px,
+         m.p.cross_std_floor_px +
+             m.p.cross_std_per_hw2 * out->cross_half_width_px * out->cross_half_width_px};
+  }
+  if (ring && ring->IsValid()) {
+    CenterCandidate& c = by[static_cast<int>(CenterSource::kRing)];
+    c = {true, ring->cx, ring->cy,
+         m.p.ring_std_floor_px +
+             m.p.ring_std_per_axis2 * std::min(ring->a, ring->b) * std::min(ring->a, ring->b)};
+  }
+  track_internal::CenterMeasurement meas[kCenterSourceCount];
+  for (int k = 1; k < kCenterSourceCount; ++k)
+    meas[k] = {by[k].available, by[k].x_px, by[k].y_px, by[k].std_px};
+  track_internal::FusedCenter fused;
+  if (track_internal::FuseCenters(meas, kCenterSourceCount, m.p.fusion_gate_sigmas, &fused)) {
     out->found = true;
-    out->source = CenterSource::kAprilTag;
-    out->center_x_px = out->tag.center_x_px;
-    out->center_y_px = out->tag.center_y_px;
-    out->center_std_px = 0.5;  // sub-pixel corners, four of them
-  } else if (out->cross_found) {
-    out->found = true;
-    out->source = CenterSource::kCross;
-    out->center_x_px = out->cross_x_px;
-    out->center_y_px = out->cross_y_px;
-    out->center_std_px = std::max(0.5, 0.25 * out->cross_half_width_px);
-  } else if (ring && ring->IsValid()) {
-    out->found = true;
-    out->source = CenterSource::kRing;
-    out->center_x_px = ring->cx;
-    out->center_y_px = ring->cy;
-    out->center_std_px = std::max(1.0, 0.05 * std::min(ring->a, ring->b));
+    out->center_x_px = fused.x_px;
+    out->center_y_px = fused.y_px;
+    out->center_std_px = fused.std_px;
+    out->source = static_cast<CenterSource>(fused.best);
+    out->sources_used = fused.used;
+    out->sources_rejected = fused.rejected;
   }
   out->time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -11,9 +11,18 @@
 ///   candidate is kept when a circle around it meets 2-4 dark arms of the expected angular
 ///   width, 90 degrees apart, and its position is refined to the point about which the dark
 ///   pixels of a central disc balance (point symmetry of the cross);
-/// - the ring ellipse (whole or a border-cut arc, from the detector or the tracker) when the
-///   cross is not found: its centre;
-/// - optionally an AprilTag at the deck centre (`AprilTagFiducial`), which wins when found.
+/// - the white square's outline (on the same work image): straight sides fitted by a
+///   deterministic RANSAC on the bright/dark boundary, corners where adjacent sides meet; four
+///   sides give the centre as the intersection of the diagonals (projectively exact), three
+///   sides give it from the middle side's two corners and the square's proportions;
+/// - the ring ellipse (whole or a border-cut arc, from the detector or the tracker): its centre;
+/// - optionally an AprilTag at the deck centre (`AprilTagFiducial`).
+///
+/// Each source found gives a centre and a 1-sigma std (`by_source`). They are gated for
+/// consistency (a source more than `fusion_gate_sigmas` combined sigmas from the reference, the
+/// source most others agree with, ties to the most certain, is rejected and flagged in
+/// `sources_rejected`) and the rest are averaged with weights 1 / std^2: `center_*` is the fused
+/// centre, `center_std_px` its std, `source` the largest-weight contributor.
 ///
 /// \code
 ///   deck::CloseRangeEstimator est;                    // defaults: 640x360-class images
@@ -64,6 +73,33 @@ struct CloseRangeParams {
   /// When a ring ellipse is given, a cross farther than this fraction of its semi-minor axis
   /// from the ellipse centre is ignored, (0, 2].
   double max_cross_ring_offset = 0.5;
+  /// Look for the white square's sides and corners.
+  bool use_square = true;
+  /// Shortest visible run of a square side accepted, full-image px, [8, 4096].
+  double min_square_side_px = 40.0;
+  /// Least grey-level step across a square side (inner white minus outer), (0, 255).
+  double square_min_contrast = 25.0;
+  /// Consistency gate of the fusion, in combined sigmas sqrt(s_i^2 + s_ref^2), [1, 20].
+  double fusion_gate_sigmas = 3.0;
+  /// Deck proportions (MBZIRC: 1.5 m square, 0.525 m ring outer radius, 0.125 m cross arms):
+  /// square side / ring outer radius, (1, 10], used to reject squares of the wrong size.
+  double square_side_per_ring_radius = 1.5 / 0.525;
+  /// 1-sigma of each source's centre, px, as floor + k * size^2 (perspective makes the errors
+  /// grow with the square of the feature's image size). Measured on the synthesized descents
+  /// (tests/unit/close_range_test.cpp prints the error / std ratios); real frames will be worse.
+  /// Cross: size = inscribed radius at the centre, px.
+  double cross_std_floor_px = 0.01;
+  double cross_std_per_hw2 = 0.00018;
+  /// Ring: size = semi-minor axis, px (the ellipse centre is not the deck centre under
+  /// perspective, and a tracked ellipse of a ring cut by the border drifts).
+  double ring_std_floor_px = 0.3;
+  double ring_std_per_axis2 = 0.00033;
+  /// Square, four sides: floor + fraction of the mean side; three sides: fraction of the side.
+  double square4_std_floor_px = 0.05;
+  double square4_std_per_side = 0.0001;
+  double square3_std_per_side = 0.018;
+  /// AprilTag centre, px.
+  double tag_std_px = 0.5;
   /// Use the AprilTag at the deck centre when found.
   bool use_apriltag = false;
   AprilTagParams apriltag;
@@ -73,23 +109,45 @@ struct CloseRangeParams {
   bool IsValid(std::string* why) const;
 };
 
-/// Which feature gave the centre.
-enum class CenterSource { kNone, kCross, kRing, kAprilTag };
+/// Which feature gave the centre (the values index `CloseRangeEstimate::by_source`).
+enum class CenterSource { kNone, kCross, kRing, kAprilTag, kSquare };
+constexpr int kCenterSourceCount = 5;
 const char* ToString(CenterSource s);
+/// Bit of a source in `CloseRangeEstimate::sources_used` / `sources_rejected`.
+constexpr unsigned SourceBit(CenterSource s) { return 1u << static_cast<unsigned>(s); }
+
+/// One source's own centre estimate.
+struct CenterCandidate {
+  bool available = false;
+  double x_px = 0.0, y_px = 0.0;  ///< full-image px
+  double std_px = 0.0;            ///< 1-sigma, px
+};
 
 struct CloseRangeEstimate {
   bool found = false;
   double center_x_px = 0.0, center_y_px = 0.0;  ///< the deck centre, full-image px
-  /// 1-sigma uncertainty of the centre, px (isotropic), > 0 when found. The tracker weighs
-  /// the close-range centre by it in its Kalman update.
+  /// 1-sigma uncertainty of the centre, px (isotropic), > 0 when found: that of the fused
+  /// sources, 1 / sqrt(sum 1 / std_i^2). The tracker weighs the centre by it.
   double center_std_px = 0.0;
-  CenterSource source = CenterSource::kNone;
+  CenterSource source = CenterSource::kNone;  ///< the largest-weight contributor
+  /// Every source's own centre, indexed by `static_cast<int>(CenterSource)`.
+  CenterCandidate by_source[kCenterSourceCount];
+  unsigned sources_used = 0;      ///< SourceBit of each source fused
+  unsigned sources_rejected = 0;  ///< SourceBit of each source dropped as inconsistent
+  bool used(CenterSource s) const { return (sources_used & SourceBit(s)) != 0; }
+  bool rejected(CenterSource s) const { return (sources_rejected & SourceBit(s)) != 0; }
   // The cross, when found.
   bool cross_found = false;
   double cross_x_px = 0.0, cross_y_px = 0.0;
   double cross_half_width_px = 0.0;         ///< inscribed radius at the centre, ~0.7 arm width
   int cross_arms = 0;                       ///< dark arms met by the test circle
   double arm_angles_rad[4] = {0, 0, 0, 0};  ///< directions of the arms found, image frame
+  // The white square, when enabled: sides and corners found (full-image px), centre when 3-4
+  // sides were found (in by_source[kSquare]).
+  int square_sides = 0;
+  int square_corners = 0;
+  double square_corners_px[4][2] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  bool square_corner_in_view[4] = {false, false, false, false};
   // The tag, when enabled and found.
   AprilTagObservation tag;
   double time_ms = 0.0;
@@ -106,7 +164,8 @@ class CloseRangeEstimator {
   CloseRangeEstimator& operator=(const CloseRangeEstimator&) = delete;
 
   /// `ring` (may be null): the ring's outer ellipse from the detector or tracker, whole or cut
-  /// by the border; used as a fallback and to reject a cross far from it. Returns out->found.
+  /// by the border; a source of its own, and used to reject a cross far from it and square
+  /// sides inside it. Returns out->found.
   bool Estimate(const ImageView& image, const Ellipse* ring, CloseRangeEstimate* out) noexcept;
 
   const CloseRangeParams& params() const noexcept;
