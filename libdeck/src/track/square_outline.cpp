@@ -75,24 +75,46 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     ry_.reserve(cap);
   }
   pts_.clear();
-  // Edge points: bright pixels with a dark 4-neighbour and a strong gradient.
-  const float min_grad = static_cast<float>(4.0 * 0.5 * p_.min_contrast);
-  for (int v = 1; v + 1 < h; ++v) {
-    const std::uint8_t* m0 = mask.ptr<std::uint8_t>(v - 1);
-    const std::uint8_t* m1 = mask.ptr<std::uint8_t>(v);
-    const std::uint8_t* m2 = mask.ptr<std::uint8_t>(v + 1);
+  // Edge points: local maxima of the Sobel magnitude along the gradient (thin edges, whatever
+  // the levels on either side: a white square on a grey roof is not split by the dark/bright
+  // threshold that finds the cross), strong enough for `min_contrast`.
+  grad_.create(h, w, CV_32FC3);  // gx, gy, magnitude; allocated once per size
+  for (int v = 0; v < h; ++v) {
+    float* gr = grad_.ptr<float>(v);
+    if (v == 0 || v == h - 1) {
+      for (int u = 0; u < 3 * w; ++u) gr[u] = 0.f;
+      continue;
+    }
     const std::uint8_t* g0 = work.ptr<std::uint8_t>(v - 1);
     const std::uint8_t* g1 = work.ptr<std::uint8_t>(v);
     const std::uint8_t* g2 = work.ptr<std::uint8_t>(v + 1);
+    gr[0] = gr[1] = gr[2] = 0.f;
+    gr[3 * (w - 1)] = gr[3 * (w - 1) + 1] = gr[3 * (w - 1) + 2] = 0.f;
     for (int u = 1; u + 1 < w; ++u) {
-      if (m1[u] || !(m0[u] | m2[u] | m1[u - 1] | m1[u + 1])) continue;
       const float gx =
           (g0[u + 1] + 2.f * g1[u + 1] + g2[u + 1]) - (g0[u - 1] + 2.f * g1[u - 1] + g2[u - 1]);
       const float gy =
           (g2[u - 1] + 2.f * g2[u] + g2[u + 1]) - (g0[u - 1] + 2.f * g0[u] + g0[u + 1]);
-      const float mag = std::sqrt(gx * gx + gy * gy);
+      gr[3 * u] = gx;
+      gr[3 * u + 1] = gy;
+      gr[3 * u + 2] = std::sqrt(gx * gx + gy * gy);
+    }
+  }
+  (void)mask;
+  // A step of C grey levels gives a Sobel magnitude of about 4 C (2 C once box-blurred).
+  const float min_grad = static_cast<float>(2.0 * p_.min_contrast);
+  for (int v = 2; v + 2 < h; ++v) {
+    const float* gm = grad_.ptr<float>(v);
+    for (int u = 2; u + 2 < w; ++u) {
+      const float mag = gm[3 * u + 2];
       if (mag < min_grad) continue;
-      pts_.push_back({static_cast<float>(u), static_cast<float>(v), gx / mag, gy / mag});
+      const float nx = gm[3 * u] / mag, ny = gm[3 * u + 1] / mag;
+      const int du = nx > 0.3827f ? 1 : (nx < -0.3827f ? -1 : 0);
+      const int dv = ny > 0.3827f ? 1 : (ny < -0.3827f ? -1 : 0);
+      const float m1 = grad_.ptr<float>(v + dv)[3 * (u + du) + 2];
+      const float m0 = grad_.ptr<float>(v - dv)[3 * (u - du) + 2];
+      if (mag < m0 || mag <= m1) continue;
+      pts_.push_back({static_cast<float>(u), static_cast<float>(v), nx, ny});
     }
   }
   const int n = static_cast<int>(pts_.size());
@@ -113,30 +135,58 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
   int nlines = 0;
   for (int attempt = 0; attempt < p_.max_lines + 4 && nlines < std::min(p_.max_lines, 8);
        ++attempt) {
-    // Best hypothesis.
+    // Best hypothesis: from one point and its gradient (even iterations) or two points.
+    auto count = [&](double a, double b, double c, double t) {
+      int cnt = 0;
+      for (int k = 0; k < n; ++k) {
+        const EdgePoint& q = pts_[k];
+        if (!taken_[k] && std::fabs(a * q.x + b * q.y + c) <= t &&
+            a * q.nx + b * q.ny >= kCosNormal)
+          ++cnt;
+      }
+      return cnt;
+    };
     int best = 0;
     double ba = 0, bb = 0, bc = 0;
     for (int it = 0; it < p_.ransac_iterations; ++it) {
       const int i = next(n), j = next(n);
       const EdgePoint &pi = pts_[i], &pj = pts_[j];
-      if (taken_[i] || taken_[j]) continue;
-      const double dx = pj.x - pi.x, dy = pj.y - pi.y, d = std::hypot(dx, dy);
-      if (d < 8.0) continue;
-      double a = -dy / d, b = dx / d;
-      if (a * pi.nx + b * pi.ny < 0) a = -a, b = -b;
-      if (a * pi.nx + b * pi.ny < kCosNormal || a * pj.nx + b * pj.ny < kCosNormal) continue;
-      const double c = -(a * pi.x + b * pi.y);
-      int cnt = 0;
-      for (int k = 0; k < n; ++k) {
-        const EdgePoint& q = pts_[k];
-        if (!taken_[k] && std::fabs(a * q.x + b * q.y + c) <= tol &&
-            a * q.nx + b * q.ny >= kCosNormal)
-          ++cnt;
+      if (taken_[i]) continue;
+      double a = pi.nx, b = pi.ny;
+      if (it % 2) {
+        if (taken_[j]) continue;
+        const double dx = pj.x - pi.x, dy = pj.y - pi.y, d = std::hypot(dx, dy);
+        if (d < 8.0) continue;
+        a = -dy / d, b = dx / d;
+        if (a * pi.nx + b * pi.ny < 0) a = -a, b = -b;
+        if (a * pi.nx + b * pi.ny < kCosNormal || a * pj.nx + b * pj.ny < kCosNormal) continue;
       }
+      const double c = -(a * pi.x + b * pi.y);
+      const int cnt = count(a, b, c, tol);
       if (cnt > best) {
         best = cnt;
         ba = a, bb = b, bc = c;
       }
+    }
+    // Local optimisation: refit to the inliers (wider band first) and recount.
+    for (int round = 0; round < 3 && best >= 2; ++round) {
+      const double t = round == 0 ? 2.0 * tol : tol;
+      rx_.clear();
+      ry_.clear();
+      for (int k = 0; k < n; ++k) {
+        const EdgePoint& q = pts_[k];
+        if (!taken_[k] && std::fabs(ba * q.x + bb * q.y + bc) <= t &&
+            ba * q.nx + bb * q.ny >= kCosNormal) {
+          rx_.push_back(q.x);
+          ry_.push_back(q.y);
+        }
+      }
+      double a, b, c;
+      if (!FitTls(rx_.data(), ry_.data(), static_cast<int>(rx_.size()), ba, bb, &a, &b, &c)) break;
+      const int cnt = count(a, b, c, tol);
+      if (cnt < best) break;
+      best = cnt;
+      ba = a, bb = b, bc = c;
     }
     if (best < std::max(6.0, 0.5 * min_len)) break;
     // Inliers, sorted along the line; keep the longest run with gaps <= 3 work px.
@@ -197,6 +247,13 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     Line L;
     if (!FitTls(rx_.data(), ry_.data(), nio, ba, bb, &L.a, &L.b, &L.c)) continue;
     L.len = len;
+    L.t0 = 1e18;
+    L.t1 = -1e18;
+    for (int k = 0; k < nio; ++k) {
+      const double t = -L.b * rx_[k] + L.a * ry_[k];
+      L.t0 = std::min(L.t0, t);
+      L.t1 = std::max(L.t1, t);
+    }
     L.inner = inner / nio;
     L.outer = outer / nio;
     if (L.inner - L.outer < p_.min_contrast || L.inner <= threshold) continue;
@@ -220,8 +277,11 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
   for (int i = 1; i < nlines; ++i)
     if (lines[i].len > lines[ref].len) ref = i;
   int slot[2][2] = {{-1, -1}, {-1, -1}};  // [group][side]
+  int slot_of[8];
+  double max_inner[2][2] = {{-1, -1}, {-1, -1}};
   double gdir[2][2] = {{lines[ref].a, lines[ref].b}, {-lines[ref].b, lines[ref].a}};
   for (int i = 0; i < nlines; ++i) {
+    slot_of[i] = -1;
     const Line& L = lines[i];
     const double c0 = L.a * gdir[0][0] + L.b * gdir[0][1];
     const double c1 = L.a * gdir[1][0] + L.b * gdir[1][1];
@@ -235,50 +295,44 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     } else {
       continue;
     }
-    if (slot[g][s] < 0 || L.inner > lines[slot[g][s]].inner) slot[g][s] = i;
+    slot_of[i] = 2 * g + s;
+    max_inner[g][s] = std::max(max_inner[g][s], L.inner);
   }
-  // A parallel pair must face each other (the deck between them): else keep the whiter one.
+  // Per slot, the longest line whose inner side is about as white as the whitest: the deck's
+  // side rather than a roof edge (greyer inside) or an object on the deck (shorter).
+  for (int i = 0; i < nlines; ++i) {
+    if (slot_of[i] < 0) continue;
+    const int g = slot_of[i] / 2, s = slot_of[i] % 2;
+    if (lines[i].inner < max_inner[g][s] - 30.0) continue;
+    if (slot[g][s] < 0 || lines[i].len > lines[slot[g][s]].len) slot[g][s] = i;
+  }
+  // A parallel pair must face each other (the deck between them): else keep the longer one.
   for (int g = 0; g < 2; ++g) {
     if (slot[g][0] < 0 || slot[g][1] < 0) continue;
     const Line& A = lines[slot[g][0]];
     const Line& B = lines[slot[g][1]];
-    // A point of B on A's bright side and vice versa: B's offset along A's normal.
-    const double px = -B.a * B.c, py = -B.b * B.c;  // foot of B from the origin
-    const double qx = -A.a * A.c, qy = -A.b * A.c;
+    // The middle of B's run on A's bright side and vice versa.
+    const double tb = 0.5 * (B.t0 + B.t1), ta = 0.5 * (A.t0 + A.t1);
+    const double px = -B.a * B.c - B.b * tb, py = -B.b * B.c + B.a * tb;
+    const double qx = -A.a * A.c - A.b * ta, qy = -A.b * A.c + A.a * ta;
     const bool facing = A.a * px + A.b * py + A.c > min_len && B.a * qx + B.b * qy + B.c > min_len;
-    if (!facing) slot[g][A.inner >= B.inner ? 1 : 0] = -1;
+    if (!facing) slot[g][A.len >= B.len ? 1 : 0] = -1;  // keep the longer
   }
   // Sides in full px, in the order g0s0, g1s0, g0s1, g1s1 (around the square).
   const int order[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   double fl[4][3];
-  bool have[4];
+  double run[4][2];  // run ends along (-b, a), full px
+  int src[4];
   for (int k = 0; k < 4; ++k) {
-    const int i = slot[order[k][0]][order[k][1]];
-    have[k] = i >= 0;
-    if (!have[k]) continue;
-    const Line& L = lines[i];
+    src[k] = slot[order[k][0]][order[k][1]];
+    if (src[k] < 0) continue;
+    const Line& L = lines[src[k]];
     fl[k][0] = L.a;
     fl[k][1] = L.b;
     fl[k][2] = L.c * f + 0.5 * (L.a + L.b) * (1.0 - f);
-    out->line[out->sides][0] = fl[k][0];
-    out->line[out->sides][1] = fl[k][1];
-    out->line[out->sides][2] = fl[k][2];
-    ++out->sides;
-  }
-  // Corners of adjacent sides (k, k+1), with a 90 deg +- 30 check in projection.
-  double cx[4], cy[4];
-  bool have_c[4];
-  for (int k = 0; k < 4; ++k) {
-    const int k1 = (k + 1) % 4;
-    have_c[k] = have[k] && have[k1] &&
-                std::fabs(fl[k][0] * fl[k1][0] + fl[k][1] * fl[k1][1]) < 0.5 &&
-                Intersect(fl[k], fl[k1], &cx[k], &cy[k]);
-    if (!have_c[k]) continue;
-    out->corner_px[out->corners][0] = cx[k];
-    out->corner_px[out->corners][1] = cy[k];
-    out->corner_in_view[out->corners] =
-        cx[k] >= 0 && cy[k] >= 0 && cx[k] < full_w && cy[k] < full_h;
-    ++out->corners;
+    // t along (-b, a) is invariant up to the offset: full t = f t_w + 0.5 (f - 1) (a - b).
+    run[k][0] = L.t0 * f + 0.5 * (f - 1.0) * (L.a - L.b);
+    run[k][1] = L.t1 * f + 0.5 * (f - 1.0) * (L.a - L.b);
   }
   // Side length in full px against what the ring or the cross implies.
   auto scale_ok = [&](double side) {
@@ -294,63 +348,143 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     }
     return true;
   };
-  if (out->sides == 4 && out->corners == 4) {
-    // Diagonals: corner 0 (sides 0,1) - corner 2 (sides 2,3); corner 1 - corner 3.
-    double d0[3], d1[3];
-    auto line_through = [](double x0, double y0, double x1, double y1, double* l) {
-      l[0] = y0 - y1;
-      l[1] = x1 - x0;
-      l[2] = x0 * y1 - x1 * y0;
-    };
-    line_through(cx[0], cy[0], cx[2], cy[2], d0);
-    line_through(cx[1], cy[1], cx[3], cy[3], d1);
-    double x, y;
-    if (!Intersect(d0, d1, &x, &y)) return;
-    double mean_side = 0;
-    for (int k = 0; k < 4; ++k)
-      mean_side += 0.25 * std::hypot(cx[(k + 1) % 4] - cx[k], cy[(k + 1) % 4] - cy[k]);
-    // Sanity: sides of a square in a near-top-down view; the centre inside.
+  // Solves with the sides in `use` (bits 0..3); false when they do not make a plausible square
+  // (corners not ~90 deg, a side's visible run reaching past its corners, wrong size).
+  auto solve = [&](unsigned use, SquareOutline* o) {
+    *o = SquareOutline();
+    bool have[4];
     for (int k = 0; k < 4; ++k) {
-      const double s = std::hypot(cx[(k + 1) % 4] - cx[k], cy[(k + 1) % 4] - cy[k]);
-      if (s < 0.5 * mean_side || s > 1.5 * mean_side) return;
-      if (fl[k][0] * x + fl[k][1] * y + fl[k][2] <= 0) return;
+      have[k] = src[k] >= 0 && (use >> k & 1u);
+      if (!have[k]) continue;
+      for (int e = 0; e < 3; ++e) o->line[o->sides][e] = fl[k][e];
+      ++o->sides;
     }
-    if (!scale_ok(mean_side)) return;
-    out->center_found = true;
-    out->center_x_px = x;
-    out->center_y_px = y;
-    out->center_std_px = p_.std_four_sides_px + p_.std_four_sides_frac * mean_side;
-    return;
-  }
-  if (out->sides == 3 && out->corners == 2) {
-    // The middle side m is adjacent to both others: the missing side is m + 2.
-    int m = -1;
-    for (int k = 0; k < 4; ++k)
-      if (have[k] && have[(k + 1) % 4] && have[(k + 3) % 4]) m = k;
-    if (m < 0) return;
-    const int kp = (m + 1) % 4, km = (m + 3) % 4;
-    // Corners: m with m+1 is corner m; m-1 with m is corner m-1.
-    const double ax = cx[m], ay = cy[m], bx = cx[km], by = cy[km];
-    if (!have_c[m] || !have_c[km]) return;
-    const double s = std::hypot(bx - ax, by - ay);
-    if (s < min_len * f || !scale_ok(s)) return;
-    // Directions of the parallel sides pointing into the deck (positive side of m).
-    double ux = 0, uy = 0;
-    for (int k : {kp, km}) {
-      double dx = -fl[k][1], dy = fl[k][0];
-      if (fl[m][0] * dx + fl[m][1] * dy < 0) dx = -dx, dy = -dy;
-      ux += dx;
-      uy += dy;
+    double cx[4], cy[4];
+    bool have_c[4];
+    bool ok = true;
+    for (int k = 0; k < 4; ++k) {
+      const int k1 = (k + 1) % 4;
+      have_c[k] = have[k] && have[k1] &&
+                  std::fabs(fl[k][0] * fl[k1][0] + fl[k][1] * fl[k1][1]) < 0.5 &&
+                  Intersect(fl[k], fl[k1], &cx[k], &cy[k]);
+      if (have[k] && have[k1] && !have_c[k]) ok = false;
+      if (!have_c[k]) continue;
+      o->corner_px[o->corners][0] = cx[k];
+      o->corner_px[o->corners][1] = cy[k];
+      o->corner_in_view[o->corners] = cx[k] >= 0 && cy[k] >= 0 && cx[k] < full_w && cy[k] < full_h;
+      ++o->corners;
     }
-    const double un = std::hypot(ux, uy);
-    if (un < 1e-6) return;
-    const double x = 0.5 * (ax + bx) + 0.5 * s * ux / un;
-    const double y = 0.5 * (ay + by) + 0.5 * s * uy / un;
-    out->center_found = true;
-    out->center_x_px = x;
-    out->center_y_px = y;
-    out->center_std_px = std::max(1.0, p_.std_three_sides_frac * s);
+    if (!ok) return false;
+    // Each side's visible run lies between its corners: corner k ends side k and starts
+    // side k+1. A run past a corner means one of the two lines is not the square's.
+    for (int k = 0; k < 4; ++k) {
+      if (!have[k]) continue;
+      const double dx = -fl[k][1], dy = fl[k][0];
+      double lo = -1e18, hi = 1e18;
+      const int kprev = (k + 3) % 4;
+      double side = 0;
+      if (have_c[k]) {
+        const double t = dx * cx[k] + dy * cy[k];
+        if (have_c[kprev]) {
+          lo = std::min(t, dx * cx[kprev] + dy * cy[kprev]);
+          hi = std::max(t, dx * cx[kprev] + dy * cy[kprev]);
+          side = hi - lo;
+        } else {
+          // Only corner k: the run lies on the side of it away from side k+1.
+          const double toward = -(fl[(k + 1) % 4][0] * dx + fl[(k + 1) % 4][1] * dy);
+          (toward > 0 ? hi : lo) = t;
+        }
+      } else if (have_c[kprev]) {
+        const double t = dx * cx[kprev] + dy * cy[kprev];
+        const double toward = -(fl[kprev][0] * dx + fl[kprev][1] * dy);
+        lo = -1e18;
+        hi = 1e18;
+        (toward > 0 ? hi : lo) = t;
+      }
+      const double slack = 3.0 + 0.03 * side + f;
+      if (run[k][0] < lo - slack || run[k][1] > hi + slack) return false;
+    }
+    if (o->sides == 4 && o->corners == 4) {
+      // Diagonals: corner 0 (sides 0,1) - corner 2 (sides 2,3); corner 1 - corner 3.
+      double d0[3], d1[3];
+      auto line_through = [](double x0, double y0, double x1, double y1, double* l) {
+        l[0] = y0 - y1;
+        l[1] = x1 - x0;
+        l[2] = x0 * y1 - x1 * y0;
+      };
+      line_through(cx[0], cy[0], cx[2], cy[2], d0);
+      line_through(cx[1], cy[1], cx[3], cy[3], d1);
+      double x, y;
+      if (!Intersect(d0, d1, &x, &y)) return false;
+      double mean_side = 0;
+      for (int k = 0; k < 4; ++k)
+        mean_side += 0.25 * std::hypot(cx[(k + 1) % 4] - cx[k], cy[(k + 1) % 4] - cy[k]);
+      for (int k = 0; k < 4; ++k) {
+        const double sl = std::hypot(cx[(k + 1) % 4] - cx[k], cy[(k + 1) % 4] - cy[k]);
+        if (sl < 0.5 * mean_side || sl > 1.5 * mean_side) return false;
+        if (fl[k][0] * x + fl[k][1] * y + fl[k][2] <= 0) return false;
+      }
+      if (!scale_ok(mean_side)) return false;
+      o->center_found = true;
+      o->center_x_px = x;
+      o->center_y_px = y;
+      o->center_std_px = p_.std_four_sides_px + p_.std_four_sides_frac * mean_side;
+      return true;
+    }
+    if (o->sides == 3 && o->corners == 2) {
+      // The middle side m is adjacent to both others: the missing side is m + 2.
+      int m = -1;
+      for (int k = 0; k < 4; ++k)
+        if (have[k] && have[(k + 1) % 4] && have[(k + 3) % 4]) m = k;
+      if (m < 0) return false;
+      const int kp = (m + 1) % 4, km = (m + 3) % 4;
+      if (!have_c[m] || !have_c[km]) return false;
+      const double ax = cx[m], ay = cy[m], bx = cx[km], by = cy[km];
+      const double sl = std::hypot(bx - ax, by - ay);
+      if (sl < min_len * f || !scale_ok(sl)) return false;
+      // The parallel sides' runs are no longer than the square's side.
+      for (int k : {kp, km})
+        if (run[k][1] - run[k][0] > 1.2 * sl) return false;
+      // Directions of the parallel sides pointing into the deck (positive side of m).
+      double ux = 0, uy = 0;
+      for (int k : {kp, km}) {
+        double dx = -fl[k][1], dy = fl[k][0];
+        if (fl[m][0] * dx + fl[m][1] * dy < 0) dx = -dx, dy = -dy;
+        ux += dx;
+        uy += dy;
+      }
+      const double un = std::hypot(ux, uy);
+      if (un < 1e-6) return false;
+      o->center_found = true;
+      o->center_x_px = 0.5 * (ax + bx) + 0.5 * sl * ux / un;
+      o->center_y_px = 0.5 * (ay + by) + 0.5 * sl * uy / un;
+      o->center_std_px = std::max(1.0, p_.std_three_sides_frac * sl);
+      return true;
+    }
+    return o->sides <= 2;  // corners only
+  };
+  // All sides found; when they do not fit, leave one out (the shortest first).
+  unsigned all = 0;
+  for (int k = 0; k < 4; ++k)
+    if (src[k] >= 0) all |= 1u << k;
+  if (solve(all, out) && (out->center_found || out->sides <= 2)) return;
+  int drop[4] = {0, 1, 2, 3};
+  std::sort(drop, drop + 4, [&](int x, int y) {
+    const double lx = src[x] >= 0 ? lines[src[x]].len : 1e18;
+    const double ly = src[y] >= 0 ? lines[src[y]].len : 1e18;
+    return lx != ly ? lx < ly : x < y;
+  });
+  SquareOutline trial;
+  for (int d : drop) {
+    if (src[d] < 0) continue;
+    if (solve(all & ~(1u << d), &trial) && trial.center_found) {
+      *out = trial;
+      return;
+    }
   }
+  // No centre: report the sides and corners of the full set.
+  solve(all, out);
+  out->center_found = false;
 }
 
 }  // namespace deck::track_internal

@@ -87,8 +87,10 @@ class SquareFinder {
     double a, b, c;  // work px, (a, b) towards bright
     double len;      // run length, work px
     double inner, outer;
+    double t0, t1;  // run ends along the line direction (-b, a), work px
   };
   SquareFinderParams p_;
+  cv::Mat grad_;  // CV_32FC3: Sobel gx, gy, magnitude of the work image
   std::vector<EdgePoint> pts_;
   std::vector<unsigned char> taken_;
   std::vector<int> idx_;
