@@ -44,6 +44,9 @@ deck_test(synthesizer LIBS deck::synth deck::io opencv_imgproc)
 deck_test(ellipse_filter LIBS deck::track)
 deck_test(deck_tracker LIBS deck::track deck::io deck::synth opencv_imgcodecs opencv_imgproc LABELS data)
 deck_test(close_range LIBS deck::track deck::synth apriltag::apriltag opencv_imgproc)
+# Fusion of the close-range centres: the (uninstalled) helper in libdeck/src/track.
+deck_test(fusion_center LIBS deck::track)
+target_include_directories(fusion_center_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 deck_test(ellipse_refiner LIBS deck::refine deck::synth Ceres::ceres)
 # The Jacobian test reaches the (uninstalled) cost function in libdeck/src/refine.
 target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
