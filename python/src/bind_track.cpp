@@ -57,6 +57,18 @@ void BindTrack(py::module_& m) {
           .field("roi_sigmas", &P::roi_sigmas, ">= 0")
           .field("roi_max_area_fraction", &P::roi_max_area_fraction, "(0, 1]")
           .field("fast_path", &P::fast_path, "ring-edge probe before any detector call")
+          .field("close_range", &P::close_range,
+                 "run the close-range estimator (cross, square, tag) when the ring is big, cut "
+                 "or lost")
+          .field("close_range_update", &P::close_range_update,
+                 "feed close-range centres into the filter; they carry the track while the ring "
+                 "is out of view")
+          .field("close_range_gate_mahalanobis_sq", &P::close_range_gate_mahalanobis_sq,
+                 "gate on the close-range centre (2 dof), > 0")
+          .field("close_range_max_frames", &P::close_range_max_frames,
+                 "frames carried by close-range centres since the last ring, [0, 100000]")
+          .field("cut_noise_gain", &P::cut_noise_gain,
+                 "noise factor growth for border-cut rings, >= 0 (0: off)")
           .field("refine", &P::refine, "refine accepted detections with EllipseRefiner")
           .field("refiner", &P::refiner, "EllipseRefinerParams")
           .done();
@@ -66,6 +78,47 @@ void BindTrack(py::module_& m) {
       .value("DETECTED", TrackStatus::kDetected, "a gated detection updated the track")
       .value("PREDICTED", TrackStatus::kPredicted, "coasting on the prediction")
       .value("LOST", TrackStatus::kLost, "no track");
+
+  py::enum_<CenterSource>(m, "CenterSource")
+      .value("NONE", CenterSource::kNone)
+      .value("CROSS", CenterSource::kCross)
+      .value("RING", CenterSource::kRing)
+      .value("APRILTAG", CenterSource::kAprilTag)
+      .value("SQUARE", CenterSource::kSquare);
+
+  auto cc = StructBinder<CenterCandidate>(m, "CenterCandidate", "One close-range source's centre.")
+                .field("available", &CenterCandidate::available, "")
+                .field("x_px", &CenterCandidate::x_px, "")
+                .field("y_px", &CenterCandidate::y_px, "")
+                .field("std_px", &CenterCandidate::std_px, "1-sigma, px")
+                .done();
+  (void)cc;
+
+  using E = CloseRangeEstimate;
+  auto ce =
+      StructBinder<E>(m, "CloseRangeEstimate",
+                      "The deck centre found close to the deck (cross, square, ring, tag).")
+          .field("found", &E::found, "")
+          .field("center_x_px", &E::center_x_px, "")
+          .field("center_y_px", &E::center_y_px, "")
+          .field("center_std_px", &E::center_std_px, "1-sigma of the centre, px")
+          .field("source", &E::source, "CenterSource with the largest weight")
+          .field("cross_found", &E::cross_found, "")
+          .field("cross_x_px", &E::cross_x_px, "")
+          .field("cross_y_px", &E::cross_y_px, "")
+          .field("cross_arms", &E::cross_arms, "")
+          .field("square_sides", &E::square_sides, "")
+          .field("square_corners", &E::square_corners, "")
+          .field("sources_used", &E::sources_used, "bit (1 << CenterSource) per source fused")
+          .field("sources_rejected", &E::sources_rejected, "bit per source dropped as inconsistent")
+          .field("time_ms", &E::time_ms, "")
+          .done();
+  ce.def(
+      "candidate", [](const E& e, CenterSource s) { return e.by_source[static_cast<int>(s)]; },
+      py::arg("source"), "The centre this source gave on its own (CenterCandidate).");
+  ce.def(
+      "used", [](const E& e, CenterSource s) { return e.used(s); }, py::arg("source"),
+      "This source was fused.");
 
   using T = TrackedDeck;
   auto td =
@@ -87,6 +140,13 @@ void BindTrack(py::module_& m) {
           .field("center_valid", &T::center_valid, "deck centre estimate available")
           .field("center_x_px", &T::center_x_px, "")
           .field("center_y_px", &T::center_y_px, "")
+          .field("center_source", &T::center_source, "CenterSource of the centre")
+          .field("visible_fraction", &T::visible_fraction,
+                 "fraction of the accepted ellipse's outline inside the image")
+          .field("close_range_ran", &T::close_range_ran, "")
+          .field("close_range_updated", &T::close_range_updated,
+                 "the close-range centre updated the filter this frame")
+          .field("close_range", &T::close_range, "CloseRangeEstimate (when close_range_ran)")
           .field("time_ms", &T::time_ms, "wall time of this call, ms")
           .done();
   td.def(
@@ -109,6 +169,7 @@ void BindTrack(py::module_& m) {
                 .field("gate_rejections", &TrackerCounters::gate_rejections, "")
                 .field("track_losses", &TrackerCounters::track_losses, "")
                 .field("acquisitions", &TrackerCounters::acquisitions, "")
+                .field("close_range_updates", &TrackerCounters::close_range_updates, "")
                 .done();
   (void)tc;
 

@@ -10,7 +10,7 @@ from . import servo
 from . import mission
 from . import synth
 from . import sim
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -2782,14 +2782,14 @@ class DeckTrackerParams:
     Tracker parameters (the commonly tuned fields are bound; the others keep their C++ defaults, see deck/track/deck_tracker.hpp).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('detector', 'filter', 'gate_mahalanobis_sq', 'max_coast_frames', 'reacquire_after_outliers', 'roi_scale', 'roi_margin_px', 'roi_sigmas', 'roi_max_area_fraction', 'fast_path', 'refine', 'refiner')
+    _fields: typing.ClassVar[tuple] = ('detector', 'filter', 'gate_mahalanobis_sq', 'max_coast_frames', 'reacquire_after_outliers', 'roi_scale', 'roi_margin_px', 'roi_sigmas', 'roi_max_area_fraction', 'fast_path', 'close_range', 'close_range_update', 'close_range_gate_mahalanobis_sq', 'close_range_max_frames', 'cut_noise_gain', 'refine', 'refiner')
     def __copy__(self) -> DeckTrackerParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckTrackerParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, detector: DeckDetectorParams = ..., filter: EllipseFilterParams = ..., gate_mahalanobis_sq: float = ..., max_coast_frames: int = ..., reacquire_after_outliers: int = ..., roi_scale: float = ..., roi_margin_px: float = ..., roi_sigmas: float = ..., roi_max_area_fraction: float = ..., fast_path: bool = ..., refine: bool = ..., refiner: EllipseRefinerParams = ...) -> None:
+    def __init__(self, detector: DeckDetectorParams = ..., filter: EllipseFilterParams = ..., gate_mahalanobis_sq: float = ..., max_coast_frames: int = ..., reacquire_after_outliers: int = ..., roi_scale: float = ..., roi_margin_px: float = ..., roi_sigmas: float = ..., roi_max_area_fraction: float = ..., fast_path: bool = ..., close_range: bool = ..., close_range_update: bool = ..., close_range_gate_mahalanobis_sq: float = ..., close_range_max_frames: int = ..., cut_noise_gain: float = ..., refine: bool = ..., refiner: EllipseRefinerParams = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2807,6 +2807,46 @@ class DeckTrackerParams:
         """
         Empty when valid, else the field and the rule it breaks.
         """
+    @property
+    def close_range(self) -> bool:
+        """
+        run the close-range estimator (cross, square, tag) when the ring is big, cut or lost
+        """
+    @close_range.setter
+    def close_range(self, arg0: bool) -> None:
+        ...
+    @property
+    def close_range_gate_mahalanobis_sq(self) -> float:
+        """
+        gate on the close-range centre (2 dof), > 0
+        """
+    @close_range_gate_mahalanobis_sq.setter
+    def close_range_gate_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def close_range_max_frames(self) -> int:
+        """
+        frames carried by close-range centres since the last ring, [0, 100000]
+        """
+    @close_range_max_frames.setter
+    def close_range_max_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def close_range_update(self) -> bool:
+        """
+        feed close-range centres into the filter; they carry the track while the ring is out of view
+        """
+    @close_range_update.setter
+    def close_range_update(self, arg0: bool) -> None:
+        ...
+    @property
+    def cut_noise_gain(self) -> float:
+        """
+        noise factor growth for border-cut rings, >= 0 (0: off)
+        """
+    @cut_noise_gain.setter
+    def cut_noise_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def detector(self) -> DeckDetectorParams:
         """
@@ -2951,12 +2991,222 @@ class TrackStatus:
     @property
     def value(self) -> int:
         ...
+class CenterSource:
+    """
+    Members:
+    
+      NONE
+    
+      CROSS
+    
+      RING
+    
+      APRILTAG
+    
+      SQUARE
+    """
+    APRILTAG: typing.ClassVar[CenterSource]
+    CROSS: typing.ClassVar[CenterSource]
+    NONE: typing.ClassVar[CenterSource]
+    RING: typing.ClassVar[CenterSource]
+    SQUARE: typing.ClassVar[CenterSource]
+    __members__: typing.ClassVar[dict[str, CenterSource]]
+    @typing.overload
+    def __eq__(self, other: CenterSource) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: CenterSource) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CenterCandidate:
+    """
+    One close-range source's centre.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('available', 'x_px', 'y_px', 'std_px')
+    available: bool
+    def __copy__(self) -> CenterCandidate:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CenterCandidate:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, available: typing.Any = ..., x_px: float = ..., y_px: float = ..., std_px: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def std_px(self) -> float:
+        """
+        1-sigma, px
+        """
+    @std_px.setter
+    def std_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x_px(self) -> float:
+        ...
+    @x_px.setter
+    def x_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y_px(self) -> float:
+        ...
+    @y_px.setter
+    def y_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CloseRangeEstimate:
+    """
+    The deck centre found close to the deck (cross, square, ring, tag).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('found', 'center_x_px', 'center_y_px', 'center_std_px', 'source', 'cross_found', 'cross_x_px', 'cross_y_px', 'cross_arms', 'square_sides', 'square_corners', 'sources_used', 'sources_rejected', 'time_ms')
+    cross_found: bool
+    found: bool
+    def __copy__(self) -> CloseRangeEstimate:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CloseRangeEstimate:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, found: typing.Any = ..., center_x_px: float = ..., center_y_px: float = ..., center_std_px: float = ..., source: CenterSource = ..., cross_found: typing.Any = ..., cross_x_px: float = ..., cross_y_px: float = ..., cross_arms: int = ..., square_sides: int = ..., square_corners: int = ..., sources_used: int = ..., sources_rejected: int = ..., time_ms: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def candidate(self, source: CenterSource) -> CenterCandidate:
+        """
+        The centre this source gave on its own (CenterCandidate).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def used(self, source: CenterSource) -> bool:
+        """
+        This source was fused.
+        """
+    @property
+    def center_std_px(self) -> float:
+        """
+        1-sigma of the centre, px
+        """
+    @center_std_px.setter
+    def center_std_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_x_px(self) -> float:
+        ...
+    @center_x_px.setter
+    def center_x_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_y_px(self) -> float:
+        ...
+    @center_y_px.setter
+    def center_y_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_arms(self) -> int:
+        ...
+    @cross_arms.setter
+    def cross_arms(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_x_px(self) -> float:
+        ...
+    @cross_x_px.setter
+    def cross_x_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_y_px(self) -> float:
+        ...
+    @cross_y_px.setter
+    def cross_y_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def source(self) -> CenterSource:
+        """
+        CenterSource with the largest weight
+        """
+    @source.setter
+    def source(self, arg0: CenterSource) -> None:
+        ...
+    @property
+    def sources_rejected(self) -> int:
+        """
+        bit per source dropped as inconsistent
+        """
+    @sources_rejected.setter
+    def sources_rejected(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sources_used(self) -> int:
+        """
+        bit (1 << CenterSource) per source fused
+        """
+    @sources_used.setter
+    def sources_used(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def square_corners(self) -> int:
+        ...
+    @square_corners.setter
+    def square_corners(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def square_sides(self) -> int:
+        ...
+    @square_sides.setter
+    def square_sides(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def time_ms(self) -> float:
+        ...
+    @time_ms.setter
+    def time_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class TrackedDeck:
     """
     Per-frame tracker output.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'time_ms')
+    _fields: typing.ClassVar[tuple] = ('status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
+    close_range_ran: bool
     fast_path: bool
     full_frame_searched: bool
     reacquired: bool
@@ -2968,7 +3218,7 @@ class TrackedDeck:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., time_ms: float = ...) -> None:
+    def __init__(self, status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2989,6 +3239,14 @@ class TrackedDeck:
     def age_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def center_source(self) -> CenterSource:
+        """
+        CenterSource of the centre
+        """
+    @center_source.setter
+    def center_source(self, arg0: CenterSource) -> None:
+        ...
+    @property
     def center_valid(self) -> bool:
         """
         deck centre estimate available
@@ -3007,6 +3265,22 @@ class TrackedDeck:
         ...
     @center_y_px.setter
     def center_y_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def close_range(self) -> CloseRangeEstimate:
+        """
+        CloseRangeEstimate (when close_range_ran)
+        """
+    @close_range.setter
+    def close_range(self, arg0: CloseRangeEstimate) -> None:
+        ...
+    @property
+    def close_range_updated(self) -> bool:
+        """
+        the close-range centre updated the filter this frame
+        """
+    @close_range_updated.setter
+    def close_range_updated(self, arg0: bool) -> None:
         ...
     @property
     def covariance(self) -> typing.Annotated[list[float], "FixedSize(25)"]:
@@ -3068,19 +3342,27 @@ class TrackedDeck:
     @time_ms.setter
     def time_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def visible_fraction(self) -> float:
+        """
+        fraction of the accepted ellipse's outline inside the image
+        """
+    @visible_fraction.setter
+    def visible_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class TrackerCounters:
     """
     Counters since reset.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions')
+    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_updates')
     def __copy__(self) -> TrackerCounters:
         ...
     def __deepcopy__(self, memo: typing.Any) -> TrackerCounters:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ...) -> None:
+    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_updates: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3095,6 +3377,12 @@ class TrackerCounters:
         ...
     @acquisitions.setter
     def acquisitions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def close_range_updates(self) -> int:
+        ...
+    @close_range_updates.setter
+    def close_range_updates(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def detected(self) -> int:
