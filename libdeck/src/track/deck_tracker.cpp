@@ -12,6 +12,27 @@ namespace {
 
 bool Finite(double v) { return std::isfinite(v); }
 
+// Inverse-variance fusion of the close-range sources the estimator used, leaving out the
+// ring (which is the tracker's own ellipse). False when none is left.
+bool IndependentCenter(const CloseRangeEstimate& c, double* x, double* y, double* std_px) {
+  double w = 0.0, sx = 0.0, sy = 0.0;
+  for (int k = 0; k < kCenterSourceCount; ++k) {
+    const auto s = static_cast<CenterSource>(k);
+    const CenterCandidate& m = c.by_source[k];
+    if (s == CenterSource::kRing || !c.used(s) || !m.available) continue;
+    if (!(std::isfinite(m.x_px) && std::isfinite(m.y_px) && m.std_px > 0.0)) continue;
+    const double wk = 1.0 / (m.std_px * m.std_px);
+    w += wk;
+    sx += wk * m.x_px;
+    sy += wk * m.y_px;
+  }
+  if (!(w > 0.0)) return false;
+  *x = sx / w;
+  *y = sy / w;
+  *std_px = 1.0 / std::sqrt(w);
+  return true;
+}
+
 // Fraction of the ellipse's outline (sampled at equal angle steps) inside the image.
 double VisibleFraction(const Ellipse& e, int w, int h) {
   constexpr int kSamples = 72;
@@ -345,11 +366,13 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       // Only without a ring measurement: the ellipse's centre is not the image of the deck
       // centre under perspective (they differ by px at close range), so the two are not
       // fused into one state; the cross carries the track while the ring is out of view.
+      // The ring's own centre is the filter's ellipse: only the other sources that the
+      // estimator fused (cross, square, tag) make the measurement, fused again without it.
+      double cx = 0.0, cy = 0.0, std_px = 0.0;
       if (have && !accepted && m.p.close_range_update && c.found &&
-          c.source != CenterSource::kRing && c.center_std_px > 0.0 &&
-          m.filter.CenterMahalanobisSq(c.center_x_px, c.center_y_px, c.center_std_px) <=
-              m.p.close_range_gate_mahalanobis_sq) {
-        m.filter.CorrectCenter(c.center_x_px, c.center_y_px, c.center_std_px);
+          IndependentCenter(c, &cx, &cy, &std_px) &&
+          m.filter.CenterMahalanobisSq(cx, cy, std_px) <= m.p.close_range_gate_mahalanobis_sq) {
+        m.filter.CorrectCenter(cx, cy, std_px);
         out.close_range_updated = true;
         ++m.counters.close_range_updates;
       }
