@@ -367,6 +367,7 @@ struct DescentStats {
   int eligible = 0, found = 0;
   SourceStats src[kCenterSourceCount];
   std::vector<double> fused_err, fused_norm;
+  std::vector<double> time_ms;  // printed only (speed is measured in bench/)
   // Frames with two or more sources: fused error and each source's error there.
   std::vector<double> multi_fused, multi_src[kCenterSourceCount];
   // Per source, on the frames with two or more sources where it is available: fused error.
@@ -398,7 +399,9 @@ DescentStats RunDescents(const CloseRangeParams& p, std::initializer_list<std::u
       ++st.eligible;
       CloseRangeEstimate c;
       const bool tracked = t.status != TrackStatus::kLost;
-      if (!est.Estimate(ViewOf(f.image), tracked ? &t.ellipse : nullptr, &c)) continue;
+      const bool ok = est.Estimate(ViewOf(f.image), tracked ? &t.ellipse : nullptr, &c);
+      st.time_ms.push_back(c.time_ms);
+      if (!ok) continue;
       ++st.found;
       const double tx = f.truth.center_x_px, ty = f.truth.center_y_px;
       const double fe = std::hypot(c.center_x_px - tx, c.center_y_px - ty);
@@ -446,6 +449,8 @@ TEST(CloseRange, PerSourceAccuracyAndHonestStdOnSynthDescents) {
   std::printf("  %-8s %6.3f %6s %6s %8.2f %8.2f %12.2f\n", "fused",
               static_cast<double>(st.found) / st.eligible, "", "", Quantile(st.fused_err, 0.5),
               Quantile(st.fused_err, 0.9), Quantile(st.fused_norm, 0.5));
+  std::printf("  Estimate time median %.2f ms, p90 %.2f ms (indicative only)\n",
+              Quantile(st.time_ms, 0.5), Quantile(st.time_ms, 0.9));
   // The claimed std matches the error spread within a factor of 2 for the sources seen often.
   for (int k : {static_cast<int>(CenterSource::kCross), static_cast<int>(CenterSource::kRing),
                 static_cast<int>(CenterSource::kSquare)}) {

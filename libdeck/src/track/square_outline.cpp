@@ -136,9 +136,10 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
   for (int attempt = 0; attempt < p_.max_lines + 4 && nlines < std::min(p_.max_lines, 8);
        ++attempt) {
     // Best hypothesis: from one point and its gradient (even iterations) or two points.
-    auto count = [&](double a, double b, double c, double t) {
+    // Inliers of a x + b y + c = 0 within t, counting every `stride`-th point.
+    auto count = [&](double a, double b, double c, double t, int stride) {
       int cnt = 0;
-      for (int k = 0; k < n; ++k) {
+      for (int k = 0; k < n; k += stride) {
         const EdgePoint& q = pts_[k];
         if (!taken_[k] && std::fabs(a * q.x + b * q.y + c) <= t &&
             a * q.nx + b * q.ny >= kCosNormal)
@@ -148,6 +149,7 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     };
     int best = 0;
     double ba = 0, bb = 0, bc = 0;
+    const int stride = n > 600 ? 3 : 1;
     for (int it = 0; it < p_.ransac_iterations; ++it) {
       const int i = next(n), j = next(n);
       const EdgePoint &pi = pts_[i], &pj = pts_[j];
@@ -162,7 +164,7 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
         if (a * pi.nx + b * pi.ny < kCosNormal || a * pj.nx + b * pj.ny < kCosNormal) continue;
       }
       const double c = -(a * pi.x + b * pi.y);
-      const int cnt = count(a, b, c, tol);
+      const int cnt = stride * count(a, b, c, tol, stride);  // scored on a third: faster
       if (cnt > best) {
         best = cnt;
         ba = a, bb = b, bc = c;
@@ -183,8 +185,8 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
       }
       double a, b, c;
       if (!FitTls(rx_.data(), ry_.data(), static_cast<int>(rx_.size()), ba, bb, &a, &b, &c)) break;
-      const int cnt = count(a, b, c, tol);
-      if (cnt < best) break;
+      const int cnt = count(a, b, c, tol, 1);
+      if (round > 0 && cnt < best) break;
       best = cnt;
       ba = a, bb = b, bc = c;
     }
@@ -442,6 +444,12 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
       const double ax = cx[m], ay = cy[m], bx = cx[km], by = cy[km];
       const double sl = std::hypot(bx - ax, by - ay);
       if (sl < min_len * f || !scale_ok(sl)) return false;
+      // Both corners in view (a little margin): extrapolated far, the sides are too uncertain.
+      const double mg = 0.05 * sl;
+      for (const double* q : {cx + m, cx + km}) {
+        const double qy = q == cx + m ? cy[m] : cy[km];
+        if (*q < -mg || qy < -mg || *q > full_w - 1 + mg || qy > full_h - 1 + mg) return false;
+      }
       // The parallel sides' runs are no longer than the square's side.
       for (int k : {kp, km})
         if (run[k][1] - run[k][0] > 1.2 * sl) return false;
@@ -453,11 +461,30 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
         ux += dx;
         uy += dy;
       }
-      const double un = std::hypot(ux, uy);
+      double un = std::hypot(ux, uy);
       if (un < 1e-6) return false;
+      ux /= un;
+      uy /= un;
+      // The centre is half a side from the middle M of AB along the midline, which runs to the
+      // vanishing point V of the parallel sides; with the local scale at M taken from |AB|,
+      // the distance in the image is D h / (D + h) for h = |AB| / 2 and D the signed distance
+      // from M to V (positive on the deck's side): the 1-D projective map along the midline.
+      const double mx = 0.5 * (ax + bx), my = 0.5 * (ay + by), hh = 0.5 * sl;
+      double dist = hh;
+      double vx, vy;
+      if (Intersect(fl[kp], fl[km], &vx, &vy)) {
+        const double ddx = vx - mx, ddy = vy - my, dd = std::hypot(ddx, ddy);
+        const double sgn = fl[m][0] * ddx + fl[m][1] * ddy >= 0 ? 1.0 : -1.0;
+        const double D = sgn * dd;
+        if (dd > 2.0 * hh && dd < 1e7) {
+          ux = sgn * ddx / dd;
+          uy = sgn * ddy / dd;
+          dist = D * hh / (D + hh);
+        }
+      }
       o->center_found = true;
-      o->center_x_px = 0.5 * (ax + bx) + 0.5 * sl * ux / un;
-      o->center_y_px = 0.5 * (ay + by) + 0.5 * sl * uy / un;
+      o->center_x_px = mx + dist * ux;
+      o->center_y_px = my + dist * uy;
       o->center_std_px = std::max(1.0, p_.std_three_sides_frac * sl);
       return true;
     }

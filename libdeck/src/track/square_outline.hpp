@@ -13,10 +13,14 @@
 /// pair of parallel lines must face each other (white between them).
 ///
 /// Centre: four sides -> the intersection of the corner diagonals (projectively exact); three
-/// sides -> the middle side's corners A, B and the square's known proportions (centre at half
-/// |AB| from the midpoint of AB, towards the deck, along the mean direction of the two parallel
-/// sides; exact for a fronto-parallel deck, a few percent of |AB| off under tilt). Fewer sides:
-/// corners only, no centre.
+/// sides -> the middle side's corners A, B (both in view) and the square's proportions: the
+/// centre is half a side from the middle of AB along the line to the parallel sides' vanishing
+/// point, foreshortened by the 1-D projective map that vanishing point implies (exact for a
+/// fronto-parallel deck; about 2% of |AB| off under the descents' 8 deg wobble, because the
+/// vanishing point of AB itself is unknown). Fewer sides: corners only, no centre. A set of
+/// sides that does not make a plausible square (corners not ~90 deg, a side's visible run
+/// reaching past its corners, a size the ring or cross contradicts) is retried without one
+/// side, the shortest first.
 ///
 /// \code
 ///   deck::track_internal::SquareFinder sq;   // one per CloseRangeEstimator

@@ -95,8 +95,8 @@ struct CloseRangeParams {
   double ring_std_floor_px = 0.3;
   double ring_std_per_axis2 = 0.00033;
   /// Square, four sides: floor + fraction of the mean side; three sides: fraction of the side.
-  double square4_std_floor_px = 0.05;
-  double square4_std_per_side = 0.0001;
+  double square4_std_floor_px = 0.02;
+  double square4_std_per_side = 0.00005;
   double square3_std_per_side = 0.018;
   /// AprilTag centre, px.
   double tag_std_px = 0.5;
