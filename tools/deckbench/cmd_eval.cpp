@@ -251,6 +251,7 @@ int RunEval(const EvalOptions& opt) {
           TimelineFrame& tl = r.timeline;
           tl.truth = f.truth;
           tl.outcome = deck::Classify(r.outcome);
+          tl.outcome_per_frame = deck::Classify(pfo);
           tl.status = t.status;
           tl.fast_path = t.fast_path;
           tl.roi_searched = t.roi_searched;

@@ -175,7 +175,7 @@ cv::Mat TrackTimeline(const std::string& title, const std::string& outcome_label
   const int left = 130, right = 20, top = 34, row_h = 18, gap = 4, plot_h = 170;
   const int plot_w = n * w;
   const int width = std::max(left + plot_w + right, 760);
-  const int rows_y = top, rows = 4;
+  const int rows_y = top, rows = 5;
   const int plot_y = rows_y + rows * (row_h + gap) + 10;
   const int axis_y = plot_y + plot_h;
   const int legend_y = axis_y + 52;
@@ -188,10 +188,10 @@ cv::Mat TrackTimeline(const std::string& title, const std::string& outcome_label
   text(title, 8, 20, 0.55);
 
   // Colour strips.
-  const char* row_names[rows] = {"truth", "", "track", "search"};
+  const char* row_names[rows] = {"truth", "per-frame", "", "track", "search"};
   for (int r = 0; r < rows; ++r) {
     const int y = rows_y + r * (row_h + gap);
-    text(r == 1 ? outcome_label : row_names[r], 8, y + row_h - 5);
+    text(r == 2 ? outcome_label : row_names[r], 8, y + row_h - 5);
     for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
       const TimelineFrame& f = frames[static_cast<size_t>(i)];
       cv::Scalar c;
@@ -211,8 +211,8 @@ cv::Mat TrackTimeline(const std::string& title, const std::string& outcome_label
           default:
             c = cv::Scalar(215, 215, 215);
         }
-      } else if (r == 1) {
-        switch (f.outcome) {
+      } else if (r == 1 || r == 2) {
+        switch (r == 1 ? f.outcome_per_frame : f.outcome) {
           case deck::OutcomeKind::kTP:
           case deck::OutcomeKind::kTN:
             c = cv::Scalar(0, 160, 0);
@@ -226,14 +226,14 @@ cv::Mat TrackTimeline(const std::string& title, const std::string& outcome_label
           default:
             c = cv::Scalar(0, 0, 255);
         }
-      } else if (r == 2) {
+      } else if (r == 3) {
         c = TrackStatusColor(f.status);
       } else {
         c = SearchColor(f.fast_path, f.roi_searched, f.full_frame_searched);
       }
       cv::rectangle(img, cv::Rect(left + i * w, y, w, row_h), c, cv::FILLED);
       // Track (re)acquisitions: a black tick above the status strip.
-      if (r == 2 && f.reacquired && !f.failed)
+      if (r == 3 && f.reacquired && !f.failed)
         cv::rectangle(img, cv::Rect(left + i * w, y - 3, std::max(1, w / 2), 3), kInk, cv::FILLED);
     }
   }

@@ -34,6 +34,8 @@ cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
 struct TimelineFrame {
   deck::Truth truth = deck::Truth::kNone;
   deck::OutcomeKind outcome = deck::OutcomeKind::kUnscored;
+  /// The outcome of the detector alone on the same frame (per-frame detection).
+  deck::OutcomeKind outcome_per_frame = deck::OutcomeKind::kUnscored;
   bool failed = false;  ///< the frame could not be read
   deck::TrackStatus status = deck::TrackStatus::kLost;
   bool fast_path = false, roi_searched = false, full_frame_searched = false;
@@ -41,9 +43,10 @@ struct TimelineFrame {
   double time_ms = 0.0;
 };
 
-/// The timeline of one sequence, x = frame index: rows truth, outcome (of what was scored),
-/// track status, search, then the latency per frame (log scale, bars coloured by search, with
-/// the median as a dashed line) and a colour legend. `outcome_label` names the outcome row.
+/// The timeline of one sequence, x = frame index: rows truth, outcome of the detector alone,
+/// outcome of what was scored (the track), track status, search, then the latency per frame (log
+/// scale, bars coloured by search, with the median as a dashed line) and a colour legend.
+/// `outcome_label` names the outcome row.
 cv::Mat TrackTimeline(const std::string& title, const std::string& outcome_label,
                       const std::vector<TimelineFrame>& frames);
 
