@@ -169,6 +169,7 @@ void BindTrack(py::module_& m) {
                 .field("gate_rejections", &TrackerCounters::gate_rejections, "")
                 .field("track_losses", &TrackerCounters::track_losses, "")
                 .field("acquisitions", &TrackerCounters::acquisitions, "")
+                .field("close_range_runs", &TrackerCounters::close_range_runs, "")
                 .field("close_range_updates", &TrackerCounters::close_range_updates, "")
                 .done();
   (void)tc;

@@ -354,6 +354,8 @@ int RunEval(const EvalOptions& opt) {
       j["gate_rejections"] = c.gate_rejections;
       j["roi_searches"] = c.roi_searches;
       j["full_searches"] = c.full_searches;
+      j["close_range_runs"] = c.close_range_runs;
+      j["close_range_updates"] = c.close_range_updates;
       j["latency_ms"] = {{"median", l.median}, {"p95", l.p95}, {"p99", l.p99}, {"max", l.max}};
       return j;
     };
@@ -376,6 +378,8 @@ int RunEval(const EvalOptions& opt) {
       tot.gate_rejections += tr.counters.gate_rejections;
       tot.roi_searches += tr.counters.roi_searches;
       tot.full_searches += tr.counters.full_searches;
+      tot.close_range_runs += tr.counters.close_range_runs;
+      tot.close_range_updates += tr.counters.close_range_updates;
       pos += tr.positives;
       cov += tr.positives_covered;
       all_ms.insert(all_ms.end(), tr.latency_ms.begin(), tr.latency_ms.end());

@@ -361,6 +361,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     const bool cut = have && !InsideImage(current, w, h);
     if (!have || big || cut) {
       out.close_range_ran = true;
+      ++m.counters.close_range_runs;
       m.close_range.Estimate(image, have ? &current : nullptr, &out.close_range);
       const CloseRangeEstimate& c = out.close_range;
       // Only without a ring measurement: the ellipse's centre is not the image of the deck

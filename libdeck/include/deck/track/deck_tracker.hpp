@@ -173,6 +173,7 @@ struct TrackerCounters {
   int gate_rejections = 0;
   int track_losses = 0;         ///< transitions to kLost after coasting out
   int acquisitions = 0;         ///< track starts (first and re-acquisitions)
+  int close_range_runs = 0;     ///< frames on which the close-range estimator ran
   int close_range_updates = 0;  ///< frames whose close-range centre updated the filter
 };
 
