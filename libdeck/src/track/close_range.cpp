@@ -102,6 +102,7 @@ bool CloseRangeParams::IsValid(std::string* why) const {
               {"square4_std_floor_px", square4_std_floor_px, true},
               {"square4_std_per_side", square4_std_per_side, false},
               {"square3_std_per_side", square3_std_per_side, true},
+              {"square3_std_per_perspective", square3_std_per_perspective, false},
               {"tag_std_px", tag_std_px, true}};
   for (const auto& e : stds)
     if (!(std::isfinite(e.v) && (e.positive ? e.v > 0 : e.v >= 0) && e.v <= 100))
@@ -130,6 +131,7 @@ struct CloseRangeEstimator::Impl {
     s.std_four_sides_px = p.square4_std_floor_px;
     s.std_four_sides_frac = p.square4_std_per_side;
     s.std_three_sides_frac = p.square3_std_per_side;
+    s.std_three_sides_persp = p.square3_std_per_perspective;
     s.side_per_ring_radius = p.square_side_per_ring_radius;
     return s;
   }

@@ -472,8 +472,10 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
       const double mx = 0.5 * (ax + bx), my = 0.5 * (ay + by), hh = 0.5 * sl;
       double dist = hh;
       double vx, vy;
+      double persp = 0;  // h / |MV|: 0 for parallel sides, grows with the deck's tilt
       if (Intersect(fl[kp], fl[km], &vx, &vy)) {
         const double ddx = vx - mx, ddy = vy - my, dd = std::hypot(ddx, ddy);
+        persp = hh / std::max(dd, 1e-9);
         const double sgn = fl[m][0] * ddx + fl[m][1] * ddy >= 0 ? 1.0 : -1.0;
         const double D = sgn * dd;
         if (dd > 2.0 * hh && dd < 1e7) {
@@ -485,7 +487,9 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
       o->center_found = true;
       o->center_x_px = mx + dist * ux;
       o->center_y_px = my + dist * uy;
-      o->center_std_px = std::max(1.0, p_.std_three_sides_frac * sl);
+      // The unknown vanishing point of AB errs about as much as the one found corrects.
+      o->center_std_px =
+          std::max(1.0, sl * (p_.std_three_sides_frac + p_.std_three_sides_persp * persp));
       return true;
     }
     return o->sides <= 2;  // corners only

@@ -53,6 +53,7 @@ struct SquareFinderParams {
   double std_four_sides_px = 0.5;      ///< 1-sigma of the 4-side centre, floor, px
   double std_four_sides_frac = 0.002;  ///< plus this fraction of the mean side length
   double std_three_sides_frac = 0.05;  ///< 1-sigma of the 3-side centre, fraction of |AB|
+  double std_three_sides_persp = 1.0;  ///< plus this times |AB| times |AB| / (2 |M V|)
   /// Deck proportions for the scale checks: square side / ring outer radius, and square side /
   /// the cross's inscribed radius at its centre (about 0.7 of the arm width). A square whose
   /// side is off by more than `scale_tolerance` (ratio) from what the ring or cross implies is

@@ -94,10 +94,13 @@ struct CloseRangeParams {
   /// perspective, and a tracked ellipse of a ring cut by the border drifts).
   double ring_std_floor_px = 0.3;
   double ring_std_per_axis2 = 0.00033;
-  /// Square, four sides: floor + fraction of the mean side; three sides: fraction of the side.
+  /// Square, four sides: floor + fraction of the mean side; three sides: side |AB| times
+  /// (square3_std_per_side + square3_std_per_perspective * |AB| / (2 |MV|)), V the vanishing
+  /// point of the two parallel sides and M the middle of AB (a tilted deck errs more).
   double square4_std_floor_px = 0.02;
   double square4_std_per_side = 0.00005;
-  double square3_std_per_side = 0.018;
+  double square3_std_per_side = 0.010;
+  double square3_std_per_perspective = 0.5;
   /// AprilTag centre, px.
   double tag_std_px = 0.5;
   /// Use the AprilTag at the deck centre when found.
