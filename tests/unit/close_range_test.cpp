@@ -49,6 +49,18 @@ TEST(CloseRangeParams, DefaultsValidAndBadFieldNamed) {
   p.apriltag.tag_size_m = 0;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("apriltag.tag_size_m"), std::string::npos);
+  p = CloseRangeParams();
+  p.fusion_gate_sigmas = 0.5;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("fusion_gate_sigmas"), std::string::npos);
+  p = CloseRangeParams();
+  p.ring_std_floor_px = 0;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("ring_std_floor_px"), std::string::npos);
+  p = CloseRangeParams();
+  p.min_square_side_px = 2;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("min_square_side_px"), std::string::npos);
 }
 
 TEST(CloseRange, FindsCrossCentreWhenRingIsOutOfView) {

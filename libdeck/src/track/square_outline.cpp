@@ -59,8 +59,7 @@ bool Intersect(const double* l0, const double* l1, double* x, double* y) {
 }  // namespace
 
 void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, int threshold,
-                        const SquareHints& hints, int full_w, int full_h,
-                        SquareOutline* out) noexcept {
+                        const SquareHints& hints, int full_w, int full_h, SquareOutline* out) {
   *out = SquareOutline();
   const int w = work.cols, h = work.rows;
   if (w < 8 || h < 8 || mask.cols != w || mask.rows != h || factor < 1) return;

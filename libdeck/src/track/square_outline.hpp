@@ -28,7 +28,8 @@
 ///   sq.Find(work, mask, factor, hints, full_w, full_h, &o);
 ///   if (o.center_found) use(o.center_x_px, o.center_y_px, o.center_std_px);
 /// \endcode
-/// Find is noexcept, deterministic; its buffers grow once per work-image size.
+/// Find is deterministic; its buffers grow once per work-image size (the only throw is
+/// std::bad_alloc then; CloseRangeEstimator::Estimate catches it).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -81,7 +82,7 @@ class SquareFinder {
   /// work: CV_8UC1 downscaled grey; mask: CV_8UC1, 255 = dark (same size); factor: full px per
   /// work px; full_w, full_h: full image size.
   void Find(const cv::Mat& work, const cv::Mat& mask, int factor, int threshold,
-            const SquareHints& hints, int full_w, int full_h, SquareOutline* out) noexcept;
+            const SquareHints& hints, int full_w, int full_h, SquareOutline* out);
 
  private:
   struct EdgePoint {

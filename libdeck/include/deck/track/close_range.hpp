@@ -12,9 +12,11 @@
 ///   width, 90 degrees apart, and its position is refined to the point about which the dark
 ///   pixels of a central disc balance (point symmetry of the cross);
 /// - the white square's outline (on the same work image): straight sides fitted by a
-///   deterministic RANSAC on the bright/dark boundary, corners where adjacent sides meet; four
-///   sides give the centre as the intersection of the diagonals (projectively exact), three
-///   sides give it from the middle side's two corners and the square's proportions;
+///   deterministic RANSAC on thin gradient edges (refined to sub-pixel, checked for contrast,
+///   for the deck on their bright side, against the ring and cross), corners where adjacent
+///   sides meet at ~90 deg; four sides give the centre as the intersection of the diagonals
+///   (projectively exact), three sides (the middle one's corners in view) from the square's
+///   proportions and the parallel sides' vanishing point; fewer sides give corners only;
 /// - the ring ellipse (whole or a border-cut arc, from the detector or the tracker): its centre;
 /// - optionally an AprilTag at the deck centre (`AprilTagFiducial`).
 ///
@@ -28,7 +30,8 @@
 ///   deck::CloseRangeEstimator est;                    // defaults: 640x360-class images
 ///   deck::CloseRangeEstimate c;
 ///   est.Estimate(view, ring_or_null, &c);              // ring: tracker ellipse, may be null
-///   if (c.found) steer_to(c.center_x_px, c.center_y_px);
+///   if (c.found) steer_to(c.center_x_px, c.center_y_px);   // fused; c.center_std_px
+///   if (c.rejected(deck::CenterSource::kRing)) ...;      // the ring disagreed with the rest
 /// \endcode
 ///
 /// Estimate is noexcept and deterministic; its working images are held by the object (no
