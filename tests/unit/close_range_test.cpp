@@ -61,6 +61,28 @@ TEST(CloseRangeParams, DefaultsValidAndBadFieldNamed) {
   p.min_square_side_px = 2;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("min_square_side_px"), std::string::npos);
+  p = CloseRangeParams();
+  p.model_std_px = -1;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("model_std_px"), std::string::npos);
+}
+
+// The model error widens the fused std (in quadrature) without moving a single-source centre.
+TEST(CloseRange, ModelErrorWidensTheFusedStd) {
+  const synth::Homography H = TopDown(1.2, 300.0, 170.0, 0.2);
+  const cv::Mat img = Render(H);
+  CloseRangeParams exact;
+  exact.model_std_px = 0.0;
+  exact.use_square = false;
+  CloseRangeParams real = exact;
+  real.model_std_px = 2.0;
+  CloseRangeEstimator a(exact), b(real);
+  CloseRangeEstimate ca, cb;
+  ASSERT_TRUE(a.Estimate(ViewOf(img), nullptr, &ca));
+  ASSERT_TRUE(b.Estimate(ViewOf(img), nullptr, &cb));
+  ASSERT_TRUE(ca.used(CenterSource::kCross));
+  EXPECT_DOUBLE_EQ(ca.center_x_px, cb.center_x_px);
+  EXPECT_NEAR(cb.center_std_px, std::hypot(ca.center_std_px, 2.0), 1e-9);
 }
 
 TEST(CloseRange, FindsCrossCentreWhenRingIsOutOfView) {
@@ -223,7 +245,9 @@ TEST(CloseRange, SquareAloneGivesTheCentreWithFourOrThreeSides) {
 }
 
 TEST(CloseRange, FusionRejectsADisplacedRingAndUsesCrossAndSquare) {
-  CloseRangeEstimator est;
+  CloseRangeParams exact;
+  exact.model_std_px = 0.0;  // a synthesized image: the per-source models are exact
+  CloseRangeEstimator est(exact);
   const double u0 = 318.0, v0 = 176.0;
   const synth::Homography H = TopDown(2.5, u0, v0, 0.35);
   const cv::Mat img = Render(H);
@@ -445,8 +469,16 @@ DescentStats RunDescents(const CloseRangeParams& p, std::initializer_list<std::u
 // For an honest isotropic 1-sigma, error / std is Rayleigh: median 1.18, p90 2.15.
 constexpr double kRayleighMedian = 1.1774;
 
+// Synthesized images have no lens distortion or worn paint: the fusion is judged with the
+// per-source models alone (model_std_px = 0).
+CloseRangeParams ExactModel() {
+  CloseRangeParams p;
+  p.model_std_px = 0.0;
+  return p;
+}
+
 TEST(CloseRange, PerSourceAccuracyAndHonestStdOnSynthDescents) {
-  const DescentStats st = RunDescents(CloseRangeParams(), {1, 2, 3, 4, 5, 6});
+  const DescentStats st = RunDescents(ExactModel(), {1, 2, 3, 4, 5, 6});
   ASSERT_GT(st.eligible, 150);
   std::printf("per source over %d eligible frames (fused found on %d):\n", st.eligible, st.found);
   std::printf("  %-8s %6s %6s %6s %8s %8s %12s\n", "source", "cover", "used", "reject", "median",

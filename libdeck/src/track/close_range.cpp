@@ -91,6 +91,7 @@ bool CloseRangeParams::IsValid(std::string* why) const {
     return fail("square_min_contrast must be in (0, 255)");
   if (!(fusion_gate_sigmas >= 1 && fusion_gate_sigmas <= 20))
     return fail("fusion_gate_sigmas must be in [1, 20]");
+  if (!(model_std_px >= 0 && model_std_px <= 20)) return fail("model_std_px must be in [0, 20]");
   const struct {
     const char* name;
     double v;
@@ -523,7 +524,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
   }
   track_internal::CenterMeasurement meas[kCenterSourceCount];
   for (int k = 1; k < kCenterSourceCount; ++k)
-    meas[k] = {by[k].available, by[k].x_px, by[k].y_px, by[k].std_px};
+    meas[k] = {by[k].available, by[k].x_px, by[k].y_px, std::hypot(by[k].std_px, m.p.model_std_px)};
   track_internal::FusedCenter fused;
   if (track_internal::FuseCenters(meas, kCenterSourceCount, m.p.fusion_gate_sigmas, &fused)) {
     out->found = true;

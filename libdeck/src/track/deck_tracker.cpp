@@ -14,14 +14,16 @@ bool Finite(double v) { return std::isfinite(v); }
 
 // Inverse-variance fusion of the close-range sources the estimator used, leaving out the
 // ring (which is the tracker's own ellipse). False when none is left.
-bool IndependentCenter(const CloseRangeEstimate& c, double* x, double* y, double* std_px) {
+bool IndependentCenter(const CloseRangeEstimate& c, double model_std_px, double* x, double* y,
+                       double* std_px) {
   double w = 0.0, sx = 0.0, sy = 0.0;
   for (int k = 0; k < kCenterSourceCount; ++k) {
     const auto s = static_cast<CenterSource>(k);
     const CenterCandidate& m = c.by_source[k];
     if (s == CenterSource::kRing || !c.used(s) || !m.available) continue;
     if (!(std::isfinite(m.x_px) && std::isfinite(m.y_px) && m.std_px > 0.0)) continue;
-    const double wk = 1.0 / (m.std_px * m.std_px);
+    const double sk = std::hypot(m.std_px, model_std_px);
+    const double wk = 1.0 / (sk * sk);
     w += wk;
     sx += wk * m.x_px;
     sy += wk * m.y_px;
@@ -371,7 +373,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       // estimator fused (cross, square, tag) make the measurement, fused again without it.
       double cx = 0.0, cy = 0.0, std_px = 0.0;
       if (have && !accepted && m.p.close_range_update && c.found &&
-          IndependentCenter(c, &cx, &cy, &std_px) &&
+          IndependentCenter(c, m.p.close_range_params.model_std_px, &cx, &cy, &std_px) &&
           m.filter.CenterMahalanobisSq(cx, cy, std_px) <= m.p.close_range_gate_mahalanobis_sq) {
         m.filter.CorrectCenter(cx, cy, std_px);
         out.close_range_updated = true;

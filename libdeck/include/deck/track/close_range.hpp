@@ -84,6 +84,11 @@ struct CloseRangeParams {
   double square_min_contrast = 25.0;
   /// Consistency gate of the fusion, in combined sigmas sqrt(s_i^2 + s_ref^2), [1, 20].
   double fusion_gate_sigmas = 3.0;
+  /// Error the per-source models below leave out on a real camera (lens distortion, JPEG,
+  /// worn paint), px, [0, 20]: added in quadrature to every source's std in the fusion, in
+  /// `center_std_px` and in the tracker's filter update. `by_source` keeps the model's own std
+  /// (measured on synthesized descents, where 0 is exact).
+  double model_std_px = 0.5;
   /// Deck proportions (MBZIRC: 1.5 m square, 0.525 m ring outer radius, 0.125 m cross arms):
   /// square side / ring outer radius, (1, 10], used to reject squares of the wrong size.
   double square_side_per_ring_radius = 1.5 / 0.525;
