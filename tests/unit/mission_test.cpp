@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -37,12 +38,14 @@ struct Driver {
     in.servo_yaw_rate_rad_s = 0.05;
     in.servo_error_norm = err;
   }
-  // HOVER -> TRIGGERED (laser) -> CATCH_UP -> SERVO (re-detection).
+  // HOVER -> TRIGGERED (laser) -> CATCH_UP -> SERVO (re-detection once the UAV, measured by
+  // odometry, flies at the vehicle's speed).
   void ToServo() {
     Step();
     in.laser_triggered = true;
     Step();
     Step();
+    in.v_uav_body_m_s = in.v_vehicle_body_m_s;
     Servo(true);
     StepWhile(MissionState::kCatchUp, 10);
   }
@@ -109,14 +112,129 @@ TEST(Mission, CatchUpSwitchesOnRedetection) {
   d.Step();
   d.Step();
   ASSERT_EQ(d.m.state(), MissionState::kCatchUp);
+  d.in.v_uav_body_m_s = {3.0, 0.0, 0.0};  // the UAV flies at the vehicle's speed
   d.Servo(true);
   d.Step();
   EXPECT_EQ(d.m.state(), MissionState::kCatchUp);  // 1 of 2
+  EXPECT_GE(d.out.t_redetect_armed_s, 0.0);
   d.Step();
   EXPECT_EQ(d.m.state(), MissionState::kServo);
   EXPECT_EQ(d.out.source, CommandSource::kServo);
   EXPECT_EQ(d.out.v_body_m_s[0], 3.2);
   EXPECT_EQ(d.out.yaw_rate_rad_s, 0.05);
+}
+
+// The deck still in view from the pass (the vehicle goes under the UAV, which is still slow)
+// is no re-detection: SERVO waits until the UAV has built up the vehicle's speed.
+TEST(Mission, DeckSeenFromThePassIsNoRedetection) {
+  deck::MissionParams p;
+  p.catch_up_switch = deck::CatchUpSwitch::kVision;
+  p.redetect_min_speed_ratio = 1.0;  // armed at the full vehicle speed
+  Driver d(p);
+  d.Step();
+  d.in.laser_triggered = true;
+  d.Servo(true);  // the deck is in view all the time
+  d.Step();
+  for (int i = 0; i < 90; ++i) {  // the UAV speeds up at 1.5 m/s^2, to 3 m/s in 2 s
+    const double v_uav = std::min(3.0, 1.5 * i * kDt);
+    d.in.v_uav_body_m_s = {v_uav, 0.0, 0.0};
+    d.Step();
+    if (v_uav < 3.0) {
+      ASSERT_EQ(d.m.state(), MissionState::kCatchUp) << "v_uav " << v_uav;
+      EXPECT_LT(d.out.t_redetect_armed_s, 0.0);
+      EXPECT_EQ(d.out.source, CommandSource::kCatchUp);
+    }
+  }
+  EXPECT_EQ(d.m.state(), MissionState::kServo);
+  // Armed at 3 m/s (2 s after the trigger, ~0.05 s of slack from the 30 Hz steps).
+  EXPECT_NEAR(d.m.last().t_redetect_armed_s, 2.0, 2 * kDt);
+  // A lower ratio arms earlier: at 1.5 m/s.
+  p.redetect_min_speed_ratio = 0.5;
+  Driver h(p);
+  h.Step();
+  h.in.laser_triggered = true;
+  h.Servo(true);
+  h.Step();
+  for (int i = 0; i < 90 && h.m.state() != MissionState::kServo; ++i) {
+    h.in.v_uav_body_m_s = {std::min(3.0, 1.5 * i * kDt), 0.0, 0.0};
+    h.Step();
+  }
+  EXPECT_EQ(h.m.state(), MissionState::kServo);
+  EXPECT_NEAR(h.out.t_redetect_armed_s, 1.0, 2 * kDt);
+  // Speed away from the vehicle's direction does not count.
+  Driver s(deck::MissionParams{p});
+  s.Step();
+  s.in.laser_triggered = true;
+  s.Servo(true);
+  s.in.v_uav_body_m_s = {0.0, 5.0, 0.0};
+  for (int i = 0; i < 30; ++i) s.Step();
+  EXPECT_EQ(s.m.state(), MissionState::kCatchUp);
+}
+
+// Without a measured UAV velocity the hand-over waits for the modelled speed-match time;
+// redetect_min_speed_ratio = 0 gives the old rule (the deck seen at once counts).
+TEST(Mission, UnmeasuredSpeedUsesTheModelledTime) {
+  deck::MissionParams p;
+  p.catch_up_switch = deck::CatchUpSwitch::kVision;
+  p.redetect_min_speed_ratio = 1.0;
+  const double t_speed = deck::ComputeCatchUpSpeedTime(p, 3.0);
+  EXPECT_NEAR(t_speed, p.command_delay_s + 3.0 / p.accel_m_s2, 1e-12);  // no hold at 3 m/s
+  Driver d(p);
+  d.Step();
+  d.in.laser_triggered = true;
+  d.Servo(true);
+  d.Step();
+  const double t0 = d.out.t_trigger_s;
+  d.StepWhile(MissionState::kTriggered, 2);
+  d.StepWhile(MissionState::kCatchUp, 1000);
+  ASSERT_EQ(d.m.state(), MissionState::kServo);
+  EXPECT_GE(d.in.t_s - t0, t_speed);
+  EXPECT_LT(d.in.t_s - t0, t_speed + 3 * kDt);
+
+  p.redetect_min_speed_ratio = 0.0;
+  Driver z(p);
+  z.Step();
+  z.in.laser_triggered = true;
+  z.Servo(true);
+  z.Step();
+  z.Step();  // CATCH_UP
+  z.Step();  // 1 of 2
+  EXPECT_EQ(z.m.state(), MissionState::kCatchUp);
+  z.Step();
+  EXPECT_EQ(z.m.state(), MissionState::kServo);
+}
+
+// A slow vehicle sensed by its cab, the deck 2 m behind: the UAV waits for it, then flies
+// off so that it reaches the vehicle's speed level with the deck (ComputeCatchUpHold).
+TEST(Mission, CatchUpHoldsForADeckStillBehind) {
+  deck::MissionParams p;
+  p.deck_ahead_at_trigger_m = -2.0;
+  Driver d(p);
+  d.in.v_vehicle_body_m_s = {1.0, 0.0, 0.0};
+  d.Step();
+  d.in.laser_triggered = true;
+  d.Step();
+  const double hold = d.out.t_hold_s;
+  // x0 = -2 + 0.1 = -1.9 m; t_move = (1.9 - 1 / 5) / 1 = 1.7 s; hold = 1.7 - 0.2 s.
+  EXPECT_NEAR(hold, 1.5, 1e-12);
+  EXPECT_NEAR(deck::ComputeCatchUpHold(p, 1.0), hold, 1e-12);
+  EXPECT_EQ(d.out.source, CommandSource::kHover);
+  const double t0 = d.out.t_trigger_s;
+  while (d.in.t_s - t0 < hold - 1e-9) {
+    EXPECT_EQ(d.out.source, CommandSource::kHover) << d.in.t_s - t0;
+    EXPECT_EQ(d.out.v_body_m_s[0], 0.0);
+    d.Step();
+  }
+  d.Step();
+  EXPECT_EQ(d.m.state(), MissionState::kCatchUp);
+  EXPECT_EQ(d.out.source, CommandSource::kCatchUp);
+  EXPECT_NEAR(d.out.v_body_m_s[0], 1.0 + p.catch_up_extra_speed_m_s, 1e-12);
+  // No hold for a fast vehicle (the UAV is still accelerating when the deck passes it) or a
+  // deck already ahead.
+  EXPECT_EQ(deck::ComputeCatchUpHold(p, 8.0), 0.0);
+  p.deck_ahead_at_trigger_m = 0.0;
+  EXPECT_EQ(deck::ComputeCatchUpHold(p, 1.0), 0.0);
+  EXPECT_EQ(deck::ComputeCatchUpHold(p, 0.0), 0.0);
 }
 
 TEST(Mission, CatchUpSwitchesAfterTa) {
@@ -356,14 +474,21 @@ TEST(Mission, CatchUpTimeMatchesIntegration) {
       p.deck_ahead_at_trigger_m = ahead;
       const double t_a = deck::ComputeCatchUpTime(p, v_t);
       ASSERT_GE(t_a, 0.0);
+      const double hold = deck::ComputeCatchUpHold(p, v_t);
       const double v_c = v_t + p.catch_up_extra_speed_m_s;
       // The last time the UAV passes the deck (from behind to level), 0 if never behind.
+      // With a hold the UAV only touches the deck's track at speed match: check that instead.
       double x_u = 0, v_u = 0, t = 0, t_last = 0.0;
       double x_v = ahead + v_t * p.sensing_delay_s;
       const double h = 1e-4;
       bool behind = x_u < x_v;
+      double gap_at_t_a = NAN, v_at_t_a = NAN;
       while (t < 60) {
-        if (t >= p.command_delay_s) v_u = std::min(v_c, v_u + p.accel_m_s2 * h);
+        if (t >= hold + p.command_delay_s) v_u = std::min(v_c, v_u + p.accel_m_s2 * h);
+        if (std::isnan(gap_at_t_a) && t >= t_a) {
+          gap_at_t_a = x_v - x_u;
+          v_at_t_a = v_u;
+        }
         x_u += v_u * h;
         x_v += v_t * h;
         t += h;
@@ -371,7 +496,12 @@ TEST(Mission, CatchUpTimeMatchesIntegration) {
         if (behind && !now_behind) t_last = t;
         behind = now_behind;
       }
-      EXPECT_NEAR(t_a, t_last, 2e-3) << "v_t " << v_t << " ahead " << ahead;
+      if (hold > 0.0) {
+        EXPECT_NEAR(gap_at_t_a, 0.0, 2e-3) << "v_t " << v_t << " ahead " << ahead;
+        EXPECT_NEAR(v_at_t_a, v_t, 2e-3) << "v_t " << v_t << " ahead " << ahead;
+      } else {
+        EXPECT_NEAR(t_a, t_last, 2e-3) << "v_t " << v_t << " ahead " << ahead;
+      }
     }
   }
   EXPECT_LT(deck::ComputeCatchUpTime(deck::MissionParams{}, NAN), 0.0);
@@ -392,6 +522,10 @@ TEST(Mission, ParamsNameTheField) {
   p.catch_up_extra_speed_m_s = 0;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("catch_up_extra_speed_m_s"), std::string::npos);
+  p = deck::MissionParams{};
+  p.redetect_min_speed_ratio = 1.5;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("redetect_min_speed_ratio"), std::string::npos);
   EXPECT_STREQ(deck::ToString(MissionState::kCatchUp), "CATCH_UP");
   EXPECT_STREQ(deck::ToString(AbortReason::kDivergence), "servo divergence");
 }

@@ -94,6 +94,8 @@ bool MissionParams::IsValid(std::string* why) const {
     return Fail(why, "MissionParams.deck_ahead_at_trigger_m must be finite");
   if (!NonNeg(t_a_margin_s)) return Fail(why, "MissionParams.t_a_margin_s must be >= 0");
   if (redetect_frames < 1) return Fail(why, "MissionParams.redetect_frames must be >= 1");
+  if (!(NonNeg(redetect_min_speed_ratio) && redetect_min_speed_ratio <= 1))
+    return Fail(why, "MissionParams.redetect_min_speed_ratio must be in [0, 1]");
   if (!Pos(max_catch_up_s)) return Fail(why, "MissionParams.max_catch_up_s must be > 0");
   if (!Pos(loss_timeout_s)) return Fail(why, "MissionParams.loss_timeout_s must be > 0");
   if (!Pos(blind_height_m)) return Fail(why, "MissionParams.blind_height_m must be > 0");
@@ -121,6 +123,15 @@ bool MissionParams::IsValid(std::string* why) const {
   return true;
 }
 
+double ComputeCatchUpHold(const MissionParams& p, double v_t) {
+  if (!Pos(v_t)) return 0.0;
+  const double x0 = p.deck_ahead_at_trigger_m + v_t * p.sensing_delay_s;  // deck at trigger
+  // Starting to move at t_m, the UAV reaches v_t after v_t / a, having flown v_t^2 / (2 a);
+  // the deck is then at x0 + v_t (t_m + v_t / a). Level: t_m = (-x0 - v_t^2 / (2 a)) / v_t.
+  const double t_move = (-x0 - 0.5 * v_t * v_t / p.accel_m_s2) / v_t;
+  return std::max(0.0, t_move - p.command_delay_s);
+}
+
 double ComputeCatchUpTime(const MissionParams& p, double v_t) {
   if (!NonNeg(v_t)) return -1.0;
   // The catch-up speed is limited like every command; too fast a vehicle cannot be caught.
@@ -128,6 +139,9 @@ double ComputeCatchUpTime(const MissionParams& p, double v_t) {
   if (!(v_c > v_t)) return -1.0;
   const double a = p.accel_m_s2;
   const double d_cmd = p.command_delay_s;
+  const double hold = ComputeCatchUpHold(p, v_t);
+  // With a hold, the UAV reaches v_t level with the deck by construction (ComputeCatchUpHold).
+  if (hold > 0.0) return hold + d_cmd + v_t / a + p.t_a_margin_s;
   const double x0 = p.deck_ahead_at_trigger_m + v_t * p.sensing_delay_s;  // deck at trigger
   const double tau_acc = v_c / a;
   // Cruise phase: v_c (t - d_cmd - tau_acc / 2) = x0 + v_t t.
@@ -142,6 +156,14 @@ double ComputeCatchUpTime(const MissionParams& p, double v_t) {
     t = tau > 1e-12 ? d_cmd + tau : 0.0;  // tau = 0: the UAV is never behind the deck
   }
   return std::max(0.0, t) + p.t_a_margin_s;
+}
+
+double ComputeCatchUpSpeedTime(const MissionParams& p, double v_t) {
+  if (!NonNeg(v_t)) return -1.0;
+  const double v_c = std::min(v_t + p.catch_up_extra_speed_m_s, p.max_horizontal_m_s);
+  const double v_arm = std::min(p.redetect_min_speed_ratio * v_t, v_c);
+  if (!(v_arm > 0.0)) return 0.0;  // nothing to build up: armed at the trigger
+  return ComputeCatchUpHold(p, v_t) + p.command_delay_s + v_arm / p.accel_m_s2;
 }
 
 CommandSource SourceFor(MissionState s, bool servo_ok) {
@@ -281,8 +303,11 @@ MissionOutput Mission::Step(const MissionInput& in) {
           out_.trigger = trig;
           out_.t_trigger_s = t;
           // A negative t_a (vehicle too fast to catch) disables the timed switch.
-          out_.t_a_s = ComputeCatchUpTime(
-              p_, std::hypot(in.v_vehicle_body_m_s[0], in.v_vehicle_body_m_s[1]));
+          const double v_t = std::hypot(in.v_vehicle_body_m_s[0], in.v_vehicle_body_m_s[1]);
+          out_.t_a_s = ComputeCatchUpTime(p_, v_t);
+          out_.t_hold_s = ComputeCatchUpHold(p_, v_t);
+          out_.t_redetect_armed_s = -1.0;
+          t_speed_s_ = ComputeCatchUpSpeedTime(p_, v_t);
           Enter(MissionState::kTriggered, t);
         }
         break;
@@ -292,8 +317,25 @@ MissionOutput Mission::Step(const MissionInput& in) {
         Enter(MissionState::kCatchUp, t);
         break;
       case MissionState::kCatchUp: {
-        servo_run_ = servo_ok ? servo_run_ + 1 : 0;
         const double since = t - out_.t_trigger_s;
+        // Re-detection counts only once the UAV has built up the vehicle's speed: before, the
+        // deck in view is the pass itself, leaving a UAV that is still (nearly) at rest.
+        if (out_.t_redetect_armed_s < 0.0) {
+          const std::array<double, 3>& vv = in.v_vehicle_body_m_s;
+          const double v_t = std::hypot(vv[0], vv[1]);
+          bool armed = false;
+          if (Finite3(in.v_uav_body_m_s)) {
+            const double along =
+                v_t > 1e-9 ? (in.v_uav_body_m_s[0] * vv[0] + in.v_uav_body_m_s[1] * vv[1]) / v_t
+                           : 0.0;
+            armed = since >= out_.t_hold_s && along >= p_.redetect_min_speed_ratio * v_t;
+          } else {
+            armed = t_speed_s_ >= 0.0 && since >= t_speed_s_;
+          }
+          if (armed) out_.t_redetect_armed_s = since;
+        }
+        const bool armed = out_.t_redetect_armed_s >= 0.0;
+        servo_run_ = armed && servo_ok ? servo_run_ + 1 : 0;
         const bool by_vision =
             p_.catch_up_switch != CatchUpSwitch::kTimed && servo_run_ >= p_.redetect_frames;
         const bool by_time =
@@ -351,7 +393,11 @@ MissionOutput Mission::Step(const MissionInput& in) {
   c.servo_yaw_rate_rad_s = in.servo_yaw_rate_rad_s;
   c.v_vehicle_body_m_s = in.v_vehicle_body_m_s;
   c.blind_vz_m_s = out_.state == MissionState::kBlind ? last_servo_vz_m_s_ : 0.0;
-  Multiplex(p_, SourceFor(out_.state, servo_ok), c, &out_);
+  CommandSource source = SourceFor(out_.state, servo_ok);
+  const bool catching_up =
+      out_.state == MissionState::kTriggered || out_.state == MissionState::kCatchUp;
+  if (catching_up && t - out_.t_trigger_s < out_.t_hold_s) source = CommandSource::kHover;
+  Multiplex(p_, source, c, &out_);
   return out_;
 }
 

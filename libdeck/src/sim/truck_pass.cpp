@@ -539,6 +539,7 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
         mi.servo_yaw_rate_rad_s = sc_cmd.cmd.yaw_rate_rad_s;
         mi.servo_error_norm = sc_cmd.error_norm;
         mi.v_vehicle_body_m_s = v_ff_body;
+        mi.v_uav_body_m_s = MulT(Rz(yaw_odom), v);  // odometry velocity (no noise modelled)
         const MissionOutput mo = mission.Step(mi);
         if (mo.trigger != TriggerSource::kNone && res.t_trigger_s < 0) {
           res.t_trigger_s = mo.t_trigger_s;

@@ -4,13 +4,14 @@
 /// injected with every step, so a run is deterministic and testable.
 ///
 ///   HOVER --laser/vision--> TRIGGERED --(next step)--> CATCH_UP
-///   CATCH_UP --re-detection or t >= t_a--> SERVO
+///   CATCH_UP --re-detection after the UAV has built up the vehicle's speed, or t >= t_a--> SERVO
 ///   SERVO --deck lost and nadir range < blind_height_m--> BLIND --deck seen--> SERVO
 ///   SERVO/BLIND --nadir range < touchdown_height_m--> TOUCHDOWN --contact/timeout--> DONE
 ///   any active state --prolonged loss, unsafe altitude, divergence, timeout--> ABORT
 ///
 /// The multiplexer picks the command source from the state: hover (zero velocity),
-/// catch-up (vehicle direction at vehicle speed + extra), servo (IBVS command, which carries
+/// catch-up (vehicle direction at vehicle speed + extra; zero while the catch-up waits for a
+/// deck that is still behind, see ComputeCatchUpHold), servo (IBVS command, which carries
 /// its own feed-forward), hold-vehicle (vehicle velocity; short losses and BLIND),
 /// touchdown (vehicle velocity + fast descent), motors-off, abort-climb.
 /// Velocities are in the levelled body frame (x forward, y right, z down; see
@@ -23,6 +24,7 @@
 ///   in.nadir_range_m = lasers[1];  in.altitude_m = odom_z_up;
 ///   in.deck_detected = track.ok;  in.servo_ok = cmd.ok();  in.servo_v_body_m_s = ...;
 ///   in.v_vehicle_body_m_s = truck_velocity_in_body;
+///   in.v_uav_body_m_s = odometry_velocity_in_body;  // optional (NaN: modelled)
 ///   deck::MissionOutput out = mission.Step(in);
 ///   send_velocity(out.v_body_m_s, out.yaw_rate_rad_s);
 ///   if (out.motors_off) stop_motors();
@@ -57,9 +59,13 @@ enum class CommandSource {
 };
 /// How CATCH_UP hands over to SERVO (paper Section 3.4).
 enum class CatchUpSwitch {
-  kVision,  ///< when the deck is re-detected (redetect_frames valid servo commands)
-  kTimed,   ///< after the computed t_a
-  kFirst,   ///< whichever comes first (default)
+  /// When the deck is re-detected: redetect_frames valid servo commands once the vision
+  /// hand-over is armed (the UAV has built up the vehicle's speed, see
+  /// MissionParams::redetect_min_speed_ratio). The deck seen while the vehicle passes below
+  /// the still slow UAV is the pass itself, not a re-detection.
+  kVision,
+  kTimed,  ///< after the computed t_a
+  kFirst,  ///< whichever comes first (default)
 };
 
 const char* ToString(MissionState s);
@@ -80,8 +86,14 @@ struct MissionParams {
   /// Deck centre's distance ahead of the UAV along the travel direction when the vehicle is
   /// sensed, m (negative: the deck is still behind, e.g. the laser saw the cab).
   double deck_ahead_at_trigger_m = 0.0;
-  double t_a_margin_s = 0.0;     ///< added to the computed t_a, s, >= 0
-  int redetect_frames = 2;       ///< consecutive valid servo commands to switch, >= 1
+  double t_a_margin_s = 0.0;  ///< added to the computed t_a, s, >= 0
+  int redetect_frames = 2;    ///< consecutive valid servo commands to switch, >= 1
+  /// The vision hand-over is armed once the UAV's speed along the vehicle's direction reaches
+  /// this fraction of the vehicle's speed: measured (MissionInput::v_uav_body_m_s) or, when
+  /// not measured, modelled (ComputeCatchUpSpeedTime). Until then the gap to the deck still
+  /// grows and servoing would start from rest with the deck leaving. In [0, 1]; 0 arms the
+  /// hand-over at the trigger (deck seen = re-detected).
+  double redetect_min_speed_ratio = 0.5;
   double max_catch_up_s = 10.0;  ///< CATCH_UP longer than this aborts, s, > 0
   // --- servo / blind (Section 3.5) ---
   double loss_timeout_s = 0.5;        ///< deck loss longer than this (not BLIND) aborts, s, > 0
@@ -122,6 +134,11 @@ struct MissionInput {
   double servo_error_norm = 0.0;
   /// The ground vehicle's velocity in the body frame (known/estimated), m/s.
   std::array<double, 3> v_vehicle_body_m_s{0.0, 0.0, 0.0};
+  /// The UAV's own velocity in the body frame (odometry), m/s; any NaN component = not
+  /// measured (the vision hand-over then waits for the modelled time instead).
+  std::array<double, 3> v_uav_body_m_s{std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct MissionOutput {
@@ -136,16 +153,33 @@ struct MissionOutput {
   AbortReason abort_reason = AbortReason::kNone;
   TriggerSource trigger = TriggerSource::kNone;
   double t_trigger_s = 0.0;
-  double t_a_s = 0.0;  ///< catch-up time computed at the trigger, s
+  double t_a_s = 0.0;     ///< catch-up time computed at the trigger, s
+  double t_hold_s = 0.0;  ///< catch-up hold computed at the trigger (ComputeCatchUpHold), s
+  /// Time after the trigger at which the vision hand-over was armed, s; -1 while not armed.
+  double t_redetect_armed_s = -1.0;
   double time_in_state_s = 0.0;
 };
 
-/// Time t_a (s after the trigger) at which the UAV, starting at rest after command_delay_s
-/// and accelerating at accel_m_s2 to v_c = min(vehicle_speed + catch_up_extra_speed_m_s,
-/// max_horizontal_m_s), last draws level with the deck (a deck that starts behind may first
-/// overtake the UAV), plus t_a_margin_s; 0 when the UAV is never behind. Returns a negative
-/// value for an invalid speed or when v_c <= vehicle speed (the timed switch is then off).
+/// Hold (s after the trigger) before the catch-up command starts. A deck still behind the UAV
+/// at the trigger (deck_ahead_at_trigger_m < 0: the lasers saw the cab) and a slow vehicle:
+/// flying off at once would leave the deck behind for good. The UAV hovers until, starting
+/// then (plus command_delay_s) and accelerating at accel_m_s2, it would reach the vehicle's
+/// speed level with the deck. 0 when that moment is already past (fast vehicle, or the deck
+/// ahead); 0 for an invalid or zero speed.
+double ComputeCatchUpHold(const MissionParams& p, double vehicle_speed_m_s);
+
+/// Time t_a (s after the trigger) at which the UAV, starting at rest command_delay_s after
+/// the hold (ComputeCatchUpHold) and accelerating at accel_m_s2 to v_c = min(vehicle_speed +
+/// catch_up_extra_speed_m_s, max_horizontal_m_s), last draws level with the deck (a deck that
+/// starts behind may first overtake the UAV), plus t_a_margin_s; 0 when the UAV is never
+/// behind. Returns a negative value for an invalid speed or when v_c <= vehicle speed (the
+/// timed switch is then off).
 double ComputeCatchUpTime(const MissionParams& p, double vehicle_speed_m_s);
+
+/// Modelled time (s after the trigger) at which the UAV's speed reaches
+/// redetect_min_speed_ratio x the vehicle's: hold + command_delay_s + ratio * v / accel_m_s2
+/// (the ratio is capped by v_c / v); 0 when that speed is 0. Negative for an invalid speed.
+double ComputeCatchUpSpeedTime(const MissionParams& p, double vehicle_speed_m_s);
 
 /// Command candidates, one per source.
 struct CommandCandidates {
@@ -185,6 +219,7 @@ class Mission {
   double t_last_servo_ok_s_ = 0.0;
   int detect_run_ = 0;
   int servo_run_ = 0;
+  double t_speed_s_ = 0.0;  // modelled speed-match time, s after the trigger
   int blind_frames_ = 0;
   int diverge_run_ = 0;
   double best_error_ = 0.0;
