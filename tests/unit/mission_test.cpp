@@ -129,7 +129,7 @@ TEST(Mission, CatchUpSwitchesOnRedetection) {
 TEST(Mission, DeckSeenFromThePassIsNoRedetection) {
   deck::MissionParams p;
   p.catch_up_switch = deck::CatchUpSwitch::kVision;
-  p.redetect_min_speed_ratio = 1.0;  // armed at the full vehicle speed
+  p.redetect_max_gain_m = 0.0;  // armed at the full vehicle speed
   Driver d(p);
   d.Step();
   d.in.laser_triggered = true;
@@ -148,8 +148,8 @@ TEST(Mission, DeckSeenFromThePassIsNoRedetection) {
   EXPECT_EQ(d.m.state(), MissionState::kServo);
   // Armed at 3 m/s (2 s after the trigger, ~0.05 s of slack from the 30 Hz steps).
   EXPECT_NEAR(d.m.last().t_redetect_armed_s, 2.0, 2 * kDt);
-  // A lower ratio arms earlier: at 1.5 m/s.
-  p.redetect_min_speed_ratio = 0.5;
+  // Allowing the deck to gain 0.45 m more arms earlier: at 3 - sqrt(2 * 2.5 * 0.45) = 1.5 m/s.
+  p.redetect_max_gain_m = 0.45;
   Driver h(p);
   h.Step();
   h.in.laser_triggered = true;
@@ -172,11 +172,11 @@ TEST(Mission, DeckSeenFromThePassIsNoRedetection) {
 }
 
 // Without a measured UAV velocity the hand-over waits for the modelled speed-match time;
-// redetect_min_speed_ratio = 0 gives the old rule (the deck seen at once counts).
+// a large redetect_max_gain_m gives the old rule (the deck seen at once counts).
 TEST(Mission, UnmeasuredSpeedUsesTheModelledTime) {
   deck::MissionParams p;
   p.catch_up_switch = deck::CatchUpSwitch::kVision;
-  p.redetect_min_speed_ratio = 1.0;
+  p.redetect_max_gain_m = 0.0;
   const double t_speed = deck::ComputeCatchUpSpeedTime(p, 3.0);
   EXPECT_NEAR(t_speed, p.command_delay_s + 3.0 / p.accel_m_s2, 1e-12);  // no hold at 3 m/s
   Driver d(p);
@@ -191,7 +191,7 @@ TEST(Mission, UnmeasuredSpeedUsesTheModelledTime) {
   EXPECT_GE(d.in.t_s - t0, t_speed);
   EXPECT_LT(d.in.t_s - t0, t_speed + 3 * kDt);
 
-  p.redetect_min_speed_ratio = 0.0;
+  p.redetect_max_gain_m = 100.0;  // the deck may run away: the old rule
   Driver z(p);
   z.Step();
   z.in.laser_triggered = true;
@@ -523,9 +523,9 @@ TEST(Mission, ParamsNameTheField) {
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("catch_up_extra_speed_m_s"), std::string::npos);
   p = deck::MissionParams{};
-  p.redetect_min_speed_ratio = 1.5;
+  p.redetect_max_gain_m = -1.0;
   EXPECT_FALSE(p.IsValid(&why));
-  EXPECT_NE(why.find("redetect_min_speed_ratio"), std::string::npos);
+  EXPECT_NE(why.find("redetect_max_gain_m"), std::string::npos);
   EXPECT_STREQ(deck::ToString(MissionState::kCatchUp), "CATCH_UP");
   EXPECT_STREQ(deck::ToString(AbortReason::kDivergence), "servo divergence");
 }

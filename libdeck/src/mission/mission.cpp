@@ -94,8 +94,8 @@ bool MissionParams::IsValid(std::string* why) const {
     return Fail(why, "MissionParams.deck_ahead_at_trigger_m must be finite");
   if (!NonNeg(t_a_margin_s)) return Fail(why, "MissionParams.t_a_margin_s must be >= 0");
   if (redetect_frames < 1) return Fail(why, "MissionParams.redetect_frames must be >= 1");
-  if (!(NonNeg(redetect_min_speed_ratio) && redetect_min_speed_ratio <= 1))
-    return Fail(why, "MissionParams.redetect_min_speed_ratio must be in [0, 1]");
+  if (!NonNeg(redetect_max_gain_m))
+    return Fail(why, "MissionParams.redetect_max_gain_m must be >= 0");
   if (!Pos(max_catch_up_s)) return Fail(why, "MissionParams.max_catch_up_s must be > 0");
   if (!Pos(loss_timeout_s)) return Fail(why, "MissionParams.loss_timeout_s must be > 0");
   if (!Pos(blind_height_m)) return Fail(why, "MissionParams.blind_height_m must be > 0");
@@ -161,7 +161,7 @@ double ComputeCatchUpTime(const MissionParams& p, double v_t) {
 double ComputeCatchUpSpeedTime(const MissionParams& p, double v_t) {
   if (!NonNeg(v_t)) return -1.0;
   const double v_c = std::min(v_t + p.catch_up_extra_speed_m_s, p.max_horizontal_m_s);
-  const double v_arm = std::min(p.redetect_min_speed_ratio * v_t, v_c);
+  const double v_arm = std::min(v_t - std::sqrt(2.0 * p.accel_m_s2 * p.redetect_max_gain_m), v_c);
   if (!(v_arm > 0.0)) return 0.0;  // nothing to build up: armed at the trigger
   return ComputeCatchUpHold(p, v_t) + p.command_delay_s + v_arm / p.accel_m_s2;
 }
@@ -328,7 +328,9 @@ MissionOutput Mission::Step(const MissionInput& in) {
             const double along =
                 v_t > 1e-9 ? (in.v_uav_body_m_s[0] * vv[0] + in.v_uav_body_m_s[1] * vv[1]) / v_t
                            : 0.0;
-            armed = since >= out_.t_hold_s && along >= p_.redetect_min_speed_ratio * v_t;
+            const double lag = std::max(0.0, v_t - along);  // the deck still gains on the UAV
+            armed =
+                since >= out_.t_hold_s && lag * lag <= 2.0 * p_.accel_m_s2 * p_.redetect_max_gain_m;
           } else {
             armed = t_speed_s_ >= 0.0 && since >= t_speed_s_;
           }

@@ -60,8 +60,8 @@ enum class CommandSource {
 /// How CATCH_UP hands over to SERVO (paper Section 3.4).
 enum class CatchUpSwitch {
   /// When the deck is re-detected: redetect_frames valid servo commands once the vision
-  /// hand-over is armed (the UAV has built up the vehicle's speed, see
-  /// MissionParams::redetect_min_speed_ratio). The deck seen while the vehicle passes below
+  /// hand-over is armed (the UAV has built up enough speed, see
+  /// MissionParams::redetect_max_gain_m). The deck seen while the vehicle passes below
   /// the still slow UAV is the pass itself, not a re-detection.
   kVision,
   kTimed,  ///< after the computed t_a
@@ -88,12 +88,14 @@ struct MissionParams {
   double deck_ahead_at_trigger_m = 0.0;
   double t_a_margin_s = 0.0;  ///< added to the computed t_a, s, >= 0
   int redetect_frames = 2;    ///< consecutive valid servo commands to switch, >= 1
-  /// The vision hand-over is armed once the UAV's speed along the vehicle's direction reaches
-  /// this fraction of the vehicle's speed: measured (MissionInput::v_uav_body_m_s) or, when
-  /// not measured, modelled (ComputeCatchUpSpeedTime). Until then the gap to the deck still
-  /// grows and servoing would start from rest with the deck leaving. In [0, 1]; 0 arms the
-  /// hand-over at the trigger (deck seen = re-detected).
-  double redetect_min_speed_ratio = 0.5;
+  /// The vision hand-over is armed once the deck can no longer run away: the distance it can
+  /// still gain on the UAV before the UAV matches the vehicle's speed, (v - v_uav)^2 / (2
+  /// accel_m_s2), is at most this. v_uav is the UAV's speed along the vehicle's direction,
+  /// measured (MissionInput::v_uav_body_m_s) or, when not measured, modelled
+  /// (ComputeCatchUpSpeedTime). Until then the deck in view is the vehicle passing below a
+  /// UAV still too slow to follow it, not a re-detection. m, >= 0; a large value arms the
+  /// hand-over at the trigger (the old rule).
+  double redetect_max_gain_m = 1.0;
   double max_catch_up_s = 10.0;  ///< CATCH_UP longer than this aborts, s, > 0
   // --- servo / blind (Section 3.5) ---
   double loss_timeout_s = 0.5;        ///< deck loss longer than this (not BLIND) aborts, s, > 0
@@ -176,9 +178,9 @@ double ComputeCatchUpHold(const MissionParams& p, double vehicle_speed_m_s);
 /// timed switch is then off).
 double ComputeCatchUpTime(const MissionParams& p, double vehicle_speed_m_s);
 
-/// Modelled time (s after the trigger) at which the UAV's speed reaches
-/// redetect_min_speed_ratio x the vehicle's: hold + command_delay_s + ratio * v / accel_m_s2
-/// (the ratio is capped by v_c / v); 0 when that speed is 0. Negative for an invalid speed.
+/// Modelled time (s after the trigger) at which the vision hand-over arms: the UAV's speed
+/// reaches v_arm = v - sqrt(2 accel_m_s2 redetect_max_gain_m) (capped by v_c), at hold +
+/// command_delay_s + v_arm / accel_m_s2; 0 when v_arm <= 0. Negative for an invalid speed.
 double ComputeCatchUpSpeedTime(const MissionParams& p, double vehicle_speed_m_s);
 
 /// Command candidates, one per source.
