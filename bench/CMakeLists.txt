@@ -14,6 +14,10 @@ target_link_libraries(bench_detector PRIVATE deck::detector benchmark::benchmark
                       opencv_imgcodecs)
 target_compile_definitions(bench_detector PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_data}")
 deck_set_warnings(bench_detector)
+# Accuracy (not time) on synthesized border-cut frames, per visible fraction of the ring.
+add_executable(bench_border_cut border_cut_accuracy.cpp)
+target_link_libraries(bench_border_cut PRIVATE deck::detector deck::io deck::synth)
+deck_set_warnings(bench_border_cut)
 
 # --- track (owned by the tracker module) ---------------------------------------------------
 get_filename_component(_deck_bench_track_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc"

@@ -35,6 +35,8 @@ deck_test(ellipse_detector LIBS deck::detector opencv_imgproc)
 deck_test(deck_pattern LIBS deck::detector opencv_imgproc)
 deck_test(detector LIBS deck::detector opencv_imgproc)
 deck_test(detector_data LIBS deck::detector opencv_imgcodecs LABELS data)
+# Accuracy floor on synthesized border-cut frames (exact truth; about 3 s).
+deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)

@@ -102,6 +102,105 @@ TEST(EllipseFit, SampsonDistanceApproximatesGeometricDistance) {
   EXPECT_NEAR(SampsonDistance(q, 0, -49), 1.0, 0.05);
 }
 
+// Points of the deck-plane circle of `radius` between angles t0 and t1, imaged by the
+// homography H (row-major, plane metres -> px), with Gaussian noise.
+std::vector<Point2f> ImagedCircle(const double H[9], double radius, double t0, double t1, int n,
+                                  double noise, std::mt19937* rng) {
+  std::normal_distribution<double> g(0.0, noise);
+  std::vector<Point2f> pts;
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + (t1 - t0) * i / (n - 1);
+    const double x = radius * std::cos(t), y = radius * std::sin(t);
+    const double w = H[6] * x + H[7] * y + H[8];
+    const double u = (H[0] * x + H[1] * y + H[2]) / w, v = (H[3] * x + H[4] * y + H[5]) / w;
+    pts.push_back({static_cast<float>(u + (noise > 0 ? g(*rng) : 0)),
+                   static_cast<float>(v + (noise > 0 ? g(*rng) : 0))});
+  }
+  return pts;
+}
+
+// A strongly tilted close view (K [r1 r2 t], f = 400 px): the images of concentric circles are
+// neither concentric nor similar.
+void TiltedHomography(double H[9]) {
+  const double f = 400, cx = 320, cy = 180, tilt = 1.0;  // rad
+  const double r1[3] = {1, 0, 0}, r2[3] = {0, std::cos(tilt), std::sin(tilt)};
+  const double t[3] = {-0.1, 0.05, 1.0};
+  const double K[9] = {f, 0, cx, 0, f, cy, 0, 0, 1};
+  const double M[9] = {r1[0], r2[0], t[0], r1[1], r2[1], t[1], r1[2], r2[2], t[2]};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      H[3 * i + j] = 0;
+      for (int k = 0; k < 3; ++k) H[3 * i + j] += K[3 * i + k] * M[3 * k + j];
+    }
+}
+
+TEST(FitConcentricCircleImages, ExactOnShortArcsUnderPerspective) {
+  double H[9];
+  TiltedHomography(H);
+  const double R = 0.5, k = 0.81;
+  std::mt19937 rng(5);
+  Ellipse want_o, want_i;  // exact images, from the whole circles
+  const auto full_o = ImagedCircle(H, R, 0, 2 * M_PI, 400, 0, &rng);
+  const auto full_i = ImagedCircle(H, k * R, 0, 2 * M_PI, 400, 0, &rng);
+  ASSERT_TRUE(FitEllipse(full_o.data(), 400, &want_o));
+  ASSERT_TRUE(FitEllipse(full_i.data(), 400, &want_i));
+  ASSERT_GT(std::hypot(want_o.cx - want_i.cx, want_o.cy - want_i.cy), 2.0);  // not concentric
+  // 110 degrees of each edge (a deck mostly out of view).
+  const auto po = ImagedCircle(H, R, 0.2, 0.2 + 1.92, 120, 0, &rng);
+  const auto pi = ImagedCircle(H, k * R, 0.2, 0.2 + 1.92, 100, 0, &rng);
+  Ellipse cs;
+  double ratio = 0;
+  ASSERT_TRUE(FitConcentricEllipses(po.data(), 120, pi.data(), 100, &cs, &ratio));
+  Ellipse got_o, got_i;
+  ASSERT_TRUE(
+      FitConcentricCircleImages(po.data(), 120, pi.data(), 100, cs, ratio, &got_o, &got_i, 50));
+  ExpectNear(got_o, want_o, 0.05, 0.01);
+  ExpectNear(got_i, want_i, 0.05, 0.01);
+  // The similar-concentric model cannot represent this pair.
+  EXPECT_GT(std::abs(cs.Canonical().a - want_o.a) + std::abs(cs.Canonical().b - want_o.b), 0.5);
+}
+
+TEST(FitConcentricCircleImages, LessBiasedThanAlgebraicFitsOnNoisyShortArcs) {
+  double H[9];
+  TiltedHomography(H);
+  const double R = 0.5, k = 0.81;
+  std::mt19937 rng(11);
+  Ellipse want;
+  const auto full = ImagedCircle(H, R, 0, 2 * M_PI, 400, 0, &rng);
+  ASSERT_TRUE(FitEllipse(full.data(), 400, &want));
+  double err_alg = 0, err_geo = 0;
+  const int trials = 30;
+  for (int n = 0; n < trials; ++n) {
+    const double t0 = 0.7 * n;
+    const auto po = ImagedCircle(H, R, t0, t0 + 1.6, 100, 0.4, &rng);
+    const auto pi = ImagedCircle(H, k * R, t0, t0 + 1.6, 80, 0.4, &rng);
+    Ellipse cs, got;
+    double ratio = 0;
+    ASSERT_TRUE(FitConcentricEllipses(po.data(), 100, pi.data(), 80, &cs, &ratio));
+    ASSERT_TRUE(FitConcentricCircleImages(po.data(), 100, pi.data(), 80, cs, ratio, &got));
+    const Ellipse c = cs.Canonical();
+    err_alg += std::abs(c.a - want.a) / want.a + std::abs(c.b - want.b) / want.b;
+    err_geo += std::abs(got.a - want.a) / want.a + std::abs(got.b - want.b) / want.b;
+  }
+  // Measured: mean |da|/a + |db|/b of 0.77 (algebraic, similar-concentric) vs 0.135.
+  EXPECT_LT(err_geo, 0.35 * err_alg);
+  EXPECT_LT(err_geo / trials, 0.25) << err_alg / trials;
+}
+
+TEST(FitConcentricCircleImages, OuterOnlyAndBadInput) {
+  std::mt19937 rng(2);
+  const Ellipse e{300, 200, 80, 50, 0.4};
+  const auto pts = Sample(e, 0.3, 0.3 + 0.6 * M_PI, 60, 0.0, &rng);
+  Ellipse got;
+  const Ellipse start{305, 195, 70, 45, 0.5};
+  ASSERT_TRUE(FitConcentricCircleImages(pts.data(), 60, nullptr, 0, start, 0.8, &got, nullptr, 50));
+  ExpectNear(got, e, 0.05, 0.01);
+  EXPECT_FALSE(FitConcentricCircleImages(pts.data(), 4, nullptr, 0, start, 0.8, &got));
+  EXPECT_FALSE(FitConcentricCircleImages(pts.data(), 60, nullptr, 0, start, 1.2, &got));
+  EXPECT_FALSE(FitConcentricCircleImages(pts.data(), 60, nullptr, 0, Ellipse{}, 0.8, &got));
+  EXPECT_FALSE(FitConcentricCircleImages(nullptr, 60, nullptr, 0, start, 0.8, &got));
+}
+
 TEST(FitParams, Validation) {
   FitParams p;
   std::string why;

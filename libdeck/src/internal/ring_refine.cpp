@@ -114,8 +114,17 @@ bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_m
   double ratio = 0;
   if (!FitConcentricEllipses(buf->outer.data(), no, buf->inner.data(), m, &out, &ratio))
     return false;
-  // The joint model ignores perspective (the inner circle's image is not exactly concentric):
-  // keep it only when it explains the outer edge about as well as the outer edge alone does.
+  // The concentric-similar fit ignores perspective (the inner circle's image is neither
+  // concentric with nor similar to the outer one) and, being algebraic, shrinks short arcs.
+  // Refine it with the exact model of two concentric coplanar circles on the Sampson distance.
+  Ellipse inner;
+  if (!FitConcentricCircleImages(buf->outer.data(), no, buf->inner.data(), m, out, ratio, &out,
+                                 &inner))
+    return false;
+  ratio = std::sqrt(inner.a * inner.b / (out.a * out.b));
+  // Guard against inner points from another edge (cross arm, clutter) pulling the shared
+  // shape: keep the joint fit only when it explains the outer edge about as well as the outer
+  // edge alone does.
   Ellipse single;
   if (FitEllipse(buf->outer.data(), no, &single)) {
     const double rs = RmsResidual(single, buf->outer.data(), no);

@@ -50,6 +50,22 @@ bool FitEllipse(const Point2f* pts, int n, Ellipse* out) noexcept;
 bool FitConcentricEllipses(const Point2f* outer_pts, int n_outer, const Point2f* inner_pts,
                            int n_inner, Ellipse* outer, double* ratio) noexcept;
 
+/// Geometric joint fit of the images of two concentric coplanar circles (e.g. the outer and
+/// inner edges of a ring) under perspective. Their conics satisfy C_inner = C_outer + m m^T
+/// (m is a multiple of the image of the plane's line at infinity), so the pair has 8 degrees
+/// of freedom: the outer ellipse, the vanishing line and the radius ratio. Unlike
+/// FitConcentricEllipses (same centre, similar shapes: exact only without perspective) this
+/// model is exact for any view. Minimises the sum of Huber-weighted Sampson distances of both
+/// point sets (Levenberg-Marquardt, at most `max_iterations`), starting from `init_outer` and
+/// `init_ratio` (in (0, 1)), e.g. FitConcentricEllipses' answer. The Sampson (geometric)
+/// cost avoids the algebraic fit's shrinking bias on short arcs. Returns false when the start
+/// is invalid or the result is not a pair of nested real ellipses; `outer` and `inner`
+/// (optional) are canonical. No allocation.
+bool FitConcentricCircleImages(const Point2f* outer_pts, int n_outer, const Point2f* inner_pts,
+                               int n_inner, const Ellipse& init_outer, double init_ratio,
+                               Ellipse* outer, Ellipse* inner = nullptr,
+                               int max_iterations = 15) noexcept;
+
 /// First-order (Sampson) approximation of the distance from (x, y) to the conic, px.
 double SampsonDistance(const Conic& q, double x, double y) noexcept;
 
