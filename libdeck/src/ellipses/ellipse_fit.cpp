@@ -171,7 +171,8 @@ Conic MatrixConic(const Eigen::Matrix3d& Q) {
 
 // Sampson residual of x (normalised coordinates) to the conic Q and its derivatives with
 // respect to the 8 parameters (A, B, C, D, E of the outer conic, F = -1 fixed; m1, m2, m3 of
-// the inner conic Q + m m^T). `inner` selects the conic. Returns false at a singular gradient.
+// the inner conic Q + m m^T), when J is not null. `inner` selects the conic. Returns false at
+// a singular gradient.
 bool SampsonResidual(const Eigen::Matrix3d& Qo, const Eigen::Vector3d& m, const Eigen::Vector3d& x,
                      bool inner, double* r, Eigen::Matrix<double, 8, 1>* J) {
   const double mx = m.dot(x);
@@ -182,6 +183,7 @@ bool SampsonResidual(const Eigen::Matrix3d& Qo, const Eigen::Vector3d& m, const 
   if (!(g2 > 1e-18)) return false;
   const double g = std::sqrt(g2);
   *r = f / g;
+  if (J == nullptr) return true;
   // d/dp of f and of (q0, q1), per parameter: dQ x and x^T dQ x.
   const double u = x(0), v = x(1);
   Eigen::Vector3d dq[8];
@@ -237,10 +239,9 @@ bool FitConcentricCircleImages(const Point2f* po, int no, const Point2f* pi, int
   };
   auto cost = [&](const Eigen::Matrix3d& Q, const Eigen::Vector3d& mm) {
     double c = 0;
-    Eigen::Matrix<double, 8, 1> J;
     for (int i = 0; i < no + ni; ++i) {
       double r;
-      if (!SampsonResidual(Q, mm, point(i), i >= no, &r, &J)) return 1e300;
+      if (!SampsonResidual(Q, mm, point(i), i >= no, &r, nullptr)) return 1e300;
       const double a = std::abs(r);
       c += a <= huber ? 0.5 * r * r : huber * (a - 0.5 * huber);
     }
