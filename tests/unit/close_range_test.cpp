@@ -247,6 +247,7 @@ TEST(CloseRange, SquareAloneGivesTheCentreWithFourOrThreeSides) {
 TEST(CloseRange, FusionRejectsADisplacedRingAndUsesCrossAndSquare) {
   CloseRangeParams exact;
   exact.model_std_px = 0.0;  // a synthesized image: the per-source models are exact
+  exact.square_with_cross = true;
   CloseRangeEstimator est(exact);
   const double u0 = 318.0, v0 = 176.0;
   const synth::Homography H = TopDown(2.5, u0, v0, 0.35);
@@ -474,6 +475,7 @@ constexpr double kRayleighMedian = 1.1774;
 CloseRangeParams ExactModel() {
   CloseRangeParams p;
   p.model_std_px = 0.0;
+  p.square_with_cross = true;  // every source on every frame, to judge each one
   return p;
 }
 

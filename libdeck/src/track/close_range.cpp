@@ -352,7 +352,7 @@ CloseRangeEstimator& CloseRangeEstimator::operator=(CloseRangeEstimator&&) noexc
 const CloseRangeParams& CloseRangeEstimator::params() const noexcept { return impl_->p; }
 
 bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
-                                   CloseRangeEstimate* out) noexcept {
+                                   CloseRangeEstimate* out, bool try_square) noexcept {
   const auto t0 = std::chrono::steady_clock::now();
   *out = CloseRangeEstimate();
   if (image.empty()) return false;
@@ -472,7 +472,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
         break;
       }
     }
-    if (m.p.use_square) {
+    if (try_square && m.p.use_square && (m.p.square_with_cross || !out->cross_found)) {
       track_internal::SquareHints hints;
       hints.cross = out->cross_found;
       hints.cross_x_px = out->cross_x_px;

@@ -364,7 +364,9 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     if (!have || big || cut) {
       out.close_range_ran = true;
       ++m.counters.close_range_runs;
-      m.close_range.Estimate(image, have ? &current : nullptr, &out.close_range);
+      // With the ring measured this frame the close-range centre is only reported, not
+      // tracked: the square's costly line search is left to frames without a ring.
+      m.close_range.Estimate(image, have ? &current : nullptr, &out.close_range, !accepted);
       const CloseRangeEstimate& c = out.close_range;
       // Only without a ring measurement: the ellipse's centre is not the image of the deck
       // centre under perspective (they differ by px at close range), so the two are not

@@ -8,6 +8,7 @@ namespace deck::track_internal {
 namespace {
 
 constexpr double kCosNormal = 0.94;  // ~20 deg between a point's gradient and the line normal
+constexpr int kScorePoints = 300;    // points a RANSAC hypothesis is scored on, at most about
 
 // Bilinear grey level; false outside.
 bool Grey(const cv::Mat& img, double x, double y, double* g) {
@@ -148,7 +149,9 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     };
     int best = 0;
     double ba = 0, bb = 0, bc = 0;
-    const int stride = n > 600 ? 3 : 1;
+    // Hypotheses are scored on at most about kScorePoints points: the cost stays bounded on
+    // cluttered real frames (thousands of edge points), the refit below uses them all.
+    const int stride = std::max(1, n / kScorePoints);
     for (int it = 0; it < p_.ransac_iterations; ++it) {
       const int i = next(n), j = next(n);
       const EdgePoint &pi = pts_[i], &pj = pts_[j];
@@ -163,7 +166,7 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
         if (a * pi.nx + b * pi.ny < kCosNormal || a * pj.nx + b * pj.ny < kCosNormal) continue;
       }
       const double c = -(a * pi.x + b * pi.y);
-      const int cnt = stride * count(a, b, c, tol, stride);  // scored on a third: faster
+      const int cnt = stride * count(a, b, c, tol, stride);
       if (cnt > best) {
         best = cnt;
         ba = a, bb = b, bc = c;

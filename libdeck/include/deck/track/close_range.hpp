@@ -78,6 +78,11 @@ struct CloseRangeParams {
   double max_cross_ring_offset = 0.5;
   /// Look for the white square's sides and corners.
   bool use_square = true;
+  /// Also look for the square when the cross was found. Off by default: the cross is the more
+  /// precise source and the square's line search costs several ms on cluttered real frames
+  /// (measured 2.4 -> 6-10 ms per call at p90 on the shared frames), so the square is the
+  /// fallback for views where the cross is out of sight or hidden.
+  bool square_with_cross = false;
   /// Shortest visible run of a square side accepted, full-image px, [8, 4096].
   double min_square_side_px = 40.0;
   /// Least grey-level step across a square side (inner white minus outer), (0, 255).
@@ -176,8 +181,10 @@ class CloseRangeEstimator {
 
   /// `ring` (may be null): the ring's outer ellipse from the detector or tracker, whole or cut
   /// by the border; a source of its own, and used to reject a cross far from it and square
-  /// sides inside it. Returns out->found.
-  bool Estimate(const ImageView& image, const Ellipse* ring, CloseRangeEstimate* out) noexcept;
+  /// sides inside it. `try_square`: false skips the square this call whatever the params say
+  /// (a caller with a good ring measurement saves its cost). Returns out->found.
+  bool Estimate(const ImageView& image, const Ellipse* ring, CloseRangeEstimate* out,
+                bool try_square = true) noexcept;
 
   const CloseRangeParams& params() const noexcept;
 
