@@ -94,6 +94,8 @@ void BindMission(py::module_& m) {
                 .field("deck_ahead_at_trigger_m", &P::deck_ahead_at_trigger_m, "")
                 .field("t_a_margin_s", &P::t_a_margin_s, "")
                 .field("redetect_frames", &P::redetect_frames, "")
+                .field("redetect_max_gain_m", &P::redetect_max_gain_m,
+                       "vision hand-over armed once the deck can gain at most this on the UAV, m")
                 .field("max_catch_up_s", &P::max_catch_up_s, "")
                 .field("loss_timeout_s", &P::loss_timeout_s, "")
                 .field("blind_height_m", &P::blind_height_m, "")
@@ -125,6 +127,8 @@ void BindMission(py::module_& m) {
                 .field("servo_yaw_rate_rad_s", &MissionInput::servo_yaw_rate_rad_s, "")
                 .field("servo_error_norm", &MissionInput::servo_error_norm, "")
                 .field("v_vehicle_body_m_s", &MissionInput::v_vehicle_body_m_s, "")
+                .field("v_uav_body_m_s", &MissionInput::v_uav_body_m_s,
+                       "UAV odometry velocity, body frame, m/s (NaN: not measured)")
                 .done();
   (void)mi;
   auto mo = StructBinder<MissionOutput>(m, "MissionOutput", "One step of mission output.")
@@ -140,6 +144,9 @@ void BindMission(py::module_& m) {
                 .field("trigger", &MissionOutput::trigger, "")
                 .field("t_trigger_s", &MissionOutput::t_trigger_s, "")
                 .field("t_a_s", &MissionOutput::t_a_s, "")
+                .field("t_hold_s", &MissionOutput::t_hold_s, "catch-up hold at the trigger, s")
+                .field("t_redetect_armed_s", &MissionOutput::t_redetect_armed_s,
+                       "when the vision hand-over was armed, s after the trigger (-1: not yet)")
                 .field("time_in_state_s", &MissionOutput::time_in_state_s, "")
                 .done();
   (void)mo;
@@ -153,6 +160,9 @@ void BindMission(py::module_& m) {
 
   m.def("compute_catch_up_time", &ComputeCatchUpTime, py::arg("params"),
         py::arg("vehicle_speed_m_s"), "t_a after the trigger, s (negative on invalid input).");
+  m.def("compute_catch_up_hold", &ComputeCatchUpHold, py::arg("params"),
+        py::arg("vehicle_speed_m_s"),
+        "hover before the catch-up command starts (deck still behind a slow vehicle), s");
   m.def("source_for", &SourceFor, py::arg("state"), py::arg("servo_ok"));
   m.def(
       "multiplex",

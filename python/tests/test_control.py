@@ -76,6 +76,10 @@ def test_laser_trigger_and_mission():
                                       laser_triggered=True))
     assert out.state == mission.MissionState.TRIGGERED and out.transitioned
     assert mission.compute_catch_up_time(mission.MissionParams(), 5.0) > 0.0
+    behind = mission.MissionParams(deck_ahead_at_trigger_m=-2.2)
+    assert mission.compute_catch_up_hold(behind, 5.0 / 3.6) > 0.0  # slow vehicle, deck behind
+    assert mission.compute_catch_up_hold(mission.MissionParams(), 50.0 / 3.6) == 0.0
+    assert out.t_redetect_armed_s == -1.0 and np.isnan(mission.MissionInput().v_uav_body_m_s[0])
     with pytest.raises(ValueError, match="MissionParams"):
         mission.Mission(mission.MissionParams(accel_m_s2=-1.0))
 

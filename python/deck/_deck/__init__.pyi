@@ -3355,14 +3355,14 @@ class TrackerCounters:
     Counters since reset.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_updates')
+    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_runs', 'close_range_updates')
     def __copy__(self) -> TrackerCounters:
         ...
     def __deepcopy__(self, memo: typing.Any) -> TrackerCounters:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_updates: int = ...) -> None:
+    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_runs: int = ..., close_range_updates: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3377,6 +3377,12 @@ class TrackerCounters:
         ...
     @acquisitions.setter
     def acquisitions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def close_range_runs(self) -> int:
+        ...
+    @close_range_runs.setter
+    def close_range_runs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def close_range_updates(self) -> int:

@@ -4,7 +4,7 @@ Passing-vehicle laser sensing and the landing state machine.
 from __future__ import annotations
 import collections.abc
 import typing
-__all__: list[str] = ['AbortReason', 'CatchUpSwitch', 'CommandCandidates', 'CommandSource', 'LaserEvent', 'LaserParams', 'LaserReading', 'Mission', 'MissionInput', 'MissionOutput', 'MissionParams', 'MissionState', 'NADIR_LASER', 'NUM_LASERS', 'PassingVehicleDetector', 'TriggerSource', 'compute_catch_up_time', 'multiplex', 'source_for']
+__all__: list[str] = ['AbortReason', 'CatchUpSwitch', 'CommandCandidates', 'CommandSource', 'LaserEvent', 'LaserParams', 'LaserReading', 'Mission', 'MissionInput', 'MissionOutput', 'MissionParams', 'MissionState', 'NADIR_LASER', 'NUM_LASERS', 'PassingVehicleDetector', 'TriggerSource', 'compute_catch_up_hold', 'compute_catch_up_time', 'multiplex', 'source_for']
 class LaserParams:
     """
     Passing-vehicle laser detector.
@@ -470,7 +470,7 @@ class MissionParams:
     Landing mission parameters (see mission.hpp).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('laser_trigger', 'vision_trigger', 'vision_trigger_frames', 'catch_up_switch', 'catch_up_extra_speed_m_s', 'sensing_delay_s', 'command_delay_s', 'accel_m_s2', 'deck_ahead_at_trigger_m', 't_a_margin_s', 'redetect_frames', 'max_catch_up_s', 'loss_timeout_s', 'blind_height_m', 'blind_periods', 'divergence_ratio', 'divergence_min_error', 'divergence_frames', 'touchdown_height_m', 'touchdown_descent_m_s', 'contact_height_m', 'touchdown_max_s', 'min_altitude_m', 'max_altitude_m', 'abort_climb_m_s', 'max_horizontal_m_s', 'max_vertical_m_s', 'max_yaw_rate_rad_s')
+    _fields: typing.ClassVar[tuple] = ('laser_trigger', 'vision_trigger', 'vision_trigger_frames', 'catch_up_switch', 'catch_up_extra_speed_m_s', 'sensing_delay_s', 'command_delay_s', 'accel_m_s2', 'deck_ahead_at_trigger_m', 't_a_margin_s', 'redetect_frames', 'redetect_max_gain_m', 'max_catch_up_s', 'loss_timeout_s', 'blind_height_m', 'blind_periods', 'divergence_ratio', 'divergence_min_error', 'divergence_frames', 'touchdown_height_m', 'touchdown_descent_m_s', 'contact_height_m', 'touchdown_max_s', 'min_altitude_m', 'max_altitude_m', 'abort_climb_m_s', 'max_horizontal_m_s', 'max_vertical_m_s', 'max_yaw_rate_rad_s')
     laser_trigger: bool
     vision_trigger: bool
     def __copy__(self) -> MissionParams:
@@ -479,7 +479,7 @@ class MissionParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, laser_trigger: typing.Any = ..., vision_trigger: typing.Any = ..., vision_trigger_frames: int = ..., catch_up_switch: CatchUpSwitch = ..., catch_up_extra_speed_m_s: float = ..., sensing_delay_s: float = ..., command_delay_s: float = ..., accel_m_s2: float = ..., deck_ahead_at_trigger_m: float = ..., t_a_margin_s: float = ..., redetect_frames: int = ..., max_catch_up_s: float = ..., loss_timeout_s: float = ..., blind_height_m: float = ..., blind_periods: int = ..., divergence_ratio: float = ..., divergence_min_error: float = ..., divergence_frames: int = ..., touchdown_height_m: float = ..., touchdown_descent_m_s: float = ..., contact_height_m: float = ..., touchdown_max_s: float = ..., min_altitude_m: float = ..., max_altitude_m: float = ..., abort_climb_m_s: float = ..., max_horizontal_m_s: float = ..., max_vertical_m_s: float = ..., max_yaw_rate_rad_s: float = ...) -> None:
+    def __init__(self, laser_trigger: typing.Any = ..., vision_trigger: typing.Any = ..., vision_trigger_frames: int = ..., catch_up_switch: CatchUpSwitch = ..., catch_up_extra_speed_m_s: float = ..., sensing_delay_s: float = ..., command_delay_s: float = ..., accel_m_s2: float = ..., deck_ahead_at_trigger_m: float = ..., t_a_margin_s: float = ..., redetect_frames: int = ..., redetect_max_gain_m: float = ..., max_catch_up_s: float = ..., loss_timeout_s: float = ..., blind_height_m: float = ..., blind_periods: int = ..., divergence_ratio: float = ..., divergence_min_error: float = ..., divergence_frames: int = ..., touchdown_height_m: float = ..., touchdown_descent_m_s: float = ..., contact_height_m: float = ..., touchdown_max_s: float = ..., min_altitude_m: float = ..., max_altitude_m: float = ..., abort_climb_m_s: float = ..., max_horizontal_m_s: float = ..., max_vertical_m_s: float = ..., max_yaw_rate_rad_s: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -620,6 +620,14 @@ class MissionParams:
     def redetect_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def redetect_max_gain_m(self) -> float:
+        """
+        vision hand-over armed once the deck can gain at most this on the UAV, m
+        """
+    @redetect_max_gain_m.setter
+    def redetect_max_gain_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def sensing_delay_s(self) -> float:
         ...
     @sensing_delay_s.setter
@@ -660,7 +668,7 @@ class MissionInput:
     One step of mission input.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('t_s', 'laser_triggered', 'nadir_range_m', 'altitude_m', 'deck_detected', 'servo_ok', 'servo_v_body_m_s', 'servo_yaw_rate_rad_s', 'servo_error_norm', 'v_vehicle_body_m_s')
+    _fields: typing.ClassVar[tuple] = ('t_s', 'laser_triggered', 'nadir_range_m', 'altitude_m', 'deck_detected', 'servo_ok', 'servo_v_body_m_s', 'servo_yaw_rate_rad_s', 'servo_error_norm', 'v_vehicle_body_m_s', 'v_uav_body_m_s')
     deck_detected: bool
     laser_triggered: bool
     servo_ok: bool
@@ -670,7 +678,7 @@ class MissionInput:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, t_s: float = ..., laser_triggered: typing.Any = ..., nadir_range_m: float = ..., altitude_m: float = ..., deck_detected: typing.Any = ..., servo_ok: typing.Any = ..., servo_v_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ..., servo_yaw_rate_rad_s: float = ..., servo_error_norm: float = ..., v_vehicle_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ...) -> None:
+    def __init__(self, t_s: float = ..., laser_triggered: typing.Any = ..., nadir_range_m: float = ..., altitude_m: float = ..., deck_detected: typing.Any = ..., servo_ok: typing.Any = ..., servo_v_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ..., servo_yaw_rate_rad_s: float = ..., servo_error_norm: float = ..., v_vehicle_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ..., v_uav_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -721,6 +729,14 @@ class MissionInput:
     def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def v_uav_body_m_s(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        UAV odometry velocity, body frame, m/s (NaN: not measured)
+        """
+    @v_uav_body_m_s.setter
+    def v_uav_body_m_s(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
     def v_vehicle_body_m_s(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
         ...
     @v_vehicle_body_m_s.setter
@@ -731,7 +747,7 @@ class MissionOutput:
     One step of mission output.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('state', 'previous', 'transitioned', 'input_rejected', 'source', 'v_body_m_s', 'yaw_rate_rad_s', 'motors_off', 'abort_reason', 'trigger', 't_trigger_s', 't_a_s', 'time_in_state_s')
+    _fields: typing.ClassVar[tuple] = ('state', 'previous', 'transitioned', 'input_rejected', 'source', 'v_body_m_s', 'yaw_rate_rad_s', 'motors_off', 'abort_reason', 'trigger', 't_trigger_s', 't_a_s', 't_hold_s', 't_redetect_armed_s', 'time_in_state_s')
     abort_reason: AbortReason
     input_rejected: bool
     motors_off: bool
@@ -746,7 +762,7 @@ class MissionOutput:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, state: typing.Any = ..., previous: typing.Any = ..., transitioned: typing.Any = ..., input_rejected: typing.Any = ..., source: typing.Any = ..., v_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ..., yaw_rate_rad_s: float = ..., motors_off: typing.Any = ..., abort_reason: typing.Any = ..., trigger: typing.Any = ..., t_trigger_s: float = ..., t_a_s: float = ..., time_in_state_s: float = ...) -> None:
+    def __init__(self, state: typing.Any = ..., previous: typing.Any = ..., transitioned: typing.Any = ..., input_rejected: typing.Any = ..., source: typing.Any = ..., v_body_m_s: typing.Annotated[list[float], "FixedSize(3)"] = ..., yaw_rate_rad_s: float = ..., motors_off: typing.Any = ..., abort_reason: typing.Any = ..., trigger: typing.Any = ..., t_trigger_s: float = ..., t_a_s: float = ..., t_hold_s: float = ..., t_redetect_armed_s: float = ..., time_in_state_s: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -761,6 +777,22 @@ class MissionOutput:
         ...
     @t_a_s.setter
     def t_a_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_hold_s(self) -> float:
+        """
+        catch-up hold at the trigger, s
+        """
+    @t_hold_s.setter
+    def t_hold_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_redetect_armed_s(self) -> float:
+        """
+        when the vision hand-over was armed, s after the trigger (-1: not yet)
+        """
+    @t_redetect_armed_s.setter
+    def t_redetect_armed_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def t_trigger_s(self) -> float:
@@ -853,6 +885,10 @@ class Mission:
     @property
     def state(self) -> MissionState:
         ...
+def compute_catch_up_hold(params: MissionParams, vehicle_speed_m_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    hover before the catch-up command starts (deck still behind a slow vehicle), s
+    """
 def compute_catch_up_time(params: MissionParams, vehicle_speed_m_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     t_a after the trigger, s (negative on invalid input).
