@@ -407,3 +407,52 @@ TEST(DeckTrackerData, AllSequencesOverallF1AndMisses) {
 
 }  // namespace
 }  // namespace deck
+
+namespace deck {
+namespace {
+
+// The Ceres refinement on the real frames: each per-frame detection refined on the image
+// (the tracker's rule: shifts above 4 px are discarded) must not lower F1.
+TEST(EllipseRefinerData, RefinementDoesNotLowerF1OnRealFrames) {
+  DECK_REQUIRE_DATASET();
+  Dataset data;
+  ASSERT_TRUE(LoadDataset({test::DatasetDir()}, &data).ok());
+  DeckDetector detector;
+  EllipseRefiner refiner;
+  RefineSummary summary;
+  int positives = 0, tp_raw = 0, fp_raw = 0, tp_ref = 0, fp_ref = 0, refined = 0;
+  for (const Sequence& seq : data.sequences)
+    for (const FrameEntry& f : seq.frames) {
+      if (f.truth != Truth::kPositive && f.truth != Truth::kNegative) continue;
+      const cv::Mat gray = cv::imread(f.path, cv::IMREAD_GRAYSCALE);
+      if (gray.empty()) continue;
+      const ImageView v(gray.data, gray.cols, gray.rows, gray.step);
+      const DeckDetection d = detector.Detect(v);
+      Ellipse e = d.ellipse, r;
+      if (d.found && refiner.RefineOnImage(v, d.ellipse, &r, &summary) &&
+          std::hypot(r.cx - e.cx, r.cy - e.cy) <= DeckTrackerParams().refine_max_shift_px) {
+        e = r;
+        ++refined;
+      }
+      if (f.truth == Truth::kNegative) {
+        fp_raw += d.found;
+        fp_ref += d.found;
+        continue;
+      }
+      ++positives;
+      const bool m_raw = d.found && MatchEllipses(ToAnnotation(d.ellipse), f.ellipse).match;
+      const bool m_ref = d.found && MatchEllipses(ToAnnotation(e), f.ellipse).match;
+      tp_raw += m_raw;
+      tp_ref += m_ref;
+      fp_raw += d.found && !m_raw;
+      fp_ref += d.found && !m_ref;
+    }
+  const double f1_raw = F1(tp_raw, fp_raw, positives), f1_ref = F1(tp_ref, fp_ref, positives);
+  std::printf("refinement on %d of %d positive frames: F1 %.4f -> %.4f (TP %d -> %d)\n", refined,
+              positives, f1_raw, f1_ref, tp_raw, tp_ref);
+  ASSERT_GT(refined, positives / 2);
+  EXPECT_GE(f1_ref, f1_raw - 1e-9);
+}
+
+}  // namespace
+}  // namespace deck
