@@ -111,6 +111,41 @@ TEST(DeckTracker, AcquiresThenSearchesRoiFirst) {
   EXPECT_EQ(tracker.counters().acquisitions, 1);
 }
 
+// A candidate of the right place but half the size (e.g. the ring's inner parts) fails the
+// axis-ratio gate even when the Mahalanobis gate would pass it; with the ratio gate off it is
+// taken.
+TEST(DeckTracker, AxisRatioGateRejectsAHalfSizeCandidate) {
+  for (const double ratio : {1.5, 0.0}) {
+    ScriptedSource src;
+    for (int k = 0; k < 6; ++k) src.script.push_back(Det(300 + 2 * k, 200, 60, 24));
+    src.script.push_back(Det(312, 200, 34, 14));  // frame 6: half-size at the predicted place
+    DeckTrackerParams p = ScriptParams();
+    p.gate_max_axis_ratio = ratio;
+    p.gate_mahalanobis_sq = 1e6;     // only the ratio gate decides
+    p.reacquire_after_outliers = 3;  // no jump to the (scripted, persistent) outlier
+    p.close_range = false;
+    DeckTracker tracker(p, &src);
+    Blank img;
+    TrackedDeck t;
+    for (int k = 0; k < 7; ++k) {
+      src.frame = k;
+      t = tracker.Track(img.view(), k * kDt);
+    }
+    if (ratio > 0) {
+      EXPECT_EQ(t.status, TrackStatus::kPredicted);
+      EXPECT_GT(t.ellipse.a, 50.0);
+    } else {
+      EXPECT_EQ(t.status, TrackStatus::kDetected);
+      EXPECT_LT(t.ellipse.a, 40.0);
+    }
+  }
+  DeckTrackerParams bad;
+  bad.gate_max_axis_ratio = 0.5;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("gate_max_axis_ratio"), std::string::npos);
+}
+
 TEST(DeckTracker, GateRejectsAnOutlier) {
   ScriptedSource src;
   for (int k = 0; k < 12; ++k) src.script.push_back(Det(300 + 2 * k, 180));
@@ -410,6 +445,30 @@ TEST(DeckTrackerData, AllSequencesOverallF1AndMisses) {
 
 namespace deck {
 namespace {
+
+// The tracker with its Ceres refinement on (off by default: Ceres allocates per call): F1 not
+// below per-frame detection on any sequence, nor overall.
+TEST(DeckTrackerData, WithRefinementF1NotBelowPerFrameOnAnySequence) {
+  DECK_REQUIRE_DATASET();
+  Dataset data;
+  ASSERT_TRUE(LoadDataset({test::DatasetDir()}, &data).ok());
+  SeqScore all;
+  for (const Sequence& seq : data.sequences) {
+    if (!seq.annotated) continue;
+    const SeqScore s = ScoreSequence(seq, true);
+    const double f1_d = F1(s.tp_detect, s.fp_detect, s.positives);
+    const double f1_t = F1(s.tp_track, s.fp_track, s.positives);
+    std::printf("%-30s refine on: F1 detect %.4f track %.4f\n", seq.name.c_str(), f1_d, f1_t);
+    EXPECT_GE(f1_t, f1_d - 1e-9) << seq.name;
+    all.positives += s.positives;
+    all.tp_detect += s.tp_detect;
+    all.tp_track += s.tp_track;
+    all.fp_detect += s.fp_detect;
+    all.fp_track += s.fp_track;
+  }
+  EXPECT_GE(F1(all.tp_track, all.fp_track, all.positives),
+            F1(all.tp_detect, all.fp_detect, all.positives) - 1e-9);
+}
 
 // The Ceres refinement on the real frames: each per-frame detection refined on the image
 // (the tracker's rule: shifts above 4 px are discarded) must not lower F1.

@@ -31,8 +31,9 @@ struct EvalOptions {
   int jobs = 1;
   double min_f1 = -1.0;
   bool quiet = false;
-  bool track = false;       // --track: one DeckTracker per sequence, frames in order
-  double track_dt_s = 0.1;  // --track-dt: time between consecutive frames, s
+  bool track = false;         // --track: one DeckTracker per sequence, frames in order
+  double track_dt_s = 0.1;    // --track-dt: time between consecutive frames, s
+  bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
 };
 
 struct FrameResult {
@@ -194,6 +195,7 @@ int RunEval(const EvalOptions& opt) {
   auto track_worker = [&]() {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
+    tparams.refine = opt.track_refine;
     cv::Mat gray, bgr;
     deck::DeckDetector alone(params);
     for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
@@ -360,6 +362,7 @@ int RunEval(const EvalOptions& opt) {
       return j;
     };
     track_json["dt_s"] = opt.track_dt_s;
+    track_json["refine"] = opt.track_refine;
     for (size_t si = 0; si < data.sequences.size(); ++si) {
       const TrackSeqResult& tr = track_results[si];
       track_json["sequences"][data.sequences[si].name] =
@@ -534,6 +537,9 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                 "track: one DeckTracker per sequence over its frames in order (jobs run "
                 "sequences in parallel); a predicted ellipse counts as a detection; adds "
                 "coverage, track losses and latency to the table and a \"track\" JSON key");
+  cmd->add_flag("--track-refine", opt->track_refine,
+                "with --track: refine each accepted detection with the Ceres refiner (slower; "
+                "Ceres allocates per call)");
   cmd->add_option("--track-dt", opt->track_dt_s, "time between consecutive frames with --track, s")
       ->check(CLI::Range(1e-4, 10.0));
   cmd->callback([opt, exit_code]() {

@@ -86,6 +86,8 @@ bool DeckTrackerParams::IsValid(std::string* why) const {
   if (refine && !refiner.IsValid(&sub)) return fail("refiner." + sub);
   if (!(Finite(gate_mahalanobis_sq) && gate_mahalanobis_sq > 0))
     return fail("gate_mahalanobis_sq must be > 0");
+  if (!(Finite(gate_max_axis_ratio) && (gate_max_axis_ratio == 0.0 || gate_max_axis_ratio >= 1.0)))
+    return fail("gate_max_axis_ratio must be 0 (off) or >= 1");
   if (max_coast_frames < 0 || max_coast_frames > 1000)
     return fail("max_coast_frames must be in [0, 1000]");
   if (reacquire_after_outliers < 0 || reacquire_after_outliers > 100)
@@ -245,6 +247,12 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         *d2_out = d2;
         out.innovation_mahalanobis_sq = d2;
         if (d2 > m.p.gate_mahalanobis_sq) return false;
+        if (m.p.gate_max_axis_ratio > 0.0) {
+          const Ellipse c = e.Canonical();
+          const double ra = c.a / std::max(pred.a, 1e-9), rb = c.b / std::max(pred.b, 1e-9);
+          const double lim = m.p.gate_max_axis_ratio;
+          if (!(ra <= lim && ra >= 1.0 / lim && rb <= lim && rb >= 1.0 / lim)) return false;
+        }
         *k_out = k;
         return true;
       };

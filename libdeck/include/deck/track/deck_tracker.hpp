@@ -53,6 +53,12 @@ struct DeckTrackerParams {
   /// Gate on the squared Mahalanobis distance of the innovation (5 dof), > 0. 20.5 is the
   /// chi-square 0.999 quantile; raise it when the motion model is poor.
   double gate_mahalanobis_sq = 20.5;
+  /// A candidate whose semi-axes differ from the prediction's by more than this factor
+  /// (either way, major to major and minor to minor) fails the gate too, >= 1 (0: off). The
+  /// 5-dof gate weighs axis errors in px, which lets a half-size ellipse of the deck's own
+  /// pattern through when the axis covariance has grown; a real deck does not change scale by
+  /// 1.5x between frames, and a persistent one is re-acquired from the full frame anyway.
+  double gate_max_axis_ratio = 1.5;
   /// Missed frames coasted on the prediction before the track is lost, [0, 1000].
   int max_coast_frames = 5;
   /// Consecutive out-of-gate full-frame detections rejected before the track jumps to them,
