@@ -50,6 +50,9 @@ void BindTrack(py::module_& m) {
           .field("filter", &P::filter, "EllipseFilterParams")
           .field("gate_mahalanobis_sq", &P::gate_mahalanobis_sq,
                  "gate on the squared Mahalanobis innovation (5 dof), > 0")
+          .field("gate_max_axis_ratio", &P::gate_max_axis_ratio,
+                 "a candidate whose semi-axes differ from the prediction's by more than this "
+                 "factor fails the gate, >= 1 (0: off)")
           .field("max_coast_frames", &P::max_coast_frames, "missed frames coasted, [0, 1000]")
           .field("reacquire_after_outliers", &P::reacquire_after_outliers, "[0, 100]")
           .field("roi_scale", &P::roi_scale, ">= 1")
