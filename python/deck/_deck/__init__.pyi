@@ -2782,14 +2782,14 @@ class DeckTrackerParams:
     Tracker parameters (the commonly tuned fields are bound; the others keep their C++ defaults, see deck/track/deck_tracker.hpp).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('detector', 'filter', 'gate_mahalanobis_sq', 'max_coast_frames', 'reacquire_after_outliers', 'roi_scale', 'roi_margin_px', 'roi_sigmas', 'roi_max_area_fraction', 'fast_path', 'close_range', 'close_range_update', 'close_range_gate_mahalanobis_sq', 'close_range_max_frames', 'cut_noise_gain', 'refine', 'refiner')
+    _fields: typing.ClassVar[tuple] = ('detector', 'filter', 'gate_mahalanobis_sq', 'gate_max_axis_ratio', 'max_coast_frames', 'reacquire_after_outliers', 'roi_scale', 'roi_margin_px', 'roi_sigmas', 'roi_max_area_fraction', 'fast_path', 'close_range', 'close_range_update', 'close_range_gate_mahalanobis_sq', 'close_range_max_frames', 'cut_noise_gain', 'refine', 'refiner')
     def __copy__(self) -> DeckTrackerParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckTrackerParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, detector: DeckDetectorParams = ..., filter: EllipseFilterParams = ..., gate_mahalanobis_sq: float = ..., max_coast_frames: int = ..., reacquire_after_outliers: int = ..., roi_scale: float = ..., roi_margin_px: float = ..., roi_sigmas: float = ..., roi_max_area_fraction: float = ..., fast_path: bool = ..., close_range: bool = ..., close_range_update: bool = ..., close_range_gate_mahalanobis_sq: float = ..., close_range_max_frames: int = ..., cut_noise_gain: float = ..., refine: bool = ..., refiner: EllipseRefinerParams = ...) -> None:
+    def __init__(self, detector: DeckDetectorParams = ..., filter: EllipseFilterParams = ..., gate_mahalanobis_sq: float = ..., gate_max_axis_ratio: float = ..., max_coast_frames: int = ..., reacquire_after_outliers: int = ..., roi_scale: float = ..., roi_margin_px: float = ..., roi_sigmas: float = ..., roi_max_area_fraction: float = ..., fast_path: bool = ..., close_range: bool = ..., close_range_update: bool = ..., close_range_gate_mahalanobis_sq: float = ..., close_range_max_frames: int = ..., cut_noise_gain: float = ..., refine: bool = ..., refiner: EllipseRefinerParams = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2878,6 +2878,14 @@ class DeckTrackerParams:
         """
     @gate_mahalanobis_sq.setter
     def gate_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_max_axis_ratio(self) -> float:
+        """
+        a candidate whose semi-axes differ from the prediction's by more than this factor fails the gate, >= 1 (0: off)
+        """
+    @gate_max_axis_ratio.setter
+    def gate_max_axis_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_coast_frames(self) -> int:
