@@ -31,16 +31,6 @@ struct Row {
   double w_err = 0, h_err = 0;  // signed relative errors of W and H
 };
 
-double VisibleFraction(const deck::Ellipse& e, int w, int h) {
-  const int n = 360;
-  int in = 0;
-  for (int i = 0; i < n; ++i) {
-    const auto p = e.PointAt(2 * 3.14159265358979323846 * i / n);
-    if (p[0] >= 0 && p[1] >= 0 && p[0] <= w - 1 && p[1] <= h - 1) ++in;
-  }
-  return static_cast<double>(in) / n;
-}
-
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -141,7 +131,7 @@ int main(int argc, char** argv) {
     const deck::ImageView view(im.data, im.cols, im.rows, static_cast<std::ptrdiff_t>(im.step));
     const deck::DeckDetection d = det.Detect(view);
     Row r;
-    r.vis = VisibleFraction(f.truth.ring_outer, im.cols, im.rows);
+    r.vis = deck::VisibleFraction(f.truth.ring_outer, im.cols, im.rows, 360);
     r.thin = f.truth.thin_pattern;
     r.found = d.found;
     const deck::AnnotatedEllipse t = f.truth.annotation.Normalized();

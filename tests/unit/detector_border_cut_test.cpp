@@ -15,16 +15,6 @@
 namespace deck {
 namespace {
 
-double VisibleFraction(const Ellipse& e, int w, int h) {
-  int in = 0;
-  const int n = 360;
-  for (int i = 0; i < n; ++i) {
-    const auto p = e.PointAt(2 * M_PI * i / n);
-    if (p[0] >= 0 && p[1] >= 0 && p[0] <= w - 1 && p[1] <= h - 1) ++in;
-  }
-  return static_cast<double>(in) / n;
-}
-
 double Median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -54,7 +44,7 @@ TEST(DetectorBorderCut, SynthesizedBorderCutAccuracyFloor) {
     const ImageView view(f.image.data, f.image.cols, f.image.rows,
                          static_cast<std::ptrdiff_t>(f.image.step));
     const DeckDetection d = det.Detect(view);
-    const double vis = VisibleFraction(f.truth.ring_outer, f.image.cols, f.image.rows);
+    const double vis = VisibleFraction(f.truth.ring_outer, f.image.cols, f.image.rows, 360);
     const bool low = vis < 0.45;
     ++n;
     n_low += low;

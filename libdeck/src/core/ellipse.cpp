@@ -56,6 +56,16 @@ bool InsideImage(const Ellipse& e, int width, int height) {
   return b.x0 >= 0 && b.y0 >= 0 && b.x1 <= width - 1 && b.y1 <= height - 1;
 }
 
+double VisibleFraction(const Ellipse& e, int width, int height, int samples) {
+  samples = std::max(1, samples);
+  int inside = 0;
+  for (int i = 0; i < samples; ++i) {
+    const auto p = e.PointAt(2.0 * kPi * i / samples);
+    if (p[0] >= 0.0 && p[1] >= 0.0 && p[0] <= width - 1.0 && p[1] <= height - 1.0) ++inside;
+  }
+  return static_cast<double>(inside) / samples;
+}
+
 AnnotatedEllipse AnnotatedEllipse::Normalized() const {
   AnnotatedEllipse r = *this;
   r.width = std::abs(r.width);

@@ -214,17 +214,6 @@ Pinhole MakePinhole(const SynthParams& p) {
   return {f, 0.5 * (p.width - 1), 0.5 * (p.height - 1)};
 }
 
-// Fraction of the ellipse's perimeter inside the image.
-double VisibleFraction(const Ellipse& e, int W, int H) {
-  int in = 0;
-  const int n = 90;
-  for (int i = 0; i < n; ++i) {
-    const auto p = e.PointAt(2 * kPi * i / n);
-    if (p[0] >= 0 && p[1] >= 0 && p[0] <= W - 1 && p[1] <= H - 1) ++in;
-  }
-  return static_cast<double>(in) / n;
-}
-
 // A random view of the deck, wholly inside the image or cut by the border.
 bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, Homography* H,
                 Ellipse* ring, double* distance_m) {
@@ -262,7 +251,7 @@ bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, 
     if (!want_cut && !inside) continue;
     if (want_cut) {
       if (inside) continue;
-      const double vis = VisibleFraction(e, W, Hh);
+      const double vis = deck::VisibleFraction(e, W, Hh, 90);
       if (vis < 0.3 || vis > 0.97) continue;
     }
     *H = h;

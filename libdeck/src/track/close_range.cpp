@@ -523,8 +523,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
              m.p.ring_std_per_axis2 * std::min(ring->a, ring->b) * std::min(ring->a, ring->b)};
   }
   track_internal::CenterMeasurement meas[kCenterSourceCount];
-  for (int k = 1; k < kCenterSourceCount; ++k)
-    meas[k] = {by[k].available, by[k].x_px, by[k].y_px, std::hypot(by[k].std_px, m.p.model_std_px)};
+  track_internal::SourceMeasurements(*out, m.p.model_std_px, ~0u, meas);
   track_internal::FusedCenter fused;
   if (track_internal::FuseCenters(meas, kCenterSourceCount, m.p.fusion_gate_sigmas, &fused)) {
     out->found = true;

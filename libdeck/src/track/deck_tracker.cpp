@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "track/fusion_center.hpp"
 #include "track/ring_probe.hpp"
 
 namespace deck {
@@ -12,41 +13,20 @@ namespace {
 
 bool Finite(double v) { return std::isfinite(v); }
 
-// Inverse-variance fusion of the close-range sources the estimator used, leaving out the
-// ring (which is the tracker's own ellipse). False when none is left.
+// The close-range centre without the ring (which is the tracker's own ellipse): the other
+// sources the estimator fused, fused again. False when none is left.
 bool IndependentCenter(const CloseRangeEstimate& c, double model_std_px, double* x, double* y,
                        double* std_px) {
-  double w = 0.0, sx = 0.0, sy = 0.0;
-  for (int k = 0; k < kCenterSourceCount; ++k) {
-    const auto s = static_cast<CenterSource>(k);
-    const CenterCandidate& m = c.by_source[k];
-    if (s == CenterSource::kRing || !c.used(s) || !m.available) continue;
-    if (!(std::isfinite(m.x_px) && std::isfinite(m.y_px) && m.std_px > 0.0)) continue;
-    const double sk = std::hypot(m.std_px, model_std_px);
-    const double wk = 1.0 / (sk * sk);
-    w += wk;
-    sx += wk * m.x_px;
-    sy += wk * m.y_px;
-  }
-  if (!(w > 0.0)) return false;
-  *x = sx / w;
-  *y = sy / w;
-  *std_px = 1.0 / std::sqrt(w);
+  track_internal::CenterMeasurement meas[kCenterSourceCount];
+  track_internal::SourceMeasurements(c, model_std_px,
+                                     c.sources_used & ~SourceBit(CenterSource::kRing), meas);
+  // Those sources already agreed with each other in the estimator's gate: no gate here.
+  track_internal::FusedCenter f;
+  if (!track_internal::FuseCenters(meas, kCenterSourceCount, HUGE_VAL, &f)) return false;
+  *x = f.x_px;
+  *y = f.y_px;
+  *std_px = f.std_px;
   return true;
-}
-
-// Fraction of the ellipse's outline (sampled at equal angle steps) inside the image.
-double VisibleFraction(const Ellipse& e, int w, int h) {
-  constexpr int kSamples = 72;
-  const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
-  int inside = 0;
-  for (int i = 0; i < kSamples; ++i) {
-    const double t = 2.0 * 3.14159265358979323846 * i / kSamples;
-    const double u = e.a * std::cos(t), v = e.b * std::sin(t);
-    const double x = e.cx + c * u - s * v, y = e.cy + s * u + c * v;
-    if (x >= 0.0 && y >= 0.0 && x <= w - 1.0 && y <= h - 1.0) ++inside;
-  }
-  return static_cast<double>(inside) / kSamples;
 }
 
 // The default source: a DeckDetector.
@@ -241,10 +221,9 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       const EllipseCovariance cov = m.filter.covariance();
       const double band = m.ProbeBand(pred, cov);
       // Gate a candidate with the noise of its own visibility; keeps the winner's scale.
-      auto gate = [&](const Ellipse& e, double* d2_out, MeasurementNoiseScale* k_out) {
+      auto gate = [&](const Ellipse& e, MeasurementNoiseScale* k_out) {
         const MeasurementNoiseScale k = m.CutScale(VisibleFraction(e, w, h));
         const double d2 = m.filter.MahalanobisSq(e, k);
-        *d2_out = d2;
         out.innovation_mahalanobis_sq = d2;
         if (d2 > m.p.gate_mahalanobis_sq) return false;
         if (m.p.gate_max_axis_ratio > 0.0) {
@@ -256,14 +235,13 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         *k_out = k;
         return true;
       };
-      double d2 = 0.0;
       // 0. Fast path: the ring's outer edge near the prediction.
       if (m.p.fast_path) {
         const track_internal::ProbeResult pr =
             m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, true);
         if (pr.fitted && pr.support >= m.p.fast_min_support && pr.rms_px <= m.p.fast_max_rms_px &&
             pr.normals_inside >= m.p.fast_min_inside_fraction * pr.normals &&
-            gate(pr.ellipse, &d2, &accepted_scale)) {
+            gate(pr.ellipse, &accepted_scale)) {
           accepted = true;
           out.fast_path = true;
           ++m.counters.fast_hits;
@@ -284,7 +262,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         ++m.counters.roi_searches;
         const DeckDetection d = m.source->Detect(image, &roi);
         if (d.found && d.ellipse.IsValid()) {
-          if (gate(d.ellipse, &d2, &accepted_scale)) {
+          if (gate(d.ellipse, &accepted_scale)) {
             accepted = true;
             out.detection = d;
           } else {
@@ -298,7 +276,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
         ++m.counters.full_searches;
         const DeckDetection d = m.source->Detect(image, nullptr);
         if (d.found && d.ellipse.IsValid()) {
-          if (gate(d.ellipse, &d2, &accepted_scale)) {
+          if (gate(d.ellipse, &accepted_scale)) {
             accepted = true;
             out.detection = d;
           } else {

@@ -58,4 +58,15 @@ bool FuseCenters(const CenterMeasurement* m, int n, double gate_sigmas, FusedCen
   return true;
 }
 
+void SourceMeasurements(const CloseRangeEstimate& c, double model_std_px, unsigned keep,
+                        CenterMeasurement out[kCenterSourceCount]) noexcept {
+  for (int k = 0; k < kCenterSourceCount; ++k) {
+    const CenterCandidate& s = c.by_source[k];
+    const bool kept = (keep & SourceBit(static_cast<CenterSource>(k))) != 0;
+    out[k] =
+        kept ? CenterMeasurement{s.available, s.x_px, s.y_px, std::hypot(s.std_px, model_std_px)}
+             : CenterMeasurement();
+  }
+}
+
 }  // namespace deck::track_internal

@@ -13,6 +13,8 @@
 /// \endcode
 #pragma once
 
+#include "deck/track/close_range.hpp"
+
 namespace deck::track_internal {
 
 struct CenterMeasurement {
@@ -33,5 +35,10 @@ struct FusedCenter {
 /// n <= 16 measurements; unavailable ones and ones with a non-finite or non-positive std are
 /// ignored. Returns out->found.
 bool FuseCenters(const CenterMeasurement* m, int n, double gate_sigmas, FusedCenter* out) noexcept;
+
+/// The estimate's per-source centres whose `SourceBit` is in `keep`, as measurements indexed by
+/// source, each std widened by `model_std_px` in quadrature (the others unavailable).
+void SourceMeasurements(const CloseRangeEstimate& c, double model_std_px, unsigned keep,
+                        CenterMeasurement out[kCenterSourceCount]) noexcept;
 
 }  // namespace deck::track_internal

@@ -46,6 +46,10 @@ Box BoundingBox(const Ellipse& e);
 /// True when the ellipse lies wholly inside a width x height image.
 bool InsideImage(const Ellipse& e, int width, int height);
 
+/// Fraction of the ellipse's outline inside a width x height image, from `samples` (>= 1)
+/// points at equal parameter steps (1 for an ellipse wholly inside).
+double VisibleFraction(const Ellipse& e, int width, int height, int samples = 72);
+
 /// The annotation convention: an OpenCV `cv::RotatedRect` as `cv::fitEllipse` returns it.
 /// Full axis lengths in px, angle in degrees (image y down); the width is the axis along the
 /// angle. `Normalized()` gives width <= height and angle in [0, 180), as in the MBZIRC files.
