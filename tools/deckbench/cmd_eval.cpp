@@ -58,6 +58,32 @@ struct TrackSeqResult {
   // pass (no negative frame in between), i.e. where a tracker can coast; a miss on a deck's
   // first frames in view is not a gap.
   int gap_frames = 0, gap_misses_track = 0;
+
+  /// Adds another sequence's result (for the overall line).
+  void Add(const TrackSeqResult& o) {
+    deck::TrackerCounters& c = counters;
+    const deck::TrackerCounters& d = o.counters;
+    c.frames += d.frames;
+    c.detected += d.detected;
+    c.predicted += d.predicted;
+    c.lost += d.lost;
+    c.fast_hits += d.fast_hits;
+    c.roi_searches += d.roi_searches;
+    c.full_searches += d.full_searches;
+    c.gate_rejections += d.gate_rejections;
+    c.track_losses += d.track_losses;
+    c.acquisitions += d.acquisitions;
+    c.close_range_runs += d.close_range_runs;
+    c.close_range_updates += d.close_range_updates;
+    positives += o.positives;
+    positives_covered += o.positives_covered;
+    latency_ms.insert(latency_ms.end(), o.latency_ms.begin(), o.latency_ms.end());
+    per_frame.Merge(o.per_frame);
+    misses_per_frame += o.misses_per_frame;
+    misses_track += o.misses_track;
+    gap_frames += o.gap_frames;
+    gap_misses_track += o.gap_misses_track;
+  }
 };
 
 std::string Fmt(double v, int digits = 3) {
@@ -324,29 +350,26 @@ int RunEval(const EvalOptions& opt) {
     std::printf("%-30s %6s %6s %6s %6s %8s %6s %6s %7s %7s %7s | %6s %6s %5s %5s %5s %5s\n",
                 "sequence", "det", "pred", "lost", "cover", "losses", "acq", "gate", "ms_med",
                 "ms_p95", "ms_p99", "F1_pf", "F1_trk", "m_pf", "m_trk", "gaps", "g_trk");
-    deck::TrackerCounters tot;
-    int pos = 0, cov = 0;
-    std::vector<double> all_ms;
-    TrackSeqResult sum;  // per-frame comparison, summed
-    auto track_line = [&](const std::string& name, const deck::TrackerCounters& c, int p, int cv,
-                          const std::vector<double>& ms, const TrackSeqResult& cmp,
+    auto track_line = [&](const std::string& name, const TrackSeqResult& r,
                           const deck::Metrics& track_metrics) {
-      const deck::LatencySummary l = deck::SummarizeLatency(ms);
-      const double coverage = p > 0 ? static_cast<double>(cv) / p : 1.0;
-      const deck::Metrics pfm = cmp.per_frame.Compute();
+      const deck::TrackerCounters& c = r.counters;
+      const deck::LatencySummary l = deck::SummarizeLatency(r.latency_ms);
+      const double coverage =
+          r.positives > 0 ? static_cast<double>(r.positives_covered) / r.positives : 1.0;
+      const deck::Metrics pfm = r.per_frame.Compute();
       std::printf(
           "%-30.30s %6d %6d %6d %6.3f %8d %6d %6d %7.3f %7.3f %7.3f | %6.3f %6.3f %5d %5d %5d "
           "%5d\n",
           name.c_str(), c.detected, c.predicted, c.lost, coverage, c.track_losses, c.acquisitions,
-          c.gate_rejections, l.median, l.p95, l.p99, pfm.f1, track_metrics.f1, cmp.misses_per_frame,
-          cmp.misses_track, cmp.gap_frames, cmp.gap_misses_track);
+          c.gate_rejections, l.median, l.p95, l.p99, pfm.f1, track_metrics.f1, r.misses_per_frame,
+          r.misses_track, r.gap_frames, r.gap_misses_track);
       nlohmann::json j;
       j["per_frame_f1"] = pfm.f1;
       j["track_f1"] = track_metrics.f1;
-      j["misses_per_frame"] = cmp.misses_per_frame;
-      j["misses_track"] = cmp.misses_track;
-      j["gap_frames"] = cmp.gap_frames;
-      j["gap_misses_track"] = cmp.gap_misses_track;
+      j["misses_per_frame"] = r.misses_per_frame;
+      j["misses_track"] = r.misses_track;
+      j["gap_frames"] = r.gap_frames;
+      j["gap_misses_track"] = r.gap_misses_track;
       j["detected"] = c.detected;
       j["predicted"] = c.predicted;
       j["lost"] = c.lost;
@@ -363,31 +386,14 @@ int RunEval(const EvalOptions& opt) {
     };
     track_json["dt_s"] = opt.track_dt_s;
     track_json["refine"] = opt.track_refine;
+    TrackSeqResult all_seq;
     for (size_t si = 0; si < data.sequences.size(); ++si) {
       const TrackSeqResult& tr = track_results[si];
       track_json["sequences"][data.sequences[si].name] =
-          track_line(data.sequences[si].name, tr.counters, tr.positives, tr.positives_covered,
-                     tr.latency_ms, tr, per_seq[si].Compute());
-      sum.per_frame.Merge(tr.per_frame);
-      sum.misses_per_frame += tr.misses_per_frame;
-      sum.misses_track += tr.misses_track;
-      sum.gap_frames += tr.gap_frames;
-      sum.gap_misses_track += tr.gap_misses_track;
-      tot.detected += tr.counters.detected;
-      tot.predicted += tr.counters.predicted;
-      tot.lost += tr.counters.lost;
-      tot.track_losses += tr.counters.track_losses;
-      tot.acquisitions += tr.counters.acquisitions;
-      tot.gate_rejections += tr.counters.gate_rejections;
-      tot.roi_searches += tr.counters.roi_searches;
-      tot.full_searches += tr.counters.full_searches;
-      tot.close_range_runs += tr.counters.close_range_runs;
-      tot.close_range_updates += tr.counters.close_range_updates;
-      pos += tr.positives;
-      cov += tr.positives_covered;
-      all_ms.insert(all_ms.end(), tr.latency_ms.begin(), tr.latency_ms.end());
+          track_line(data.sequences[si].name, tr, per_seq[si].Compute());
+      all_seq.Add(tr);
     }
-    track_json["overall"] = track_line("overall", tot, pos, cov, all_ms, sum, overall);
+    track_json["overall"] = track_line("overall", all_seq, overall);
     std::printf(
         "F1_pf / m_pf: the detector alone on the same frames; m_*: positive frames with no "
         "output; gaps: positive frames the detector alone misses after it saw the deck in the "
