@@ -9,6 +9,8 @@ add_executable(deckbench
   deckbench/cmd_synth.cpp
   deckbench/cmd_sim.cpp
 )
+# deckbench eval --resize (frames and truth at another size)
+target_sources(deckbench PRIVATE deckbench/resize.cpp)
 target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth CLI11::CLI11
                       nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
                       opencv_videoio Threads::Threads)

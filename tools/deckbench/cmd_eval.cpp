@@ -19,6 +19,7 @@
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
 #include "deck/track/deck_tracker.hpp"
+#include "resize.hpp"
 #include "track_pictures.hpp"
 
 namespace deckbench {
@@ -34,6 +35,7 @@ struct EvalOptions {
   bool track = false;         // --track: one DeckTracker per sequence, frames in order
   double track_dt_s = 0.1;    // --track-dt: time between consecutive frames, s
   bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
+  double resize = 1.0;        // --resize: frames and truth scaled by this factor
 };
 
 struct FrameResult {
@@ -167,7 +169,7 @@ int RunEval(const EvalOptions& opt) {
   Progress progress("eval", items.size());
   auto worker = [&]() {
     deck::DeckDetector detector(params);
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     for (size_t k = next++; k < items.size(); k = next++) {
       const deck::Sequence& seq = data.sequences[items[k].seq];
       const deck::FrameEntry& f = seq.frames[items[k].frame];
@@ -180,6 +182,7 @@ int RunEval(const EvalOptions& opt) {
         ++done;
         continue;
       }
+      const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
       const auto t0 = std::chrono::steady_clock::now();
       r.detection = detector.Detect(deck::ViewOf(gray));
       r.outcome.latency_ms =
@@ -187,14 +190,14 @@ int RunEval(const EvalOptions& opt) {
       r.outcome.detected = r.detection.found;
       if (f.truth == deck::Truth::kPositive) {
         r.outcome.border_cut =
-            !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+            !deck::InsideImage(deck::FromAnnotation(truth), gray.cols, gray.rows);
         if (r.detection.found)
-          r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+          r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), truth);
       }
       if (!opt.overlays_dir.empty()) {
         cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
         if (f.truth == deck::Truth::kPositive)
-          DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+          DrawEllipse(&bgr, deck::FromAnnotation(truth), kTruthColor, 2);
         if (r.detection.found) DrawEllipse(&bgr, r.detection.ellipse, kDetectionColor, 1);
         const std::string label =
             f.name + "  " + deck::ToString(deck::Classify(r.outcome)) +
@@ -222,7 +225,7 @@ int RunEval(const EvalOptions& opt) {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
     tparams.refine = opt.track_refine;
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     deck::DeckDetector alone(params);
     for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
       deck::DeckTracker tracker(tparams);
@@ -241,6 +244,7 @@ int RunEval(const EvalOptions& opt) {
           ++done;
           continue;
         }
+        const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
         const deck::TrackedDeck t =
             tracker.Track(deck::ViewOf(gray), static_cast<double>(fi) * opt.track_dt_s);
         r.track_status = t.status;
@@ -258,12 +262,11 @@ int RunEval(const EvalOptions& opt) {
           ++tr.positives;
           tr.positives_covered += r.detection.found ? 1 : 0;
           r.outcome.border_cut =
-              !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+              !deck::InsideImage(deck::FromAnnotation(truth), gray.cols, gray.rows);
           if (r.detection.found)
-            r.outcome.match =
-                deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+            r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), truth);
           pfo.border_cut = r.outcome.border_cut;
-          if (pf.found) pfo.match = deck::MatchEllipses(deck::ToAnnotation(pf.ellipse), f.ellipse);
+          if (pf.found) pfo.match = deck::MatchEllipses(deck::ToAnnotation(pf.ellipse), truth);
           tr.misses_per_frame += pf.found ? 0 : 1;
           tr.misses_track += r.detection.found ? 0 : 1;
           if (!pf.found && seen) {
@@ -288,7 +291,7 @@ int RunEval(const EvalOptions& opt) {
           tl.time_ms = t.time_ms;
           cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
           if (f.truth == deck::Truth::kPositive)
-            DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+            DrawEllipse(&bgr, deck::FromAnnotation(truth), kTruthColor, 2);
           const cv::Mat pic = DrawTrackOverlay(bgr, t, f.name + "  " + deck::ToString(tl.outcome));
           const std::string out =
               (fs::path(opt.overlays_dir) / seq.name / (fs::path(f.name).stem().string() + ".jpg"))
@@ -465,6 +468,7 @@ int RunEval(const EvalOptions& opt) {
     for (size_t i = 0; i < names.size(); ++i) j["sequences"][names[i]] = MetricsToJson(rows[i]);
     j["detector"] = ParamsToJson(params);
     j["jobs"] = jobs;
+    if (opt.resize != 1.0) j["resize"] = opt.resize;
     if (opt.track) j["track"] = track_json;
     if (!WriteTextFile(opt.json_path, j.dump(2) + "\n", &err)) {
       std::cerr << "deckbench eval: " << err << "\n";
@@ -546,6 +550,12 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--track-refine", opt->track_refine,
                 "with --track: refine each accepted detection with the Ceres refiner (slower; "
                 "Ceres allocates per call)");
+  cmd->add_option("--resize", opt->resize,
+                  "evaluate at another size: every frame resized by FACTOR with ImageMagick's "
+                  "default filters (Mitchell-Netravali cubic to enlarge, Lanczos-3 to reduce: 2 "
+                  "gives what `convert -resize 200%` gives) and its truth moved alike "
+                  "(x' = (x + 0.5) FACTOR - 0.5, axes x FACTOR)")
+      ->check(CLI::Range(0.05, 8.0));
   cmd->add_option("--track-dt", opt->track_dt_s, "time between consecutive frames with --track, s")
       ->check(CLI::Range(1e-4, 10.0));
   cmd->callback([opt, exit_code]() {

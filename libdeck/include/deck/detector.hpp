@@ -25,9 +25,35 @@
 
 namespace deck {
 
+/// How a frame of a given size is processed (`DeckDetectorParams::ScaleFor`).
+struct WorkingScale {
+  /// max(width, height) / reference_size_px: object sizes in the frame are this many times
+  /// the reference frame's.
+  double scale = 1.0;
+  /// The search runs on the frame box-reduced by this integer factor, max(1, round(scale)):
+  /// the working image, about the reference size whatever the input size.
+  int factor = 1;
+  /// scale / factor: object sizes in the working image relative to the reference frame.
+  double working_scale = 1.0;
+};
+
 /// Parameters of the deck detector. Defaults are the MBZIRC deck seen by a 640x360 camera.
+///
+/// Resolution: every size-like parameter (min_semi_axis_px, ellipses.max_semi_major_px) is in
+/// px of a reference frame whose longer side is `reference_size_px`, and is scaled by
+/// s = max(width, height) / reference_size_px for the frame at hand, so it keeps its meaning
+/// (the same deck in the same view) at any resolution. The edge, arc, grouping, fitting and
+/// validation stages run on a working image, the frame (or ROI) box-reduced by
+/// k = max(1, round(s)), so their pixel-level tolerances (edge thresholds, polyline and fit
+/// residuals in px, search bands) stay in px of an image of about the reference size and the
+/// cost barely depends on the input size. The verification, the winner's refit and the
+/// border-cut ring refit run on the full-resolution frame with their sampling scaled by k.
 struct DeckDetectorParams {
-  /// Smallest outer-ring semi-minor axis reported, px. Lower it for far decks (slower).
+  /// Longer image side, px, that the size-like parameters refer to, [64, 8192]. 640: the
+  /// MBZIRC camera. Change it only together with those parameters.
+  double reference_size_px = 640.0;
+  /// Smallest outer-ring semi-minor axis reported, px of the reference frame (scaled by s).
+  /// Lower it for far decks (slower).
   double min_semi_axis_px = 6.0;
   /// Lowest verification confidence in [0, 1] for a deck to be reported.
   double min_confidence = 0.5;
@@ -36,12 +62,14 @@ struct DeckDetectorParams {
   double min_support = 0.65;
   /// Candidates (best support first) passed to the pattern verifier per frame. Range >= 1.
   int max_verified = 8;
-  /// The ellipse stages. `ellipses.min_semi_minor_px` is overridden by min_semi_axis_px and
-  /// `ellipses.polarity` by kDarkInside (the outer ring edge has the dark side inside).
+  /// The ellipse stages, run on the working image. `ellipses.min_semi_minor_px` is overridden
+  /// by min_semi_axis_px and `ellipses.polarity` by kDarkInside (the outer ring edge has the
+  /// dark side inside); `ellipses.max_semi_major_px` is in px of the reference frame (scaled
+  /// like min_semi_axis_px), the other pixel quantities in px of the image each stage sees.
   EllipseDetectorParams ellipses;
-  /// When the (reduced-image) ellipse stages find no deck, run them once more on the full
-  /// resolution image: recovers small or low-contrast decks at the price of a slower frame.
-  /// Only used when ellipses.downscale > 1.
+  /// When the (reduced-image) ellipse stages find no deck, run them once more on the working
+  /// image without the 2x2 reduction: recovers small or low-contrast decks at the price of a
+  /// slower frame. Only used when ellipses.downscale > 1.
   bool full_res_fallback = true;
   /// Cost bound of the fallback: skipped when more than this fraction of the reduced image is
   /// edge pixels (dense texture such as grass, where the full-resolution pass costs several
@@ -58,6 +86,8 @@ struct DeckDetectorParams {
 
   /// Checks every field; on failure names the field and the rule in *why.
   bool IsValid(std::string* why) const;
+  /// The scale, working factor and working scale for a width x height frame.
+  WorkingScale ScaleFor(int width, int height) const;
   /// Flat list of (name, value) for reports (e.g. the "detector" key of deckbench JSON).
   std::vector<std::pair<std::string, double>> ToList() const;
 };
@@ -80,13 +110,15 @@ struct DeckDetection {
 /// Per-frame counts and times of each stage.
 struct DetectionStats {
   double total_ms = 0.0;
+  double reduce_ms = 0.0;  ///< box reduction to the working image (0 when factor 1)
   double edges_ms = 0.0;
   double arcs_ms = 0.0;
   double grouping_ms = 0.0;
   double fitting_ms = 0.0;
   double verify_ms = 0.0;
-  double validation_ms = 0.0;  ///< ellipse support validation, refit and merging
-  bool used_fallback = false;  ///< the full-resolution pass ran
+  double validation_ms = 0.0;  ///< ellipse support validation, refits and merging
+  bool used_fallback = false;  ///< the fallback pass (working image without 2x2) ran
+  int working_factor = 1;      ///< the frame was box-reduced by this factor for the search
   int edge_pixels = 0;
   int chains = 0;
   int arcs = 0;

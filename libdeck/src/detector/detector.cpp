@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/edge_refit.hpp"
+#include "internal/image_reduce.hpp"
 #include "internal/ring_refine.hpp"
 
 namespace deck {
@@ -21,6 +23,8 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
   if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
   if (!(fallback_max_groups >= 1)) return fail("fallback_max_groups must be >= 1");
+  if (!(reference_size_px >= 64 && reference_size_px <= 8192))
+    return fail("reference_size_px must be in [64, 8192]");
   if (!(fallback_max_edge_fraction > 0 && fallback_max_edge_fraction <= 1))
     return fail("fallback_max_edge_fraction must be in (0, 1]");
   EllipseDetectorParams e = ellipses;
@@ -32,7 +36,8 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
 }
 
 std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
-  return {{"min_semi_axis_px", min_semi_axis_px},
+  return {{"reference_size_px", reference_size_px},
+          {"min_semi_axis_px", min_semi_axis_px},
           {"min_confidence", min_confidence},
           {"max_verified", max_verified},
           {"min_support", min_support},
@@ -53,51 +58,82 @@ std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
 }
 
 namespace {
-EllipseDetectorParams StageParams(const DeckDetectorParams& p) {
+// The ellipse stages' params for a working image whose object scale is `scale` times the
+// reference's: the size-like bounds scaled, the pixel-level tolerances kept.
+EllipseDetectorParams StageParams(const DeckDetectorParams& p, double scale) {
   EllipseDetectorParams e = p.ellipses;
-  e.min_semi_minor_px = p.min_semi_axis_px;
+  e.min_semi_minor_px = std::max(1.0, p.min_semi_axis_px * scale);
+  e.max_semi_major_px = std::max(e.min_semi_minor_px + 1.0, p.ellipses.max_semi_major_px * scale);
   e.polarity = kDarkInside;
   return e;
 }
-}  // namespace
 
-EllipseDetectorParams FullResParams(const DeckDetectorParams& p) {
-  EllipseDetectorParams e = StageParams(p);
+EllipseDetectorParams FullResParams(const DeckDetectorParams& p, double scale) {
+  EllipseDetectorParams e = StageParams(p, scale);
   e.downscale = 1;
   e.grouping.max_groups = std::min(e.grouping.max_groups, p.fallback_max_groups);
   return e;
 }
 
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+WorkingScale DeckDetectorParams::ScaleFor(int width, int height) const {
+  WorkingScale w;
+  w.scale = std::max(width, height) / reference_size_px;
+  w.factor = std::max(1, std::min(16, static_cast<int>(std::floor(w.scale + 0.5))));
+  w.working_scale = w.scale / w.factor;
+  return w;
+}
+
 struct DeckDetector::Impl {
   DeckDetectorParams params;
+  double stage_scale = 1.0;  // object scale the ellipse stages were built for
   EllipseDetector ellipses;
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
   internal::RingRefineBuffers ring_buf;
+  internal::ReduceBuffers reduce_buf;
+  std::vector<Point2f> refit_pts;
   DeckDetection Run(const ImageView& image, const RectI& roi, DetectionStats* stats);
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
-        ellipses(StageParams(p)),
-        ellipses_full(FullResParams(p)),
-        verifier(p.pattern, p.verify) {}
+        ellipses(StageParams(p, 1.0)),
+        ellipses_full(FullResParams(p, 1.0)),
+        verifier(p.pattern, p.verify) {
+    refit_pts.reserve(2048);
+  }
 
-  // Verifies the best candidates; fills *best when one is accepted. Returns accepted count.
+  // Rebuilds the ellipse stages when the working image's object scale changes (a new frame
+  // size): their buffers grow again once, like on the first frame.
+  void SetStageScale(double scale) {
+    if (scale == stage_scale) return;
+    ellipses = EllipseDetector(StageParams(params, scale));
+    ellipses_full = EllipseDetector(FullResParams(params, scale));
+    stage_scale = scale;
+  }
+
+  // Verifies the best candidates (working-image px, mapped to full-image px by `frame`) on the
+  // full-resolution image; fills *best when one is accepted. Returns the accepted count.
   int VerifyCandidates(const ImageView& image, const std::vector<ScoredEllipse>& cands,
-                       DeckDetection* best) const {
+                       const internal::ReducedFrame& frame, DeckDetection* best) const {
     double best_rank = -1;
     int verified = 0;
     const int nv = std::min(static_cast<int>(cands.size()), params.max_verified);
     for (int i = 0; i < nv; ++i) {
       const ScoredEllipse& c = cands[i];
       if (c.support < params.min_support) continue;
-      const DeckVerification v = verifier.Verify(image, c.ellipse);
+      const Ellipse full = frame.ToFull(c.ellipse);
+      const DeckVerification v = verifier.Verify(image, full, frame.factor);
       if (!v.accepted || v.confidence < params.min_confidence) continue;
       ++verified;
       const double rank = v.confidence * c.score;
       if (rank > best_rank) {
         best_rank = rank;
         best->found = true;
-        best->ellipse = c.ellipse;
+        best->ellipse = full;
         best->confidence = v.confidence;
         best->support = c.support;
         best->verification = v;
@@ -139,26 +175,43 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
                                       DetectionStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   DeckDetection best;
+  // The working image: the ROI box-reduced to about the reference size (the frame's size, not
+  // the ROI's, sets the factor, so that an ROI search sees the deck as the full frame does).
+  const WorkingScale ws = params.ScaleFor(image.width, image.height);
+  SetStageScale(ws.working_scale);
+  const int k = ws.factor;
+  ImageView work = image;
+  RectI wroi = roi;
+  internal::ReducedFrame frame;
+  double reduce_ms = 0;
+  if (k > 1) {
+    work = internal::BoxReduce(image, roi, k, &reduce_buf);
+    wroi = RectI{0, 0, work.width, work.height};
+    frame = internal::ReducedFrame::Of(roi, k);
+    reduce_ms = MsSince(t0);
+  }
   EllipseDetectorStats es;
-  const std::vector<ScoredEllipse>& cands = ellipses.Detect(image, roi, &es);
-  auto tv = std::chrono::steady_clock::now();
-  int verified = VerifyCandidates(image, cands, &best);
-  double verify_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+  int verified = 0;
+  double verify_ms = 0;
+  if (!work.empty() && work.width >= 8 && work.height >= 8) {
+    const std::vector<ScoredEllipse>& cands = ellipses.Detect(work, wroi, &es);
+    auto tv = std::chrono::steady_clock::now();
+    verified = VerifyCandidates(image, cands, frame, &best);
+    verify_ms = MsSince(tv);
+  }
   bool fallback = false;
-  const int rw = std::min(image.width, roi.x + roi.width) - std::max(0, roi.x);
-  const int rh = std::min(image.height, roi.y + roi.height) - std::max(0, roi.y);
-  const double reduced_px = static_cast<double>(std::max(0, rw)) * std::max(0, rh) /
+  const double reduced_px = static_cast<double>(std::max(0, wroi.width)) *
+                            std::max(0, wroi.height) /
                             (params.ellipses.downscale * params.ellipses.downscale);
   const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * reduced_px;
-  if (!best.found && params.full_res_fallback && params.ellipses.downscale > 1 && !cluttered) {
+  if (!best.found && params.full_res_fallback && params.ellipses.downscale > 1 && !cluttered &&
+      !work.empty() && work.width >= 8 && work.height >= 8) {
     fallback = true;
     EllipseDetectorStats fs;
-    const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(image, roi, &fs);
-    tv = std::chrono::steady_clock::now();
-    verified += VerifyCandidates(image, c2, &best);
-    verify_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
+    const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(work, wroi, &fs);
+    auto tv = std::chrono::steady_clock::now();
+    verified += VerifyCandidates(image, c2, frame, &best);
+    verify_ms += MsSince(tv);
     es.edges.ms += fs.edges.ms;
     es.arcs.ms += fs.arcs.ms;
     es.grouping.ms += fs.grouping.ms;
@@ -166,30 +219,44 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
     es.validation_ms += fs.validation_ms;
     es.candidates += fs.candidates;
   }
+  double refine_ms = 0;
   if (best.found) {
+    const auto tr = std::chrono::steady_clock::now();
+    // Searched on a reduced image: refit the winner on the full-resolution frame, with the
+    // sampling scaled by k (the same tolerance to blur, k times finer positions).
+    if (k > 1 && params.ellipses.full_res_refine) {
+      internal::EdgeRefitParams rp;
+      rp.search_px = params.ellipses.refine_search_px * k;
+      rp.px_scale = k;
+      rp.min_points = params.ellipses.fit.min_points;
+      rp.polarity = kDarkInside;
+      best.ellipse = internal::RefitOnEdges(image, roi, best.ellipse, rp, &refit_pts).Canonical();
+    }
     best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
     // Border-cut decks: refit the outer edge jointly with the ring's inner edge.
     if (best.border_cut && params.ring_refine) {
-      const double r_hi = std::min(0.985, 1.0 - 1.5 / std::max(1.0, best.ellipse.b));
-      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf);
+      const double r_hi = std::min(0.985, 1.0 - 1.5 * k / std::max(1.0, best.ellipse.b));
+      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf, k);
     }
+    refine_ms = MsSince(tr);
   }
   if (stats) {
+    stats->reduce_ms = reduce_ms;
     stats->edges_ms = es.edges.ms;
     stats->arcs_ms = es.arcs.ms;
     stats->grouping_ms = es.grouping.ms;
     stats->fitting_ms = es.fitting_ms;
-    stats->validation_ms = es.validation_ms;
+    stats->validation_ms = es.validation_ms + refine_ms;
     stats->verify_ms = verify_ms;
     stats->used_fallback = fallback;
+    stats->working_factor = k;
     stats->edge_pixels = es.edges.edge_pixels;
     stats->chains = es.edges.chains;
     stats->arcs = es.arcs.arcs;
     stats->groups = es.grouping.groups;
     stats->candidates = es.candidates;
     stats->verified = verified;
-    stats->total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats->total_ms = MsSince(t0);
   }
   return best;
 }

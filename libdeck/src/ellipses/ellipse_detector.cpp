@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/edge_refit.hpp"
 
 namespace deck {
 namespace {
@@ -127,85 +128,14 @@ struct EllipseDetector::Impl {
     return ImageView(half.data(), w2, h2, w2);
   }
 
-  // Full-resolution refit: along the outward normal at evenly spaced samples, the position of
-  // the strongest intensity step of the expected polarity (sub-pixel), then a direct fit.
+  // Full-resolution refit (internal/edge_refit): the strongest step of the expected polarity
+  // along the normals, sub-pixel, then a direct fit.
   Ellipse RefineFull(const ImageView& im, const RectI& roi, const Ellipse& e0, int polarity) {
-    Ellipse e = e0;
-    const double sgn = polarity == kBrightInside ? -1.0 : 1.0;
-    const double x0 = roi.x + 1, y0 = roi.y + 1, x1 = roi.x + roi.width - 2,
-                 y1 = roi.y + roi.height - 2;
-    auto sample = [&im](double x, double y) {
-      const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-      const double fx = x - xi, fy = y - yi;
-      const std::uint8_t* r0 = im.row(yi) + xi;
-      const std::uint8_t* r1 = r0 + im.stride_bytes;
-      const double top = r0[0] + fx * (r0[1] - r0[0]);
-      const double bot = r1[0] + fx * (r1[1] - r1[0]);
-      return top + fy * (bot - top);
-    };
-    for (int pass = 0; pass < 2; ++pass) {
-      const double search = pass == 0 ? params.refine_search_px : 0.5 * params.refine_search_px;
-      const int nsteps = static_cast<int>(std::ceil(search * 2));  // 0.5 px steps each side
-      const double per = Perimeter(e);
-      const int n = std::max(32, std::min(1536, static_cast<int>(per / 1.5)));
-      const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
-      refine_pts.clear();
-      double prof[40];
-      for (int k = 0; k < n; ++k) {
-        const double t = 2 * kPi * k / n;
-        const double ct = std::cos(t), st = std::sin(t);
-        const double u = e.a * ct, v = e.b * st;
-        const double px = e.cx + c * u - s * v, py = e.cy + s * u + c * v;
-        const double gu = ct / e.a, gv = st / e.b;
-        double nx = c * gu - s * gv, ny = s * gu + c * gv;
-        const double nl = std::sqrt(nx * nx + ny * ny);
-        nx /= nl;
-        ny /= nl;
-        const double ext = 0.5 * nsteps + 0.5;
-        if (px - ext < x0 || px + ext > x1 || py - ext < y0 || py + ext > y1) {
-          // Partly outside: only keep samples whose whole profile is inside.
-          const double ax = px - ext * nx, ay = py - ext * ny, bx = px + ext * nx,
-                       by = py + ext * ny;
-          if (std::min(ax, bx) < x0 || std::max(ax, bx) > x1 || std::min(ay, by) < y0 ||
-              std::max(ay, by) > y1)
-            continue;
-        }
-        const int m = 2 * nsteps + 3;  // samples at d = -(nsteps+1)/2 .. +(nsteps+1)/2, 0.5 px
-        for (int j = 0; j < m; ++j) {
-          const double d = 0.5 * (j - (nsteps + 1));
-          prof[j] = sample(px + d * nx, py + d * ny);
-        }
-        // Derivative over 1 px at each inner sample.
-        int best = -1;
-        double bestv = 0;
-        for (int j = 1; j + 1 < m; ++j) {
-          const double g = sgn * (prof[j + 1] - prof[j - 1]);
-          if (g > bestv) {
-            bestv = g;
-            best = j;
-          }
-        }
-        if (best < 2 || best > m - 3 || bestv < 8.0) continue;
-        const double gm = sgn * (prof[best] - prof[best - 2]);
-        const double gp = sgn * (prof[best + 2] - prof[best]);
-        const double den = gm - 2 * bestv + gp;
-        double off = den < 0 ? 0.5 * (gm - gp) / den : 0.0;
-        off = std::max(-0.5, std::min(0.5, off));
-        const double d = 0.5 * (best + off - (nsteps + 1));
-        refine_pts.push_back({static_cast<float>(px + d * nx), static_cast<float>(py + d * ny)});
-      }
-      Ellipse e2;
-      if (static_cast<int>(refine_pts.size()) < std::max(params.fit.min_points, n / 5) ||
-          !FitEllipse(refine_pts.data(), static_cast<int>(refine_pts.size()), &e2))
-        break;
-      const double bmin = std::min(e.a, e.b);
-      const Ellipse ec = e.Canonical();
-      if (std::hypot(e2.cx - e.cx, e2.cy - e.cy) > 0.25 * bmin ||
-          std::abs(e2.a - ec.a) > 0.2 * ec.a || std::abs(e2.b - ec.b) > 0.2 * ec.b)
-        break;
-      e = e2;
-    }
-    return e;
+    internal::EdgeRefitParams rp;
+    rp.search_px = params.refine_search_px;
+    rp.min_points = params.fit.min_points;
+    rp.polarity = polarity == kBrightInside ? -1 : 1;
+    return internal::RefitOnEdges(im, roi, e0, rp, &refine_pts);
   }
 
   bool ShapeOk(const Ellipse& e) const {

@@ -95,11 +95,13 @@ DeckVerifier::DeckVerifier(const DeckPattern& pattern, const VerifyParams& param
   DECK_ENSURE(params.IsValid(&why), why.c_str());
 }
 
-DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer) const noexcept {
+DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer,
+                                      double px_scale) const noexcept {
   DeckVerification out;
   if (im.empty() || im.width < 2 || im.height < 2 || !outer.IsValid()) return out;
   const Frame f(outer);
-  const double bmin = std::min(outer.a, outer.b);
+  // Pixel-level margins (edge blur) are px_scale px: in units of the outer radius, margin / bmin.
+  const double bmin = std::min(outer.a, outer.b) / std::max(1e-3, px_scale);
   const double ratio = pattern_.ring_inner_ratio;
   const double sur = pattern_.surround_ratio - 1.0;
 

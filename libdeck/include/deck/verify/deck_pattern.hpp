@@ -88,9 +88,12 @@ class DeckVerifier {
  public:
   explicit DeckVerifier(const DeckPattern& pattern = DeckPattern(),
                         const VerifyParams& params = VerifyParams());
-  /// `outer` is the candidate outer edge of the black ring, full-image px. Never throws,
-  /// never allocates.
-  DeckVerification Verify(const ImageView& image, const Ellipse& outer) const noexcept;
+  /// `outer` is the candidate outer edge of the black ring, full-image px. `px_scale`: the
+  /// size of the pixel-level margins kept between samples and edges (blur), in px of `image`:
+  /// 1 for a frame at the reference resolution, k for one k times larger. Never throws, never
+  /// allocates.
+  DeckVerification Verify(const ImageView& image, const Ellipse& outer,
+                          double px_scale = 1.0) const noexcept;
 
   const DeckPattern& pattern() const { return pattern_; }
   const VerifyParams& params() const { return params_; }
