@@ -10,8 +10,8 @@ deck_set_warnings(bench_refine)
 # Real frames from DECK_DATASET_DIR (environment at run time, else this default).
 get_filename_component(_deck_bench_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc" ABSOLUTE)
 add_executable(bench_detector bench_detector.cpp)
-target_link_libraries(bench_detector PRIVATE deck::detector benchmark::benchmark opencv_core
-                      opencv_imgcodecs)
+target_link_libraries(bench_detector PRIVATE deck::detector deck::io benchmark::benchmark
+                      opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_detector PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_data}")
 deck_set_warnings(bench_detector)
 # Accuracy (not time) on synthesized border-cut frames, per visible fraction of the ring.

@@ -23,6 +23,7 @@
 #include "deck/detector.hpp"
 #include "deck/edges/edge_extractor.hpp"
 #include "deck/ellipses/ellipse_detector.hpp"
+#include "deck/io/resize.hpp"
 #include "deck/verify/deck_pattern.hpp"
 
 namespace {
@@ -253,6 +254,75 @@ void BM_Detector_FullFrame(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(frames.size());
 }
 BENCHMARK(BM_Detector_FullFrame)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+
+// The frames resized by percent/100 (deck::ResizeFrame: what ImageMagick's `convert -resize
+// percent%` makes), every kResizedStride-th frame (at x3 all 1,529 frames would take 3.2 GB);
+// one size is held at a time.
+constexpr size_t kResizedStride = 3;
+const std::vector<cv::Mat>& ResizedFrames(int percent) {
+  static int held = -1;
+  static std::vector<cv::Mat> frames;
+  if (held != percent) {
+    frames.clear();
+    frames.shrink_to_fit();
+    const auto& all = Frames();
+    for (size_t k = 0; k < all.size(); k += kResizedStride) {
+      cv::Mat r;
+      deck::ResizeFrame(all[k], percent / 100.0, &r);
+      frames.push_back(r);
+    }
+    held = percent;
+  }
+  return frames;
+}
+
+// The product at other camera resolutions: DeckDetector::Detect on the shared frames resized
+// to 50, 100, 200 and 300 % (320x180, 640x360, 1280x720, 1920x1080), every third frame. The
+// cost should barely depend on the size (the search runs on a working image of about
+// 640 px). Counters as BM_Detector_FullFrame; `reduce_ms` is the box reduction.
+void BM_Detector_Resized(benchmark::State& state) {
+  if (!NeedFrames(state)) return;
+  const int percent = static_cast<int>(state.range(0));
+  const auto& frames = ResizedFrames(percent);
+  deck::DeckDetector det;
+  for (const cv::Mat& m : frames) det.Detect(View(m));  // warm-up
+  std::vector<double> total, cpu, reduce;
+  const size_t cap = 1 << 16;
+  total.reserve(cap);
+  cpu.reserve(cap);
+  reduce.reserve(cap);
+  size_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& m = frames[i++ % frames.size()];
+    deck::DetectionStats s;
+    const double c0 = ThreadCpuMs();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(det.Detect(View(m), &s));
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double cms = ThreadCpuMs() - c0;
+    if (total.size() < cap) {
+      total.push_back(ms);
+      cpu.push_back(cms);
+      reduce.push_back(s.reduce_ms);
+    }
+  }
+  state.counters["median_ms"] = Percentile(total, 0.5);
+  state.counters["p99_ms"] = Percentile(total, 0.99);
+  state.counters["cpu_median_ms"] = Percentile(cpu, 0.5);
+  state.counters["cpu_p99_ms"] = Percentile(cpu, 0.99);
+  state.counters["reduce_ms"] = Percentile(reduce, 0.5);
+  state.counters["width"] = frames.empty() ? 0.0 : frames[0].cols;
+  state.counters["frames"] = static_cast<double>(frames.size());
+}
+BENCHMARK(BM_Detector_Resized)
+    ->ArgName("percent")
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(300)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(5.0);
 
 }  // namespace
 

@@ -32,6 +32,7 @@ deck_add_library(io
     src/io/dataset.cpp
     src/io/image_io.cpp
     src/io/natural_sort.cpp
+    src/io/resize.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core

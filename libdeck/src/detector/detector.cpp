@@ -58,8 +58,8 @@ std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
 }
 
 namespace {
-// The ellipse stages' params for a working image whose object scale is `scale` times the
-// reference's: the size-like bounds scaled, the pixel-level tolerances kept.
+// The ellipse stages' params for an input image whose object scale is `scale` times the
+// reference frame's: the size-like bounds scaled, the pixel-level tolerances kept.
 EllipseDetectorParams StageParams(const DeckDetectorParams& p, double scale) {
   EllipseDetectorParams e = p.ellipses;
   e.min_semi_minor_px = std::max(1.0, p.min_semi_axis_px * scale);
@@ -68,10 +68,19 @@ EllipseDetectorParams StageParams(const DeckDetectorParams& p, double scale) {
   return e;
 }
 
-EllipseDetectorParams FullResParams(const DeckDetectorParams& p, double scale) {
+// The fallback pass: no 2x2 reduction, fewer groups.
+EllipseDetectorParams FallbackParams(const DeckDetectorParams& p, double scale) {
   EllipseDetectorParams e = StageParams(p, scale);
   e.downscale = 1;
   e.grouping.max_groups = std::min(e.grouping.max_groups, p.fallback_max_groups);
+  return e;
+}
+
+// For a frame reduced by the detector itself (working factor > 1): the stages get an image
+// already reduced, and the refit is done by the detector on the full frame.
+EllipseDetectorParams Prereduced(EllipseDetectorParams e) {
+  e.downscale = 1;
+  e.full_res_refine = false;
   return e;
 }
 
@@ -83,14 +92,20 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 WorkingScale DeckDetectorParams::ScaleFor(int width, int height) const {
   WorkingScale w;
   w.scale = std::max(width, height) / reference_size_px;
-  w.factor = std::max(1, std::min(16, static_cast<int>(std::floor(w.scale + 0.5))));
+  w.factor = std::max(1, std::min(8, static_cast<int>(std::floor(w.scale + 0.5))));
   w.working_scale = w.scale / w.factor;
   return w;
 }
 
 struct DeckDetector::Impl {
   DeckDetectorParams params;
-  double stage_scale = 1.0;  // object scale the ellipse stages were built for
+  // The ellipse stages are built for one working factor and scale (rebuilt when the frame
+  // size changes; their buffers then grow again once, as on the first frame). Factor 1: the
+  // frame itself is their input (they reduce it 2x2 and refit on it). Factor k > 1: they get
+  // the frame box-reduced by k * ellipses.downscale (primary) or by k (fallback), and the
+  // detector refits what they find on the full frame.
+  int stage_factor = 1;
+  double stage_scale = 1.0;
   EllipseDetector ellipses;
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
@@ -101,32 +116,51 @@ struct DeckDetector::Impl {
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
         ellipses(StageParams(p, 1.0)),
-        ellipses_full(FullResParams(p, 1.0)),
+        ellipses_full(FallbackParams(p, 1.0)),
         verifier(p.pattern, p.verify) {
     refit_pts.reserve(2048);
   }
 
-  // Rebuilds the ellipse stages when the working image's object scale changes (a new frame
-  // size): their buffers grow again once, like on the first frame.
-  void SetStageScale(double scale) {
-    if (scale == stage_scale) return;
-    ellipses = EllipseDetector(StageParams(params, scale));
-    ellipses_full = EllipseDetector(FullResParams(params, scale));
-    stage_scale = scale;
+  void SetStages(const WorkingScale& ws) {
+    if (ws.factor == stage_factor && ws.working_scale == stage_scale) return;
+    if (ws.factor == 1) {
+      ellipses = EllipseDetector(StageParams(params, ws.working_scale));
+      ellipses_full = EllipseDetector(FallbackParams(params, ws.working_scale));
+    } else {
+      const int d = params.ellipses.downscale;
+      ellipses = EllipseDetector(Prereduced(StageParams(params, ws.working_scale / d)));
+      ellipses_full = EllipseDetector(Prereduced(FallbackParams(params, ws.working_scale)));
+    }
+    stage_factor = ws.factor;
+    stage_scale = ws.working_scale;
   }
 
-  // Verifies the best candidates (working-image px, mapped to full-image px by `frame`) on the
-  // full-resolution image; fills *best when one is accepted. Returns the accepted count.
-  int VerifyCandidates(const ImageView& image, const std::vector<ScoredEllipse>& cands,
-                       const internal::ReducedFrame& frame, DeckDetection* best) const {
+  // Verifies the best candidates (px of the stages' input, mapped to full-image px by
+  // `frame`) on the full-resolution image; fills *best when one is accepted. With
+  // `refit_scale` > 0 each candidate is first refit on the full frame with that pixel scale
+  // (the working factor), its search band `refit_band` times that. Returns the accepted count.
+  int VerifyCandidates(const ImageView& image, const RectI& roi,
+                       const std::vector<ScoredEllipse>& cands, const internal::ReducedFrame& frame,
+                       double refit_scale, double refit_band, double working_factor,
+                       DeckDetection* best) {
     double best_rank = -1;
     int verified = 0;
     const int nv = std::min(static_cast<int>(cands.size()), params.max_verified);
     for (int i = 0; i < nv; ++i) {
       const ScoredEllipse& c = cands[i];
       if (c.support < params.min_support) continue;
-      const Ellipse full = frame.ToFull(c.ellipse);
-      const DeckVerification v = verifier.Verify(image, full, frame.factor);
+      Ellipse full = frame.ToFull(c.ellipse);
+      if (refit_scale > 0) {
+        internal::EdgeRefitParams rp;
+        rp.search_px = refit_band * refit_scale;
+        rp.px_scale = refit_scale;
+        rp.min_points = params.ellipses.fit.min_points;
+        rp.polarity = kDarkInside;
+        full = internal::RefitOnEdges(image, roi, full, rp, &refit_pts).Canonical();
+      }
+      // Pixel-level margins of the verifier: px of the working image (the frame reduced by the
+      // working factor), whatever pass found the candidate.
+      const DeckVerification v = verifier.Verify(image, full, working_factor);
       if (!v.accepted || v.confidence < params.min_confidence) continue;
       ++verified;
       const double rank = v.confidence * c.score;
@@ -175,65 +209,72 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
                                       DetectionStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   DeckDetection best;
-  // The working image: the ROI box-reduced to about the reference size (the frame's size, not
-  // the ROI's, sets the factor, so that an ROI search sees the deck as the full frame does).
+  // The frame's size (not the ROI's) sets the working factor, so that an ROI search sees the
+  // deck as the full frame does.
   const WorkingScale ws = params.ScaleFor(image.width, image.height);
-  SetStageScale(ws.working_scale);
+  SetStages(ws);
   const int k = ws.factor;
-  ImageView work = image;
-  RectI wroi = roi;
+  const int d = params.ellipses.downscale;
+  const bool fallback_allowed = params.full_res_fallback && d > 1;
+  // Factor 1: the stages see the frame (ROI) and reduce it themselves. Factor k > 1: the
+  // primary pass sees the ROI box-reduced by k * d, the fallback by k (the working image).
+  ImageView in = image;
+  RectI in_roi = roi;
   internal::ReducedFrame frame;
   double reduce_ms = 0;
-  if (k > 1) {
-    work = internal::BoxReduce(image, roi, k, &reduce_buf);
-    wroi = RectI{0, 0, work.width, work.height};
-    frame = internal::ReducedFrame::Of(roi, k);
-    reduce_ms = MsSince(t0);
-  }
+  // Reduced here: candidates are refit on the full frame (unless ellipses.full_res_refine is
+  // off) and verified there with the sampling scaled by k.
+  const double refit_scale = k > 1 && params.ellipses.full_res_refine ? k : 0.0;
+  auto reduce = [&](int f) {
+    const auto tr = std::chrono::steady_clock::now();
+    in = internal::BoxReduce(image, roi, f, &reduce_buf);
+    in_roi = RectI{0, 0, in.width, in.height};
+    frame = internal::ReducedFrame::Of(roi, f);
+    reduce_ms += MsSince(tr);
+  };
+  if (k > 1) reduce(k * d);
+  const bool usable = !in.empty() && in.width >= 8 && in.height >= 8;
   EllipseDetectorStats es;
   int verified = 0;
   double verify_ms = 0;
-  if (!work.empty() && work.width >= 8 && work.height >= 8) {
-    const std::vector<ScoredEllipse>& cands = ellipses.Detect(work, wroi, &es);
+  if (usable) {
+    const std::vector<ScoredEllipse>& cands = ellipses.Detect(in, in_roi, &es);
     auto tv = std::chrono::steady_clock::now();
-    verified = VerifyCandidates(image, cands, frame, &best);
+    // The prereduced primary pass is as coarse as the native one before its full-image refit
+    // (d px of the working image), hence the same band in working px.
+    verified = VerifyCandidates(image, roi, cands, frame, refit_scale,
+                                params.ellipses.refine_search_px, k, &best);
     verify_ms = MsSince(tv);
   }
   bool fallback = false;
-  const double reduced_px = static_cast<double>(std::max(0, wroi.width)) *
-                            std::max(0, wroi.height) /
-                            (params.ellipses.downscale * params.ellipses.downscale);
-  const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * reduced_px;
-  if (!best.found && params.full_res_fallback && params.ellipses.downscale > 1 && !cluttered &&
-      !work.empty() && work.width >= 8 && work.height >= 8) {
-    fallback = true;
-    EllipseDetectorStats fs;
-    const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(work, wroi, &fs);
-    auto tv = std::chrono::steady_clock::now();
-    verified += VerifyCandidates(image, c2, frame, &best);
-    verify_ms += MsSince(tv);
-    es.edges.ms += fs.edges.ms;
-    es.arcs.ms += fs.arcs.ms;
-    es.grouping.ms += fs.grouping.ms;
-    es.fitting_ms += fs.fitting_ms;
-    es.validation_ms += fs.validation_ms;
-    es.candidates += fs.candidates;
+  // Edge density of the primary pass's image (the same whatever did the reduction).
+  const double primary_px = k > 1 ? static_cast<double>(in_roi.width) * in_roi.height
+                                  : static_cast<double>(roi.width) * roi.height / (d * d);
+  const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * primary_px;
+  if (!best.found && fallback_allowed && !cluttered && usable) {
+    if (k > 1) reduce(k);
+    if (!in.empty() && in.width >= 8 && in.height >= 8) {
+      fallback = true;
+      EllipseDetectorStats fs;
+      const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(in, in_roi, &fs);
+      auto tv = std::chrono::steady_clock::now();
+      verified += VerifyCandidates(image, roi, c2, frame, refit_scale,
+                                   params.ellipses.refine_search_px, k, &best);
+      verify_ms += MsSince(tv);
+      es.edges.ms += fs.edges.ms;
+      es.arcs.ms += fs.arcs.ms;
+      es.grouping.ms += fs.grouping.ms;
+      es.fitting_ms += fs.fitting_ms;
+      es.validation_ms += fs.validation_ms;
+      es.candidates += fs.candidates;
+    }
   }
   double refine_ms = 0;
   if (best.found) {
     const auto tr = std::chrono::steady_clock::now();
-    // Searched on a reduced image: refit the winner on the full-resolution frame, with the
-    // sampling scaled by k (the same tolerance to blur, k times finer positions).
-    if (k > 1 && params.ellipses.full_res_refine) {
-      internal::EdgeRefitParams rp;
-      rp.search_px = params.ellipses.refine_search_px * k;
-      rp.px_scale = k;
-      rp.min_points = params.ellipses.fit.min_points;
-      rp.polarity = kDarkInside;
-      best.ellipse = internal::RefitOnEdges(image, roi, best.ellipse, rp, &refit_pts).Canonical();
-    }
     best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
-    // Border-cut decks: refit the outer edge jointly with the ring's inner edge.
+    // Border-cut decks: refit the outer edge jointly with the ring's inner edge (full frame,
+    // radial profiles scaled by the working factor).
     if (best.border_cut && params.ring_refine) {
       const double r_hi = std::min(0.985, 1.0 - 1.5 * k / std::max(1.0, best.ellipse.b));
       internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf, k);
