@@ -137,8 +137,9 @@ struct DeckDetector::Impl {
 
   // Verifies the best candidates (px of the stages' input, mapped to full-image px by
   // `frame`) on the full-resolution image; fills *best when one is accepted. With
-  // `refit_scale` > 0 each candidate is first refit on the full frame with that pixel scale
-  // (the working factor), its search band `refit_band` times that. Returns the accepted count.
+  // `refit_scale` > 0 each candidate is first refit on the full frame, its search band and
+  // normal spacing scaled by it (the working factor): full-resolution positions, the cost of
+  // the reference frame. Returns the accepted count.
   int VerifyCandidates(const ImageView& image, const RectI& roi,
                        const std::vector<ScoredEllipse>& cands, const internal::ReducedFrame& frame,
                        double refit_scale, double refit_band, double working_factor,
@@ -153,7 +154,7 @@ struct DeckDetector::Impl {
       if (refit_scale > 0) {
         internal::EdgeRefitParams rp;
         rp.search_px = refit_band * refit_scale;
-        rp.px_scale = refit_scale;
+        rp.normal_spacing_px = 1.5 * refit_scale;
         rp.min_points = params.ellipses.fit.min_points;
         rp.polarity = kDarkInside;
         full = internal::RefitOnEdges(image, roi, full, rp, &refit_pts).Canonical();

@@ -27,18 +27,18 @@ Ellipse RefitOnEdges(const ImageView& im, const RectI& roi, const Ellipse& e0,
                      const EdgeRefitParams& p, std::vector<Point2f>* pts) {
   Ellipse e = e0;
   const double sgn = p.polarity == -1 ? -1.0 : 1.0;
-  const double ps = std::max(1e-3, p.px_scale);
-  const double h = 0.5 * ps;  // profile step, px
+  constexpr double h = 0.5;  // profile step, px
   const double x0 = roi.x + 1, y0 = roi.y + 1, x1 = roi.x + roi.width - 2,
                y1 = roi.y + roi.height - 2;
   for (int pass = 0; pass < 2; ++pass) {
     const double search = pass == 0 ? p.search_px : 0.5 * p.search_px;
-    const int nsteps = std::min(18, static_cast<int>(std::ceil(search / h)));  // steps each side
+    const int nsteps = std::min(30, static_cast<int>(std::ceil(search / h)));  // steps each side
     const double per = Perimeter(e);
-    const int n = std::max(32, std::min(1536, static_cast<int>(per / (1.5 * ps))));
+    const int n =
+        std::max(32, std::min(1536, static_cast<int>(per / std::max(0.1, p.normal_spacing_px))));
     const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
     pts->clear();
-    double prof[40];
+    double prof[64];
     for (int k = 0; k < n; ++k) {
       const double t = 2 * kPi * k / n;
       const double ct = std::cos(t), st = std::sin(t);

@@ -18,11 +18,11 @@ struct EdgeRefitParams {
   /// Half-width of the first pass's search across the curve, px of `im` (the second pass uses
   /// half of it).
   double search_px = 3.0;
-  /// Pixel scale of the sampling: profile steps of 0.5 * px_scale px, the step measured over
-  /// px_scale px, one normal per 1.5 * px_scale px of perimeter. 1 at the resolution the
-  /// pixel-level constants were set for; k on a frame k times larger (same cost, same
-  /// tolerance to blur, k times finer positions than the reduced image gives).
-  double px_scale = 1.0;
+  /// Spacing of the normals along the curve, px of `im`. 1.5 at the reference resolution; k
+  /// times that on a frame k times larger keeps the cost (the profiles are still sampled every
+  /// 0.5 px of `im`, the step measured over 1 px, so positions are k times finer than on the
+  /// reduced image).
+  double normal_spacing_px = 1.5;
   /// Fewest edge points of a fit (and at least a fifth of the normals).
   int min_points = 8;
   /// Smallest step accepted, grey levels over px_scale px.

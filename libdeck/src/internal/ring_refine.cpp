@@ -23,9 +23,9 @@ inline double Sample(const ImageView& im, double x, double y) {
 // Strongest step along p0 -> p1 (sampled every `step` px) where the intensity changes with the
 // given sign (+1: increases from p0 to p1); returns its fraction in [0, 1] or -1.
 double StrongestStep(const ImageView& im, double x0, double y0, double x1, double y1, int sign,
-                     double min_step, double px_scale) {
+                     double min_step) {
   const double len = std::hypot(x1 - x0, y1 - y0);
-  const int n = std::min(120, std::max(5, static_cast<int>(len / (0.5 * px_scale))));
+  const int n = std::min(120, std::max(5, static_cast<int>(len / 0.5)));
   double prof[121];
   for (int j = 0; j <= n; ++j) {
     const double f = static_cast<double>(j) / n;
@@ -53,13 +53,13 @@ double StrongestStep(const ImageView& im, double x0, double y0, double x1, doubl
 
 namespace {
 bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                    RingRefineBuffers* buf, double px_scale);
+                    RingRefineBuffers* buf, double ray_scale);
 }  // namespace
 
 bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                RingRefineBuffers* buf, double px_scale) noexcept {
+                RingRefineBuffers* buf, double ray_scale) noexcept {
   try {
-    return RingRefineImpl(im, e_io, r_min, r_max, buf, std::max(1e-3, px_scale));
+    return RingRefineImpl(im, e_io, r_min, r_max, buf, std::max(1e-3, ray_scale));
   } catch (...) {  // std::bad_alloc only: keep the ellipse as it is
     return false;
   }
@@ -67,13 +67,13 @@ bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
 
 namespace {
 bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                    RingRefineBuffers* buf, double px_scale) {
+                    RingRefineBuffers* buf, double ray_scale) {
   const Ellipse e = *e_io;
   buf->outer.clear();
   buf->inner.clear();
   buf->inner_r.clear();
   const double per = kPi * (3 * (e.a + e.b) - std::sqrt((3 * e.a + e.b) * (e.a + 3 * e.b)));
-  const int n = std::max(48, std::min(1024, static_cast<int>(per / (2.0 * px_scale))));
+  const int n = std::max(48, std::min(1024, static_cast<int>(per / (2.0 * ray_scale))));
   const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
   for (int k = 0; k < n; ++k) {
     const double t = 2 * kPi * k / n;
@@ -83,7 +83,7 @@ bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_m
     // Outer edge: radial search 0.94 .. 1.06, intensity increasing outwards.
     const double ox0 = e.cx + 0.94 * (px - e.cx), oy0 = e.cy + 0.94 * (py - e.cy);
     const double ox1 = e.cx + 1.06 * (px - e.cx), oy1 = e.cy + 1.06 * (py - e.cy);
-    const double fo = StrongestStep(im, ox0, oy0, ox1, oy1, +1, 10.0, px_scale);
+    const double fo = StrongestStep(im, ox0, oy0, ox1, oy1, +1, 10.0);
     if (fo >= 0) {
       const double r = 0.94 + 0.12 * fo;
       buf->outer.push_back(
@@ -92,7 +92,7 @@ bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_m
     // Inner edge: radial search r_min .. r_max, intensity increasing inwards.
     const double ix0 = e.cx + r_max * (px - e.cx), iy0 = e.cy + r_max * (py - e.cy);
     const double ix1 = e.cx + r_min * (px - e.cx), iy1 = e.cy + r_min * (py - e.cy);
-    const double fi = StrongestStep(im, ix0, iy0, ix1, iy1, +1, 10.0, px_scale);
+    const double fi = StrongestStep(im, ix0, iy0, ix1, iy1, +1, 10.0);
     if (fi >= 0) {
       const double r = r_max - (r_max - r_min) * fi;
       buf->inner.push_back(

@@ -20,9 +20,10 @@ struct RingRefineBuffers {
 
 /// Refits `e` (outer edge, dark inside) jointly with the ring's inner edge, searched radially
 /// between `r_min` and `r_max` (fractions of the outer ellipse). Returns false and leaves `e`
-/// unchanged when there is too little evidence. `px_scale`: pixel scale of the radial profiles
-/// (steps of 0.5 px_scale px, one ray per 2 px_scale px of perimeter), 1 at the reference
-/// resolution. Never allocates once the buffers are warm.
+/// unchanged when there is too little evidence. The radial profiles are sampled every 0.5 px
+/// of `im`, one ray per 2 * `ray_scale` px of perimeter (ray_scale: the working factor, so
+/// that the cost does not grow with the resolution). Never allocates once the buffers are
+/// warm.
 bool RingRefine(const ImageView& im, Ellipse* e, double r_min, double r_max, RingRefineBuffers* buf,
                 double px_scale = 1.0) noexcept;
 
