@@ -71,6 +71,8 @@ bool CloseRangeParams::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
+  if (!(reference_size_px >= 64 && reference_size_px <= 8192))
+    return fail("reference_size_px must be in [64, 8192]");
   if (work_width_px < 80 || work_width_px > 4096)
     return fail("work_width_px must be in [80, 4096]");
   if (!(std::isfinite(min_arm_half_width_px) && min_arm_half_width_px > 0))
@@ -361,6 +363,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
     // Integer box downscale to at most work_width_px (written here, not cv::resize, so
     // that nothing is allocated per frame).
     const int f = std::max(1, (image.width + m.p.work_width_px - 1) / m.p.work_width_px);
+    const double size_scale = std::max(image.width, image.height) / m.p.reference_size_px;
     const int ww = image.width / f, wh = image.height / f;
     if (ww < 8 || wh < 8) return false;
     m.work.create(wh, ww, CV_8UC1);
@@ -423,7 +426,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
       }
       const double sx = 1.0 / f, sy = 1.0 / f;
       // Local maxima of the distance (3x3), largest first.
-      const float rmin = static_cast<float>(m.p.min_arm_half_width_px * 1.41 * sx);
+      const float rmin = static_cast<float>(m.p.min_arm_half_width_px * size_scale * 1.41 * sx);
       m.cands.clear();
       for (int v = 1; v <= wh; ++v) {
         const float* up = m.dist.ptr<float>(v - 1);
@@ -479,6 +482,7 @@ bool CloseRangeEstimator::Estimate(const ImageView& image, const Ellipse* ring,
       hints.cross_y_px = out->cross_y_px;
       hints.cross_half_width_px = out->cross_half_width_px;
       hints.ring = (ring && ring->IsValid()) ? ring : nullptr;
+      hints.size_scale = size_scale;
       track_internal::SquareOutline sq;
       m.square.Find(m.work, m.mask, f, thr, hints, image.width, image.height, &sq);
       out->square_sides = sq.sides;

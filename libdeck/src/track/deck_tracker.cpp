@@ -123,6 +123,9 @@ struct DeckTracker::Impl {
   int close_range_run = 0;  // frames carried by close-range centres since the last ring
   int blind = 0;            // consecutive frames with neither a ring nor a close-range centre
   TrackerCounters counters;
+  // Size-like params (ROI margin, probe band floor, fast-path residual, refine shift) are px of
+  // the detector's reference frame: scaled by this for the frame at hand (Track sets it).
+  double px_scale = 1.0;
 
   explicit Impl(const DeckTrackerParams& params)
       : p(params),
@@ -132,13 +135,15 @@ struct DeckTracker::Impl {
 
   double ProbeBand(const Ellipse& pred, const EllipseCovariance& cov) const {
     const double sigma = std::sqrt(std::max(cov[0], cov[6])) + std::sqrt(std::max(cov[12], 0.0));
-    return std::clamp(3.0 * sigma + 2.0, p.probe_band_min_px,
-                      std::max(p.probe_band_min_px, p.probe_band_max_fraction * pred.b));
+    const double lo = p.probe_band_min_px * px_scale;
+    return std::clamp(3.0 * sigma + 2.0 * px_scale, lo,
+                      std::max(lo, p.probe_band_max_fraction * pred.b));
   }
 
   RectI RoiFor(const Ellipse& e, const EllipseCovariance& cov, int w, int h) const {
     const double sigma = std::sqrt(std::max(cov[0], cov[6]));
-    const double half = std::max(e.a, e.b) * p.roi_scale + p.roi_margin_px + p.roi_sigmas * sigma;
+    const double half =
+        std::max(e.a, e.b) * p.roi_scale + p.roi_margin_px * px_scale + p.roi_sigmas * sigma;
     const double x0 = std::max(0.0, std::floor(e.cx - half));
     const double y0 = std::max(0.0, std::floor(e.cy - half));
     const double x1 = std::min(static_cast<double>(w), std::ceil(e.cx + half));
@@ -167,7 +172,7 @@ struct DeckTracker::Impl {
     if (!p.refine) return e;
     Ellipse r;
     if (!refiner.RefineOnImage(image, e, &r, &refine_summary)) return e;
-    if (std::hypot(r.cx - e.cx, r.cy - e.cy) > p.refine_max_shift_px) return e;
+    if (std::hypot(r.cx - e.cx, r.cy - e.cy) > p.refine_max_shift_px * px_scale) return e;
     *refined = true;
     return r;
   }
@@ -209,6 +214,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
   ++m.counters.frames;
   const bool valid_image = !image.empty();
   const int w = image.width, h = image.height;
+  if (valid_image) m.px_scale = m.p.detector.ScaleFor(w, h).scale;
 
   bool accepted = false;
   Ellipse accepted_ellipse;
@@ -239,7 +245,8 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
       if (m.p.fast_path) {
         const track_internal::ProbeResult pr =
             m.probe.Probe(image, pred, band, m.p.probe_normals, m.p.probe_min_step, true);
-        if (pr.fitted && pr.support >= m.p.fast_min_support && pr.rms_px <= m.p.fast_max_rms_px &&
+        if (pr.fitted && pr.support >= m.p.fast_min_support &&
+            pr.rms_px <= m.p.fast_max_rms_px * m.px_scale &&
             pr.normals_inside >= m.p.fast_min_inside_fraction * pr.normals &&
             gate(pr.ellipse, &accepted_scale)) {
           accepted = true;

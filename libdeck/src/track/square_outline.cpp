@@ -129,7 +129,7 @@ void SquareFinder::Find(const cv::Mat& work, const cv::Mat& mask, int factor, in
     rng ^= rng << 17;
     return static_cast<int>((rng >> 11) % static_cast<std::uint64_t>(mod));
   };
-  const double min_len = p_.min_side_len_px / f;
+  const double min_len = p_.min_side_len_px * hints.size_scale / f;
   const double tol = p_.inlier_work_px;
   Line lines[8];
   int nlines = 0;

@@ -43,10 +43,11 @@ struct SquareHints {
   bool cross = false;  ///< a cross was found: lines near it are its arm edges
   double cross_x_px = 0, cross_y_px = 0, cross_half_width_px = 0;
   const Ellipse* ring = nullptr;  ///< ring ellipse (full px) or null: sides lie outside it
+  double size_scale = 1.0;        ///< frame size / reference size: scales min_side_len_px
 };
 
 struct SquareFinderParams {
-  double min_side_len_px = 40.0;       ///< shortest visible side run accepted, full-image px
+  double min_side_len_px = 40.0;       ///< shortest visible side run, px of the reference frame
   double inlier_work_px = 1.0;         ///< RANSAC inlier distance, work px
   int ransac_iterations = 120;         ///< hypotheses per line
   int max_lines = 6;                   ///< lines extracted before selection

@@ -48,10 +48,14 @@
 namespace deck {
 
 struct CloseRangeParams {
+  /// Longer image side, px, that the size-like params below (min_arm_half_width_px,
+  /// min_square_side_px) refer to: for a frame of another size they are scaled by
+  /// max(width, height) / this, [64, 8192].
+  double reference_size_px = 640.0;
   /// The work image is downscaled so that its width is at most this, px, [80, 4096]. The
   /// cross at close range is tens of pixels wide: 320 keeps it at several px and costs little.
   int work_width_px = 320;
-  /// Smallest cross arm half-width accepted, px in the full image, > 0.
+  /// Smallest cross arm half-width accepted, px of the reference frame, > 0.
   double min_arm_half_width_px = 3.0;
   /// Shadows: when the pixels below Otsu's threshold split again into two classes whose means
   /// differ by more than this, grey levels (> 0), the darker class alone is the paint (the other
@@ -83,7 +87,7 @@ struct CloseRangeParams {
   /// (measured 2.4 -> 6-10 ms per call at p90 on the shared frames), so the square is the
   /// fallback for views where the cross is out of sight or hidden.
   bool square_with_cross = false;
-  /// Shortest visible run of a square side accepted, full-image px, [8, 4096].
+  /// Shortest visible run of a square side accepted, px of the reference frame, [8, 4096].
   double min_square_side_px = 40.0;
   /// Least grey-level step across a square side (inner white minus outer), (0, 255).
   double square_min_contrast = 25.0;

@@ -45,6 +45,10 @@ class DeckDetectionSource {
   virtual DeckDetection Detect(const ImageView& image, const RectI* roi) noexcept = 0;
 };
 
+/// Resolution: the size-like params below (roi_margin_px, probe_band_min_px, fast_max_rms_px,
+/// refine_max_shift_px) are px of the detector's reference frame
+/// (`detector.reference_size_px`) and are scaled by s = max(width, height) / that size, as the
+/// detector's own sizes are; fractions and Mahalanobis gates need no scaling.
 struct DeckTrackerParams {
   /// Detector used by the default source.
   DeckDetectorParams detector;
