@@ -61,5 +61,31 @@ TEST(AllocDetector, NoHeapAllocationPerFrameOnceWarm) {
   ExpectNoAllocations("Detect(ROI)");
 }
 
+// At 1280x720 the search runs on a box-reduced working image: its buffers, the rebuilt
+// stages and the full-frame refits are warm after the first frames too.
+TEST(AllocDetector, NoHeapAllocationPerFrameOnceWarmAt1280x720) {
+  const std::vector<cv::Mat> frames = test::SynthFrames(8, 12, false, 1280, 720);
+  ASSERT_EQ(frames.size(), 8u);
+  DeckDetector detector;
+  std::vector<RectI> rois;
+  int found = 0;
+  for (const cv::Mat& f : frames) {  // warm-up
+    const DeckDetection d = detector.Detect(ViewOf(f));
+    found += d.found ? 1 : 0;
+    rois.push_back(RoiAround(d, f.cols, f.rows));
+    detector.Detect(ViewOf(f), rois.back());
+  }
+  ASSERT_GT(found, 2) << "the frames should show the deck, or the test proves little";
+  DetectionStats stats;
+  AllocCounter::Start();
+  for (int pass = 0; pass < 5; ++pass)
+    for (size_t i = 0; i < frames.size(); ++i) {
+      detector.Detect(ViewOf(frames[i]), &stats);
+      detector.Detect(ViewOf(frames[i]), rois[i], &stats);
+    }
+  AllocCounter::Stop();
+  ExpectNoAllocations("Detect(1280x720, full frame and ROI)");
+}
+
 }  // namespace
 }  // namespace deck
