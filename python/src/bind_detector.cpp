@@ -194,8 +194,12 @@ void BindDetector(py::module_& m) {
       StructBinder<DeckDetectorParams>(
           m, "DeckDetectorParams",
           "Parameters of the deck detector; defaults suit the MBZIRC deck in 640x360 frames.")
+          .field("reference_size_px", &DeckDetectorParams::reference_size_px,
+                 "longer image side, px, that the size-like params refer to (scaled by "
+                 "max(width, height) / this), [64, 8192]")
           .field("min_semi_axis_px", &DeckDetectorParams::min_semi_axis_px,
-                 "smallest outer-ring semi-minor axis reported, px; lower for far decks")
+                 "smallest outer-ring semi-minor axis reported, px of the reference frame; "
+                 "lower for far decks")
           .field("min_confidence", &DeckDetectorParams::min_confidence,
                  "lowest verification confidence reported, [0, 1]")
           .field("max_verified", &DeckDetectorParams::max_verified,
@@ -225,6 +229,10 @@ void BindDetector(py::module_& m) {
   auto stats = StructBinder<DetectionStats>(m, "DetectionStats",
                                             "Per-frame counts and times (ms) of each stage.")
                    .field("total_ms", &DetectionStats::total_ms, "")
+                   .field("reduce_ms", &DetectionStats::reduce_ms,
+                          "box reduction to the working image (0 at factor 1)")
+                   .field("working_factor", &DetectionStats::working_factor,
+                          "the frame was box-reduced by this factor for the search")
                    .field("edges_ms", &DetectionStats::edges_ms, "")
                    .field("arcs_ms", &DetectionStats::arcs_ms, "")
                    .field("grouping_ms", &DetectionStats::grouping_ms, "")
