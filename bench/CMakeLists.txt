@@ -18,6 +18,10 @@ deck_set_warnings(bench_detector)
 add_executable(bench_border_cut border_cut_accuracy.cpp)
 target_link_libraries(bench_border_cut PRIVATE deck::detector deck::io deck::synth)
 deck_set_warnings(bench_border_cut)
+# Accuracy on synthesized frames against the fraction of the ring hidden, per occluder kind.
+add_executable(bench_occlusion occlusion_accuracy.cpp)
+target_link_libraries(bench_occlusion PRIVATE deck::detector deck::io deck::synth opencv_imgproc)
+deck_set_warnings(bench_occlusion)
 
 # --- track (owned by the tracker module) ---------------------------------------------------
 get_filename_component(_deck_bench_track_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc"
