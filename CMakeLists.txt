@@ -13,6 +13,9 @@ option(DECK_BUILD_BENCH "Build the Google Benchmark suite" ${DECK_TOP_LEVEL})
 option(DECK_INSTALL "Generate the install rules" ${DECK_TOP_LEVEL})
 option(DECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DECK_WERROR "Treat warnings as errors" OFF)
+# deck::flight (the MAVLink companion core) and the autopilot emulator: their MAVLink headers are
+# generated at build time by pymavlink's mavgen (cmake/DeckMavlink.cmake, scripts/setup.sh).
+option(DECK_WITH_MAVLINK "Build the MAVLink companion and autopilot emulator" ${DECK_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +34,9 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(DeckHelpers)
+if(DECK_WITH_MAVLINK)
+  include(DeckMavlink)
+endif()
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

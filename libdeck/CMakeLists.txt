@@ -105,3 +105,26 @@ deck_add_library(sim
   PUBLIC_DEPS deck::track deck::servo deck::mission deck::synth deck::core opencv_core
   PRIVATE_DEPS deck::detector opencv_imgproc opencv_imgcodecs Threads::Threads
 )
+
+# --- flight: the MAVLink companion core and the autopilot emulator (owned by the flight module)
+# MAVLink packing is mavgen's C, generated at build time (cmake/DeckMavlink.cmake); the generated
+# headers are private to these targets. deck::flight runs the paper controller (deck::track,
+# deck::servo, deck::mission); deck::autopilot_emulator flies a deck::sim::VehicleModel.
+if(DECK_WITH_MAVLINK)
+  deck_add_library(flight
+    SOURCES
+      src/flight/timesync.cpp
+      src/flight/paper_controller.cpp
+      src/flight/target_geometry.cpp
+      src/flight/companion.cpp
+      src/flight/transport.cpp
+    PUBLIC_DEPS deck::track deck::servo deck::mission deck::core
+  )
+  deck_mavlink_generate(deck_flight)
+  deck_add_library(autopilot_emulator
+    SOURCES
+      src/sim/autopilot_emulator.cpp
+    PUBLIC_DEPS deck::flight Eigen3::Eigen
+  )
+  deck_mavlink_generate(deck_autopilot_emulator)
+endif()

@@ -25,6 +25,18 @@ if ((${#missing[@]})); then
     "${missing[@]}" >/dev/null
 fi
 
+# The build runs mavgen (pymavlink's MAVLink generator) to make the MAVLink C headers: a small
+# venv of its own, next to the sources, which cmake/DeckMavlink.cmake picks up.
+venv_build="$root/.venv-build"
+if ! cmp -s "$root/scripts/requirements-build.txt" "$venv_build/requirements-build.txt" ||
+  ! "$venv_build/bin/python" -c "import pymavlink" 2>/dev/null; then
+  echo "setup: $venv_build (pymavlink for mavgen)"
+  [ -x "$venv_build/bin/python" ] || python3 -m venv "$venv_build"
+  "$venv_build/bin/python" -m pip install -q --disable-pip-version-check \
+    -r "$root/scripts/requirements-build.txt"
+  cp "$root/scripts/requirements-build.txt" "$venv_build/requirements-build.txt"
+fi
+
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi

@@ -1,0 +1,145 @@
+/// \file
+/// \brief The controller a companion runs: onboard data in (a frame, the gimbal, the lasers,
+/// odometry), set-points out. Pluggable: `PaperController` is the paper's pipeline
+/// (DeckTracker -> Ibvs + GimbalController -> Mission, PassingVehicleDetector on the lasers);
+/// other controllers implement the same interface.
+///
+/// Frames (deck/servo/frames.hpp): the local frame is the autopilot's NED frame (origin on the
+/// ground at the home point, so altitude = -z); the body control frame is FRD levelled (yaw
+/// only). Times are the companion's clock in seconds.
+///
+/// \code
+///   deck::flight::PaperControllerParams p;            // the sim's tuned paper pipeline
+///   std::string why;
+///   auto ctl = deck::flight::PaperController::Create(p, K, &why);  // nullptr + why if bad
+///   ctl->OnLasers(reading);                            // every laser sample (~100 Hz)
+///   deck::flight::ControllerOutput out = ctl->OnFrame(inputs);  // every camera frame
+///   if (out.command_valid) send(out.v_body_m_s, out.yaw_rate_rad_s);
+/// \endcode
+#pragma once
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "deck/core/camera.hpp"
+#include "deck/core/ellipse.hpp"
+#include "deck/core/image_view.hpp"
+#include "deck/mission/lasers.hpp"
+#include "deck/mission/mission.hpp"
+#include "deck/servo/frames.hpp"
+#include "deck/servo/gimbal.hpp"
+#include "deck/servo/ibvs.hpp"
+#include "deck/track/deck_tracker.hpp"
+
+namespace deck::flight {
+
+/// What the controller knows at one frame (all onboard: no truth).
+struct OnboardInputs {
+  ImageView image;            ///< the frame, 8-bit grayscale
+  double t_exposure_s = 0.0;  ///< exposure time, s (increasing)
+  /// Time the outputs are computed for, s (>= t_exposure_s): the mission's clock.
+  double t_now_s = 0.0;
+  GimbalAngles gimbal;  ///< gimbal angles at the exposure, rad (levelled body frame)
+  /// Vehicle (UAV) odometry at the exposure: local NED position and velocity, heading.
+  std::array<double, 3> p_local_m{0.0, 0.0, 0.0};
+  std::array<double, 3> v_local_m_s{0.0, 0.0, 0.0};
+  double yaw_rad = 0.0;
+  /// The latest laser ranges (left, nadir, right), m, NaN when missing.
+  std::array<double, kNumLasers> laser_range_m{std::numeric_limits<double>::quiet_NaN(),
+                                               std::numeric_limits<double>::quiet_NaN(),
+                                               std::numeric_limits<double>::quiet_NaN()};
+  /// The ground vehicle's velocity, local NED, m/s (known a priori, or estimated), and its yaw
+  /// rate (road curvature x speed), rad/s.
+  std::array<double, 3> v_target_local_m_s{0.0, 0.0, 0.0};
+  double yaw_rate_target_rad_s = 0.0;
+};
+
+/// One frame's outputs.
+struct ControllerOutput {
+  /// The deck this frame (tracked or detected), px; for precision landing too.
+  bool deck_valid = false;
+  Ellipse deck_px;
+  /// Velocity set-point in the body control frame (FRD levelled), m/s, and yaw rate, rad/s.
+  bool command_valid = false;
+  std::array<double, 3> v_body_m_s{0.0, 0.0, 0.0};
+  double yaw_rate_rad_s = 0.0;
+  bool motors_off = false;  ///< touchdown: cut the motors
+  /// Gimbal pitch set-point, rad (positive up), when the controller wants to move it.
+  bool gimbal_valid = false;
+  double gimbal_pitch_rad = 0.0;
+  /// Mission state (controllers without one report kServo while commanding).
+  MissionState state = MissionState::kHover;
+  AbortReason abort_reason = AbortReason::kNone;
+  bool finished() const { return state == MissionState::kDone || state == MissionState::kAbort; }
+};
+
+/// A controller run by the companion. Implementations are deterministic (same inputs, same
+/// outputs), do not throw, and do not allocate per call once warm.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// One laser sample (time in the companion's clock, s).
+  virtual void OnLasers(const LaserReading& reading) noexcept = 0;
+  virtual ControllerOutput OnFrame(const OnboardInputs& in) noexcept = 0;
+  virtual void Reset() noexcept = 0;
+  virtual const char* name() const noexcept = 0;
+};
+
+/// How the paper pipeline drives the gimbal (see deck/sim/truck_pass.hpp GimbalMode).
+enum class PaperGimbalMode { kTrackAlways, kFixedInServo };
+
+/// The paper pipeline's parameters. Defaults: the simulator's tuned set-up
+/// (deck::sim::ScenarioParams::Default()), so that the companion and the in-process sim run
+/// the same controller.
+struct PaperControllerParams {
+  DeckTrackerParams tracker;
+  IbvsParams ibvs;
+  GimbalParams gimbal;
+  MissionParams mission;
+  LaserParams lasers;
+  PaperGimbalMode gimbal_mode = PaperGimbalMode::kFixedInServo;
+  /// kFixedInServo: "over the vehicle" when the nadir range is this much shorter than the
+  /// altitude, m, > 0.
+  double gimbal_fix_above_ground_m = 0.8;
+  /// Pitch while searching (hover, deck lost), rad.
+  double hover_pitch_rad = -1.5;
+  /// Feed the servo with the tracker's coasted predictions too.
+  bool servo_on_prediction = false;
+  /// The sim's tuned values (lambda 7, landing pitch -80 deg, ...), for a deck `deck_from_front_m`
+  /// behind the front of the vehicle that trips the lasers and legs `legs_below_body_m` below
+  /// the body origin.
+  static PaperControllerParams Default(double deck_from_front_m = 2.2,
+                                       double legs_below_body_m = 0.15);
+  bool IsValid(std::string* why) const;
+};
+
+class PaperController final : public Controller {
+ public:
+  /// nullptr and `why` when the params or intrinsics are invalid.
+  static std::unique_ptr<PaperController> Create(const PaperControllerParams& params,
+                                                 const CameraIntrinsics& K, std::string* why);
+  ~PaperController() override;
+  void OnLasers(const LaserReading& reading) noexcept override;
+  ControllerOutput OnFrame(const OnboardInputs& in) noexcept override;
+  void Reset() noexcept override;
+  const char* name() const noexcept override { return "paper"; }
+  const Mission& mission() const { return mission_; }
+  const TrackedDeck& last_track() const { return track_; }
+
+ private:
+  PaperController(const PaperControllerParams& p, const CameraIntrinsics& K,
+                  std::unique_ptr<Ibvs> ibvs);
+  PaperControllerParams p_;
+  CameraIntrinsics K_;
+  DeckTracker tracker_;
+  std::unique_ptr<Ibvs> ibvs_;
+  GimbalController gimbal_;
+  Mission mission_;
+  PassingVehicleDetector lasers_;
+  TrackedDeck track_;
+  double last_frame_t_s_ = -1.0;
+};
+
+}  // namespace deck::flight
