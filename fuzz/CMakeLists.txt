@@ -25,6 +25,7 @@ set(DECK_BUILD_TOOLS OFF CACHE BOOL "" FORCE)
 set(DECK_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(DECK_BUILD_BENCH OFF CACHE BOOL "" FORCE)
 set(DECK_INSTALL OFF CACHE BOOL "" FORCE)
+set(DECK_WITH_MAVLINK ON CACHE BOOL "" FORCE)
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. deck EXCLUDE_FROM_ALL)
 
 function(deck_fuzzer name)
@@ -39,6 +40,7 @@ deck_fuzzer(detector LIBS deck::detector)
 deck_fuzzer(annotations LIBS deck::io)
 deck_fuzzer(image LIBS deck::io opencv_imgcodecs)
 deck_fuzzer(video LIBS deck::io)
+deck_fuzzer(mavlink LIBS deck::flight deck::autopilot_emulator)
 
 # Writes the binary seeds of fuzz/corpus (run by hand; the seeds are committed).
 add_executable(make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)

@@ -8,7 +8,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
 seconds="${1:-${DECK_FUZZ_SECONDS:-20}}"
-targets=(detector annotations image video)
+targets=(detector annotations image video mavlink)
 start=$(date +%s)
 
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs it)"; exit 1; }

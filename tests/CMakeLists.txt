@@ -98,3 +98,11 @@ deck_test(truck_pass LIBS deck::sim LABELS sim)
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
+
+# --- flight: the MAVLink companion and the autopilot emulator (owned by the flight module) ---
+if(TARGET deck_flight)
+  deck_test(companion LIBS deck::flight deck::autopilot_emulator)
+  deck_test(autopilot_emulator LIBS deck::autopilot_emulator)
+  deck_mavlink_generate(autopilot_emulator_test)
+  target_include_directories(autopilot_emulator_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
+endif()
