@@ -71,8 +71,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   deck::flight::Companion companion(deck::flight::CompanionParams::For(profile, mode), &ctl, &null);
   Still model;
   deck::sim::AutopilotEmulatorParams ap;
-  ap.autopilot = (flags & 4) ? deck::sim::EmulatedAutopilot::kArduPilot
-                             : deck::sim::EmulatedAutopilot::kPx4;
+  ap.autopilot =
+      (flags & 4) ? deck::sim::EmulatedAutopilot::kArduPilot : deck::sim::EmulatedAutopilot::kPx4;
   deck::sim::AutopilotEmulator emulator(ap, &model, &null);
   static std::vector<std::uint8_t> image(640 * 360, 90);
   std::int64_t t = 1'000'000'000;

@@ -24,3 +24,19 @@ find_package(Threads REQUIRED)
 if(DECK_INSTALL)
   install(TARGETS deckbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# deck_companion (the program for the companion computer) and deck_autopilot_sim (the vehicle
+# side as a process), flight module.
+if(TARGET deck_flight)
+  add_executable(deck_companion deck_companion/main.cpp)
+  target_link_libraries(deck_companion PRIVATE deck::flight deck::io CLI11::CLI11
+                        nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio)
+  deck_set_warnings(deck_companion)
+  add_executable(deck_autopilot_sim deck_autopilot_sim/main.cpp)
+  target_link_libraries(deck_autopilot_sim PRIVATE deck::autopilot_emulator deck::synth deck::servo
+                        CLI11::CLI11 nlohmann_json::nlohmann_json opencv_core)
+  deck_set_warnings(deck_autopilot_sim)
+  if(DECK_INSTALL)
+    install(TARGETS deck_companion deck_autopilot_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endif()

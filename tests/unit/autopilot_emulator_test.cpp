@@ -22,7 +22,8 @@ constexpr std::int64_t kMs = 1'000'000;
 class Hover : public deck::sim::VehicleModel {
  public:
   void Reset(const deck::sim::VehicleState& s) override { s_ = s; }
-  void Step(const deck::sim::VelocitySetpoint& sp, const deck::sim::VehicleEnvironment&, double dt) override {
+  void Step(const deck::sim::VelocitySetpoint& sp, const deck::sim::VehicleEnvironment&,
+            double dt) override {
     s_.v_w_m_s = sp.v_control_m_s;  // yaw 0: control frame = world
     s_.p_w_m += s_.v_w_m_s * dt;
   }
@@ -35,7 +36,9 @@ class Hover : public deck::sim::VehicleModel {
 
 struct Sink : deck::flight::ByteSink {
   std::vector<std::uint8_t> bytes;
-  void Write(const std::uint8_t* d, std::size_t n) noexcept override { bytes.insert(bytes.end(), d, d + n); }
+  void Write(const std::uint8_t* d, std::size_t n) noexcept override {
+    bytes.insert(bytes.end(), d, d + n);
+  }
 };
 
 struct Rig {

@@ -33,8 +33,10 @@ class FirstOrderVehicle : public deck::sim::VehicleModel {
   void Reset(const deck::sim::VehicleState& s) override { s_ = s; }
   void Step(const deck::sim::VelocitySetpoint& sp, const deck::sim::VehicleEnvironment&,
             double dt) override {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(s_.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d v_cmd = sp.motors_off ? Eigen::Vector3d(0, 0, 0) : Eigen::Vector3d(R * sp.v_control_m_s);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(s_.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d v_cmd =
+        sp.motors_off ? Eigen::Vector3d(0, 0, 0) : Eigen::Vector3d(R * sp.v_control_m_s);
     s_.v_w_m_s += (v_cmd - s_.v_w_m_s) * (dt / 0.2);
     s_.p_w_m += s_.v_w_m_s * dt;
     s_.yaw_rad += sp.yaw_rate_rad_s * dt;
@@ -69,14 +71,17 @@ class ScriptedController : public deck::flight::Controller {
 
 struct Buffer : deck::flight::ByteSink {
   std::vector<std::uint8_t> bytes;
-  void Write(const std::uint8_t* d, std::size_t n) noexcept override { bytes.insert(bytes.end(), d, d + n); }
+  void Write(const std::uint8_t* d, std::size_t n) noexcept override {
+    bytes.insert(bytes.end(), d, d + n);
+  }
 };
 
 // The loop: 5 ms physics steps, frames at 30 Hz (2 ms to arrive, 8 ms to process).
 struct Loop {
   explicit Loop(AutopilotProfile profile, CompanionMode mode, ScriptedController* ctl)
       : cp(CompanionParams::For(profile, mode)) {
-    ap_p.autopilot = profile == AutopilotProfile::kPx4 ? EmulatedAutopilot::kPx4 : EmulatedAutopilot::kArduPilot;
+    ap_p.autopilot =
+        profile == AutopilotProfile::kPx4 ? EmulatedAutopilot::kPx4 : EmulatedAutopilot::kArduPilot;
     deck::sim::VehicleState s0;
     s0.p_w_m = {0.0, 0.0, -4.0};
     model.Reset(s0);
@@ -91,7 +96,8 @@ struct Loop {
       t += 5 * kMs;
       ap->SetLaserRanges({4.6, 4.0, 4.6});
       ap->Step(0.005, deck::sim::VehicleEnvironment{}, t);
-      if (deliver_up) companion->OnMavlinkBytes(to_companion.bytes.data(), to_companion.bytes.size(), t);
+      if (deliver_up)
+        companion->OnMavlinkBytes(to_companion.bytes.data(), to_companion.bytes.size(), t);
       to_companion.bytes.clear();
       if (camera_on && t >= next_frame) {
         next_frame += 33 * kMs + kMs / 3;
@@ -156,7 +162,9 @@ TEST_P(ServoProfiles, EngagesStreamsAndFliesTheCommand) {
 
 INSTANTIATE_TEST_SUITE_P(Companion, ServoProfiles,
                          ::testing::Values(AutopilotProfile::kPx4, AutopilotProfile::kArduPilot),
-                         [](const auto& info) { return std::string(deck::flight::ToString(info.param)); });
+                         [](const auto& info) {
+                           return std::string(deck::flight::ToString(info.param));
+                         });
 
 TEST(Companion, TimesyncFindsTheAutopilotClock) {
   ScriptedController ctl;
@@ -165,7 +173,8 @@ TEST(Companion, TimesyncFindsTheAutopilotClock) {
   ASSERT_TRUE(L.companion->timesync().converged());
   const std::int64_t truth = L.ap->AutopilotTimeNs(L.t) - L.t;
   // The in-process loop delivers with up to 5 ms of step quantisation each way.
-  EXPECT_NEAR(static_cast<double>(L.companion->timesync().offset_ns()), static_cast<double>(truth), 5.0 * kMs);
+  EXPECT_NEAR(static_cast<double>(L.companion->timesync().offset_ns()), static_cast<double>(truth),
+              5.0 * kMs);
 }
 
 TEST(Companion, LinkLossHoldsWithinHalfASecond) {
@@ -323,7 +332,8 @@ TEST_P(PrecisionLanding, TargetInTheProfilesFrameAndClock) {
     Eigen::Matrix3d R_b_c;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R_b_c(r, c) = T_b_c.R[3 * r + c];
-    const Eigen::Matrix3d R_w_b = Eigen::AngleAxisd(in.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d R_w_b =
+        Eigen::AngleAxisd(in.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Vector3d p_w(in.p_local_m[0], in.p_local_m[1], in.p_local_m[2]);
     const Eigen::Vector3d c_w = p_w + R_w_b * Eigen::Vector3d(T_b_c.t[0], T_b_c.t[1], T_b_c.t[2]);
     const Eigen::Matrix3d R_w_c = R_w_b * R_b_c;
@@ -367,7 +377,9 @@ TEST_P(PrecisionLanding, TargetInTheProfilesFrameAndClock) {
 
 INSTANTIATE_TEST_SUITE_P(Companion, PrecisionLanding,
                          ::testing::Values(AutopilotProfile::kPx4, AutopilotProfile::kArduPilot),
-                         [](const auto& info) { return std::string(deck::flight::ToString(info.param)); });
+                         [](const auto& info) {
+                           return std::string(deck::flight::ToString(info.param));
+                         });
 
 TEST(Companion, MalformedInputIsCountedAndIgnored) {
   ScriptedController ctl;
@@ -410,13 +422,14 @@ TEST(Timesync, FastestRoundTripWins) {
   deck::flight::TimesyncEstimator ts(p);
   const std::int64_t offset = 123'456'789;
   // Remote answers at the midpoint plus queueing; the fastest trip is the truth.
-  ts.AddRoundTrip(1'000'000, 1'000'000 + 2'000'000 + offset + 1'500'000, 1'000'000 + 4'000'000 + 3'000'000);
+  ts.AddRoundTrip(1'000'000, 1'000'000 + 2'000'000 + offset + 1'500'000,
+                  1'000'000 + 4'000'000 + 3'000'000);
   EXPECT_FALSE(ts.converged());
   ts.AddRoundTrip(10'000'000, 10'000'000 + 500'000 + offset, 10'000'000 + 1'000'000);
   EXPECT_TRUE(ts.converged());
   EXPECT_EQ(ts.offset_ns(), offset);
-  EXPECT_FALSE(ts.AddRoundTrip(20'000'000, 0, 20'000'001));           // tc1 = 0 is a request
-  EXPECT_FALSE(ts.AddRoundTrip(30'000'000, 5, 29'000'000));           // from the future
+  EXPECT_FALSE(ts.AddRoundTrip(20'000'000, 0, 20'000'001));               // tc1 = 0 is a request
+  EXPECT_FALSE(ts.AddRoundTrip(30'000'000, 5, 29'000'000));               // from the future
   EXPECT_FALSE(ts.AddRoundTrip(30'000'000, 5, 30'000'000 + 60'000'000));  // too slow
   EXPECT_EQ(ts.LocalFromRemote(ts.RemoteFromLocal(42)), 42);
 }

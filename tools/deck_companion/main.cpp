@@ -1,0 +1,393 @@
+// deck_companion: the program for the companion computer. Camera frames in (OpenCV camera,
+// GStreamer pipeline, video file, folder, or deck's frame stream), MAVLink 2 to PX4 or ArduPilot
+// (UDP or serial), the paper pipeline in between; see docs/flight-stack.md.
+//
+//   deck_companion --autopilot px4 --mode servo --mavlink udpin:0.0.0.0:14540 --camera 0
+//   deck_companion --autopilot ardupilot --mode precland --mavlink serial:/dev/ttyAMA0:921600
+//       --camera "v4l2src ! videoconvert ! appsink" --calibration cam.yaml
+#include <poll.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "deck/flight/companion.hpp"
+#include "deck/flight/controller.hpp"
+#include "deck/flight/transport.hpp"
+#include "deck/io/image_io.hpp"
+#include "deck/io/natural_sort.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+enum Exit { kOk = 0, kUsage = 1, kInput = 2, kOutput = 3 };
+
+// Frames from OpenCV (camera index, GStreamer pipeline, video file) or a folder of images.
+class CvSource {
+ public:
+  deck::Status Open(const std::string& spec, double fps) {
+    period_ns_ = static_cast<std::int64_t>(1e9 / fps);
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(spec, ec)) {
+      for (const auto& e : fs::directory_iterator(spec, ec))
+        if (e.is_regular_file()) files_.push_back(e.path().string());
+      std::sort(files_.begin(), files_.end(), deck::NaturalLess);
+      if (files_.empty()) return deck::Status::Error("camera '" + spec + "': empty folder");
+      return deck::Status::Ok();
+    }
+    const bool index = !spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos;
+    const bool ok = index                                 ? cap_.open(std::stoi(spec), cv::CAP_V4L2)
+                    : spec.find('!') != std::string::npos ? cap_.open(spec, cv::CAP_GSTREAMER)
+                                                          : cap_.open(spec);
+    live_ = index || spec.find('!') != std::string::npos;
+    if (!ok || !cap_.isOpened()) return deck::Status::Error("camera '" + spec + "': cannot open");
+    return deck::Status::Ok();
+  }
+  /// A frame when one is due; exposure = its capture time.
+  bool Next(std::int64_t now, cv::Mat* gray, std::int64_t* exposure_ns) {
+    if (!live_ && now < next_ns_) return false;
+    cv::Mat raw;
+    if (!files_.empty()) {
+      if (index_ >= files_.size()) index_ = 0;  // loop the folder
+      if (!deck::LoadGray(files_[index_++], gray).ok()) return false;
+    } else {
+      if (!cap_.read(raw) || raw.empty()) return false;
+      if (!deck::ToGray(raw, "camera", gray).ok()) return false;
+    }
+    *exposure_ns = deck::flight::MonotonicNowNs();
+    next_ns_ = std::max(next_ns_ + period_ns_, now);
+    return true;
+  }
+  std::int64_t next_ns() const { return live_ ? 0 : next_ns_; }
+
+ private:
+  cv::VideoCapture cap_;
+  std::vector<std::string> files_;
+  std::size_t index_ = 0;
+  std::int64_t period_ns_ = 33'333'333, next_ns_ = 0;
+  bool live_ = false;
+};
+
+// Intrinsics from an OpenCV calibration file (camera_matrix, image_width/height). Distortion
+// must be zero here: distorted cameras need the calibration loader of issue #16.
+deck::Status LoadCalibration(const std::string& path, deck::CameraIntrinsics* K) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ)) return deck::Status::Error(path + ": cannot open");
+    cv::Mat M, D;
+    fs["camera_matrix"] >> M;
+    fs["distortion_coefficients"] >> D;
+    int w = 0, h = 0;
+    fs["image_width"] >> w;
+    fs["image_height"] >> h;
+    if (M.rows != 3 || M.cols != 3) return deck::Status::Error(path + ": no 3x3 camera_matrix");
+    M.convertTo(M, CV_64F);
+    if (!D.empty() && cv::norm(D) > 1e-9)
+      return deck::Status::Error(path +
+                                 ": non-zero distortion_coefficients (undistorted "
+                                 "frames only until the calibration loader lands)");
+    *K = deck::CameraIntrinsics{
+        M.at<double>(0, 0), M.at<double>(1, 1), M.at<double>(0, 2), M.at<double>(1, 2), w, h};
+  } catch (const cv::Exception& e) {
+    return deck::Status::Error(path + ": " + e.what());
+  }
+  std::string why;
+  if (!K->IsValid(&why)) return deck::Status::Error(path + ": " + why);
+  return deck::Status::Ok();
+}
+
+struct Latency {
+  std::vector<double> ms;
+  void Add(double v) {
+    if (ms.size() < 100000) ms.push_back(v);
+  }
+  nlohmann::json Json() const {
+    std::vector<double> s = ms;
+    std::sort(s.begin(), s.end());
+    auto q = [&](double f) {
+      return s.empty() ? 0.0 : s[static_cast<std::size_t>(f * (s.size() - 1))];
+    };
+    return {{"n", s.size()},
+            {"median_ms", q(0.5)},
+            {"p95_ms", q(0.95)},
+            {"max_ms", s.empty() ? 0.0 : s.back()}};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "deck_companion: find the deck in camera frames and land on it through PX4 or "
+      "ArduPilot over MAVLink 2 (docs/flight-stack.md). Exit codes: 0 ok, 1 bad usage, "
+      "2 camera or link unusable, 3 output not written."};
+  std::string autopilot, mode, engage = "", mavlink = "udpin:0.0.0.0:14540", camera, calibration,
+                               json_path, controller = "paper";
+  std::vector<double> intrinsics;
+  double fps = 30.0, duration_s = 0.0, target_kmh = 15.0, target_course_deg = 0.0,
+         deck_radius = 0.525, frame_budget_ms = 50.0, camera_timeout_ms = 250.0,
+         telemetry_timeout_ms = 300.0, max_h = 8.5, max_v = 2.0;
+  int width = 640, height = 360;
+  bool verbose = false;
+  app.add_option("--autopilot", autopilot,
+                 "px4 or ardupilot (sets LANDING_TARGET semantics, modes)")
+      ->required()
+      ->check(CLI::IsMember({"px4", "ardupilot"}));
+  app.add_option("--mode", mode,
+                 "precland (the autopilot lands on LANDING_TARGET) or servo "
+                 "(deck flies: velocity set-points, gimbal)")
+      ->required()
+      ->check(CLI::IsMember({"precland", "servo"}));
+  app.add_option("--engage", engage,
+                 "auto: deck requests OFFBOARD/GUIDED (servo) or "
+                 "PRECLAND/LAND (precland); pilot: wait for it "
+                 "(default: auto for servo, pilot for precland)")
+      ->check(CLI::IsMember({"auto", "pilot"}));
+  app.add_option("--mavlink", mavlink, "udpin:HOST:PORT, udpout:HOST:PORT or serial:DEV:BAUD")
+      ->capture_default_str();
+  app.add_option("--camera", camera,
+                 "camera index (V4L2), GStreamer pipeline (contains '!'), "
+                 "video file, folder of images, or tcp://HOST:PORT "
+                 "(deck frame stream)")
+      ->required();
+  app.add_option("--fps", fps, "frame rate of a folder or video file")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 240.0));
+  app.add_option("--calibration", calibration,
+                 "OpenCV calibration file (camera_matrix, "
+                 "image_width, image_height)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--intrinsics", intrinsics, "fx fy cx cy, px (default 380 380 320 180)")
+      ->expected(4);
+  app.add_option("--width", width, "frame width, px")->capture_default_str();
+  app.add_option("--height", height, "frame height, px")->capture_default_str();
+  app.add_option("--controller", controller,
+                 "the controller: paper (DeckTracker -> IBVS + gimbal "
+                 "law -> mission)")
+      ->check(CLI::IsMember({"paper"}));
+  app.add_option("--target-speed-kmh", target_kmh, "ground vehicle speed, known a priori")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 200.0));
+  app.add_option("--target-course-deg", target_course_deg,
+                 "its direction of travel in the local frame, from north, clockwise")
+      ->capture_default_str();
+  app.add_option("--deck-radius", deck_radius, "outer radius of the deck's ring, m")
+      ->capture_default_str();
+  app.add_option("--frame-budget-ms", frame_budget_ms, "a frame later than this is an overrun")
+      ->capture_default_str();
+  app.add_option("--camera-timeout-ms", camera_timeout_ms, "no frame this long: hold")
+      ->capture_default_str();
+  app.add_option("--telemetry-timeout-ms", telemetry_timeout_ms,
+                 "no ATTITUDE/LOCAL_POSITION_NED "
+                 "this long: hold")
+      ->capture_default_str();
+  app.add_option("--max-horizontal", max_h, "limit of every velocity set-point, m/s")
+      ->capture_default_str();
+  app.add_option("--max-vertical", max_v, "limit of every vertical set-point, m/s")
+      ->capture_default_str();
+  app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)");
+  app.add_option("--json", json_path, "write the counters and latencies here on exit");
+  app.add_flag("-v,--verbose", verbose, "print state changes");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kUsage;
+  }
+
+  deck::flight::CompanionParams cp = deck::flight::CompanionParams::For(
+      autopilot == "px4" ? deck::flight::AutopilotProfile::kPx4
+                         : deck::flight::AutopilotProfile::kArduPilot,
+      mode == "servo" ? deck::flight::CompanionMode::kVisualServoing
+                      : deck::flight::CompanionMode::kPrecisionLanding);
+  if (!engage.empty())
+    cp.engage =
+        engage == "auto" ? deck::flight::EngagePolicy::kAuto : deck::flight::EngagePolicy::kPilot;
+  cp.camera = deck::CameraIntrinsics{380.0, 380.0, 320.0, 180.0, width, height};
+  if (intrinsics.size() == 4)
+    cp.camera = {intrinsics[0], intrinsics[1], intrinsics[2], intrinsics[3], width, height};
+  if (!calibration.empty()) {
+    const deck::Status s = LoadCalibration(calibration, &cp.camera);
+    if (!s.ok()) {
+      std::fprintf(stderr, "deck_companion: %s\n", s.message().c_str());
+      return kInput;
+    }
+  }
+  cp.deck_radius_m = deck_radius;
+  cp.target_speed_m_s = target_kmh / 3.6;
+  cp.target_course_rad = target_course_deg * M_PI / 180.0;
+  cp.frame_budget_s = frame_budget_ms * 1e-3;
+  cp.camera_timeout_s = camera_timeout_ms * 1e-3;
+  cp.telemetry_timeout_s = telemetry_timeout_ms * 1e-3;
+  cp.limits.max_horizontal_m_s = max_h;
+  cp.limits.max_vertical_m_s = max_v;
+  std::string why;
+  if (!cp.IsValid(&why)) {
+    std::fprintf(stderr, "deck_companion: %s\n", why.c_str());
+    return kUsage;
+  }
+  // The paper pipeline with the in-process simulator's tuning (deck 2.2 m behind the front of
+  // the vehicle, legs 0.15 m below the body origin).
+  deck::flight::PaperControllerParams pp = deck::flight::PaperControllerParams::Default();
+  pp.ibvs.deck_radius_m = deck_radius;
+  pp.ibvs.limits.max_horizontal_m_s = std::min(pp.ibvs.limits.max_horizontal_m_s, max_h);
+  pp.mission.max_horizontal_m_s = std::min(pp.mission.max_horizontal_m_s, max_h);
+  pp.mission.max_vertical_m_s = std::min(pp.mission.max_vertical_m_s, max_v);
+  std::unique_ptr<deck::flight::PaperController> ctl =
+      deck::flight::PaperController::Create(pp, cp.camera, &why);
+  if (!ctl) {
+    std::fprintf(stderr, "deck_companion: controller: %s\n", why.c_str());
+    return kUsage;
+  }
+
+  deck::flight::MavlinkLink link;
+  deck::Status s = link.Open(mavlink);
+  if (!s.ok()) {
+    std::fprintf(stderr, "deck_companion: %s\n", s.message().c_str());
+    return kInput;
+  }
+  const bool stream = camera.rfind("tcp://", 0) == 0;
+  deck::flight::FrameStreamClient client;
+  CvSource cv_source;
+  s = stream ? client.Connect(camera, width, height) : cv_source.Open(camera, fps);
+  if (!s.ok()) {
+    std::fprintf(stderr, "deck_companion: %s\n", s.message().c_str());
+    return kInput;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+
+  deck::flight::Companion companion(cp, ctl.get(), &link);
+  Latency frame_to_output, processing;
+  std::vector<std::uint8_t> rx(4096);
+  cv::Mat gray;
+  const std::int64_t t0 = deck::flight::MonotonicNowNs();
+  deck::flight::CompanionState last_state = companion.state();
+  std::int64_t t_done = -1;
+  while (!g_stop) {
+    std::int64_t now = deck::flight::MonotonicNowNs();
+    if (duration_s > 0 && now - t0 > static_cast<std::int64_t>(duration_s * 1e9)) break;
+    if (t_done >= 0 && now - t_done > 2'000'000'000) break;
+    pollfd fds[2] = {{link.fd(), POLLIN, 0}, {stream ? client.fd() : -1, POLLIN, 0}};
+    int wait_ms = 5;
+    if (!stream)
+      wait_ms =
+          static_cast<int>(std::clamp<std::int64_t>((cv_source.next_ns() - now) / 1'000'000, 0, 5));
+    ::poll(fds, 2, wait_ms);
+    now = deck::flight::MonotonicNowNs();
+    for (std::size_t n; (n = link.Read(rx.data(), rx.size())) > 0;)
+      companion.OnMavlinkBytes(rx.data(), n, now);
+    deck::flight::StreamFrame f;
+    std::int64_t exposure = 0;
+    bool have = false;
+    deck::ImageView view;
+    if (stream) {
+      have = client.Poll(&f);
+      if (have) {
+        exposure = f.header.exposure_ns;
+        view = f.view;
+      }
+    } else if (cv_source.Next(now, &gray, &exposure)) {
+      if (gray.cols == width && gray.rows == height) {
+        have = true;
+        view = deck::ViewOf(gray);
+      }
+    }
+    if (have) {
+      const std::int64_t arrival = deck::flight::MonotonicNowNs();
+      companion.OnFrame(view, std::min(exposure, arrival), arrival);
+      const std::int64_t done = deck::flight::MonotonicNowNs();
+      companion.FinishFrame(done);
+      processing.Add((done - arrival) * 1e-6);
+      frame_to_output.Add((done - exposure) * 1e-6);
+      if (stream) client.Release(f.header.seq, companion.counters().tx.packets, done);
+    }
+    companion.Tick(deck::flight::MonotonicNowNs());
+    if (stream && !client.connected() && companion.state() != deck::flight::CompanionState::kHold) {
+      // The camera is gone; the companion's camera timeout holds (keep servicing MAVLink).
+    }
+    if (companion.state() != last_state) {
+      if (verbose)
+        std::fprintf(stderr, "deck_companion: %s -> %s%s%s\n", deck::flight::ToString(last_state),
+                     deck::flight::ToString(companion.state()),
+                     companion.state() == deck::flight::CompanionState::kHold ? ": " : "",
+                     companion.state() == deck::flight::CompanionState::kHold
+                         ? deck::flight::ToString(companion.hold_reason())
+                         : "");
+      last_state = companion.state();
+      if (last_state == deck::flight::CompanionState::kDone) t_done = now;
+    }
+  }
+
+  const deck::flight::CompanionCounters& c = companion.counters();
+  const double run_s = (deck::flight::MonotonicNowNs() - t0) * 1e-9;
+  nlohmann::json j = {
+      {"autopilot", autopilot},
+      {"mode", mode},
+      {"controller", ctl->name()},
+      {"state", deck::flight::ToString(companion.state())},
+      {"hold_reason", deck::flight::ToString(companion.hold_reason())},
+      {"run_s", run_s},
+      {"frames", c.frames},
+      {"frames_deck", c.frames_deck},
+      {"frames_rejected", c.frames_rejected},
+      {"overruns", c.overruns},
+      {"setpoints_tx", c.setpoints_tx},
+      {"landing_targets_tx", c.landing_targets_tx},
+      {"gimbal_tx", c.gimbal_tx},
+      {"statustext_tx", c.statustext_tx},
+      {"heartbeats_rx", c.heartbeats_rx},
+      {"timesync",
+       {{"converged", companion.timesync().converged()},
+        {"offset_ns", companion.timesync().offset_ns()},
+        {"rtt_ns", companion.timesync().rtt_ns()}}},
+      {"rx",
+       {{"packets", c.rx.packets},
+        {"bad_crc", c.rx.bad_crc},
+        {"unknown_msgid", c.rx.unknown_msgid},
+        {"unexpected", c.rx.unexpected},
+        {"foreign", c.rx.foreign},
+        {"invalid_fields", c.rx.invalid_fields},
+        {"seq_gaps", c.rx.seq_gaps},
+        {"used", c.rx.used}}},
+      {"tx",
+       {{"packets", c.tx.packets}, {"guarded", c.tx.guarded}, {"send_errors", link.send_errors()}}},
+      {"frame_to_output", frame_to_output.Json()},
+      {"processing", processing.Json()},
+  };
+  if (stream) j["stream"] = {{"frames", client.frames()}, {"dropped", client.dropped()}};
+  std::fprintf(
+      stderr,
+      "deck_companion: %s after %.1f s: %llu frames (%llu with the deck), %llu set-points, "
+      "%llu landing targets, frame to output median %.1f ms%s%s\n",
+      deck::flight::ToString(companion.state()), run_s, static_cast<unsigned long long>(c.frames),
+      static_cast<unsigned long long>(c.frames_deck),
+      static_cast<unsigned long long>(c.setpoints_tx),
+      static_cast<unsigned long long>(c.landing_targets_tx),
+      j["frame_to_output"]["median_ms"].get<double>(),
+      companion.state() == deck::flight::CompanionState::kHold ? ", hold: " : "",
+      companion.state() == deck::flight::CompanionState::kHold
+          ? deck::flight::ToString(companion.hold_reason())
+          : "");
+  if (!json_path.empty()) {
+    std::ofstream out(json_path);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "deck_companion: cannot write %s\n", json_path.c_str());
+      return kOutput;
+    }
+  }
+  return kOk;
+}
