@@ -5,6 +5,8 @@
 # scripts/fuzz.sh does both and runs every target for a fixed time on the committed corpus.
 cmake_minimum_required(VERSION 3.18)
 project(deck_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with CXX=clang++")

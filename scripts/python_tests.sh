@@ -25,6 +25,8 @@ need=()
 "$VPY" -c "import pybind11" 2>/dev/null || need+=("pybind11>=2.12")
 "$VPY" -c "import numpy, pytest, nbclient, nbformat, ipykernel, matplotlib" 2>/dev/null ||
   need+=(numpy pytest nbclient nbformat ipykernel matplotlib)
+# pymavlink: the independent MAVLink decoder of the companion tests (test_mavlink_companion.py).
+"$VPY" -c "import pymavlink" 2>/dev/null || need+=("pymavlink==2.4.50")
 if ((${#need[@]})); then
   echo "== installing ${need[*]}"
   "$VPY" -m pip install -q --disable-pip-version-check "${need[@]}"

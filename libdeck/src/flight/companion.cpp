@@ -179,6 +179,8 @@ struct Companion::Impl {
   HoldReason hold_reason = HoldReason::kNone;
   bool started = false;
   std::int64_t t_start = 0;
+  std::int64_t t_standby = -1;       // first autopilot heartbeat
+  std::int64_t t_stream_start = -1;  // first set-point streamed
   std::int64_t t_heartbeat_rx = -1, t_telemetry_rx = -1;
   std::int64_t t_next_heartbeat = 0, t_next_timesync = 0, t_next_mode = 0;
   std::int64_t t_last_setpoint = -1, t_last_frame = -1, t_last_deck = -1, t_command = -1;
@@ -297,6 +299,7 @@ struct Companion::Impl {
     sp.yaw_rate = static_cast<float>(bv.yaw_rate_rad_s);
     writer.Send(mavlink_msg_set_position_target_local_ned_encode_status, sp, &counters.tx);
     ++counters.setpoints_tx;
+    if (t_stream_start < 0) t_stream_start = now;
     t_last_setpoint = now;
     last.v_local_m_s = v;
     last.yaw_rate_rad_s = bv.yaw_rate_rad_s;
@@ -591,8 +594,10 @@ struct Companion::Impl {
       case CompanionState::kEngaging:
         if (IsMode(ap_custom_mode, EngagedMode())) {
           state = CompanionState::kEngaged;
-        } else if (p.engage == EngagePolicy::kAuto && now - t_start >= Ns(p.engage_after_s) &&
-                   Ready(now) && now >= t_next_mode) {
+        } else if (p.engage == EngagePolicy::kAuto && now >= t_next_mode && Ready(now) &&
+                   now - (p.mode == CompanionMode::kVisualServoing ? t_stream_start : t_standby) >=
+                       Ns(p.engage_after_s) &&
+                   (p.mode != CompanionMode::kVisualServoing || t_stream_start >= 0)) {
           SendMode(EngagedMode());
           state = CompanionState::kEngaging;
           t_next_mode = now + Ns(p.mode_retry_s);
@@ -637,6 +642,11 @@ struct Companion::Impl {
     }
     t_last_frame = now;
     if (!controller || state == CompanionState::kHold || state == CompanionState::kDone) return;
+    // No odometry yet: the controller would see the vehicle on the ground at the origin.
+    if (attitudes.count == 0 || positions.count == 0) {
+      ++counters.frames_no_telemetry;
+      return;
+    }
     FlushLasers();
     OnboardInputs in;
     in.image = image;

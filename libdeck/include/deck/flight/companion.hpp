@@ -146,10 +146,11 @@ struct CompanionParams {
 struct CompanionCounters {
   MavlinkRxCounters rx;
   MavlinkTxCounters tx;
-  std::uint64_t frames = 0;           ///< frames given to OnFrame
-  std::uint64_t frames_rejected = 0;  ///< bad image or time (not processed)
-  std::uint64_t frames_deck = 0;      ///< frames with the deck
-  std::uint64_t overruns = 0;         ///< frames whose outputs were dropped (too late)
+  std::uint64_t frames = 0;               ///< frames given to OnFrame
+  std::uint64_t frames_rejected = 0;      ///< bad image or time (not processed)
+  std::uint64_t frames_no_telemetry = 0;  ///< before the first ATTITUDE + LOCAL_POSITION_NED
+  std::uint64_t frames_deck = 0;          ///< frames with the deck
+  std::uint64_t overruns = 0;             ///< frames whose outputs were dropped (too late)
   std::uint64_t heartbeats_rx = 0, heartbeats_tx = 0;
   std::uint64_t setpoints_tx = 0, landing_targets_tx = 0, gimbal_tx = 0, statustext_tx = 0;
   std::uint64_t timesync_requests_answered = 0, timesync_replies = 0;
