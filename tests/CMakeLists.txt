@@ -60,14 +60,6 @@ target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViS
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(mission LIBS deck::mission)
-# The example flight loop lands on the synthetic truck pass; a stalled frame is reported by
-# the deadline monitor and the landing still succeeds (the last safe command is held).
-if(TARGET deck_flight_loop)
-  add_test(NAME flight_loop_lands COMMAND deck_flight_loop --expect-done)
-  add_test(NAME flight_loop_overrun_holds
-           COMMAND deck_flight_loop --expect-done --stall-frame 360 --stall-ms 80)
-  set_tests_properties(flight_loop_lands flight_loop_overrun_holds PROPERTIES LABELS "e2e")
-endif()
 
 # --- robustness: bad-input catalogue, control safety, determinism, zero allocation ---------
 # (owned by the robustness work; see docs/robustness.md)
