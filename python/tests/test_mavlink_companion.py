@@ -108,7 +108,7 @@ def _run(tmp_path: Path, autopilot: str, mode: str, seconds: float, ap_args: lis
     ap = subprocess.Popen(
         [str(AUTOPILOT), "--autopilot", autopilot, "--mavlink", f"udpout:127.0.0.1:{relay.ap_port}",
          "--frames", frames, "--duration", str(seconds + 2.0), "--json", str(ap_json), *ap_args],
-        stderr=subprocess.PIPE, text=True)
+        stderr=subprocess.DEVNULL)
     try:
         time.sleep(0.3)
         companion = subprocess.run(

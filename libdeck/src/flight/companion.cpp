@@ -339,6 +339,8 @@ struct Companion::Impl {
       ++counters.tx.guarded;
       return;
     }
+    // An autopilot-clock stamp needs the clock offset first (TIMESYNC converges in < 1 s).
+    if (p.landing_target_autopilot_clock && !timesync.converged()) return;
     mavlink_landing_target_t lt{};
     const std::int64_t stamp =
         p.landing_target_autopilot_clock ? timesync.RemoteFromLocal(exposure) : exposure;
