@@ -19,6 +19,8 @@ deck_add_library(detector
     src/ellipses/ellipse_detector.cpp
     src/verify/deck_pattern.cpp
     src/internal/ring_refine.cpp
+    src/internal/edge_refit.cpp
+    src/internal/image_reduce.cpp
     src/detector/detector.cpp
   PUBLIC_DEPS deck::core
   PRIVATE_DEPS Eigen3::Eigen
@@ -30,6 +32,7 @@ deck_add_library(io
     src/io/dataset.cpp
     src/io/image_io.cpp
     src/io/natural_sort.cpp
+    src/io/resize.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core
