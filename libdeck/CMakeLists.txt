@@ -5,6 +5,7 @@
 deck_add_library(core
   SOURCES
     src/core/ellipse.cpp
+    src/core/homography.cpp
     src/core/status.cpp
 )
 

@@ -20,6 +20,7 @@ target_compile_definitions(deck_test_support PRIVATE
 
 # --- foundation ----------------------------------------------------------------------------
 deck_test(ellipse LIBS deck::core)
+deck_test(homography LIBS deck::core)
 deck_test(natural_sort LIBS deck::io)
 deck_test(dataset LIBS deck::io)
 deck_test(matching LIBS deck::io)

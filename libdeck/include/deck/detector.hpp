@@ -57,8 +57,9 @@ struct DeckDetectorParams {
   double min_semi_axis_px = 6.0;
   /// Lowest verification confidence in [0, 1] for a deck to be reported.
   double min_confidence = 0.5;
-  /// Smallest edge support (fraction of the visible ellipse with matching edges) of a reported
-  /// deck; stricter than the generic ellipse validation. Range (0, 1].
+  /// Smallest edge support (fraction of the visible ellipse with matching edges, leaving out
+  /// the sectors the verifier finds hidden by an occluder or glare) of a reported deck; stricter
+  /// than the generic ellipse validation. Range (0, 1].
   double min_support = 0.65;
   /// Candidates (best support first) passed to the pattern verifier per frame. Range >= 1.
   int max_verified = 8;
@@ -99,7 +100,7 @@ struct DeckDetection {
   Ellipse ellipse;
   /// Verification confidence in [0, 1].
   double confidence = 0.0;
-  /// Edge support of the ellipse (fraction of its visible part), in [0, 1].
+  /// Edge support of the ellipse (fraction of its visible part, hidden sectors left out), [0, 1].
   double support = 0.0;
   /// True when the ellipse is not wholly inside the image.
   bool border_cut = false;

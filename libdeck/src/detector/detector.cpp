@@ -143,13 +143,14 @@ struct DeckDetector::Impl {
   int VerifyCandidates(const ImageView& image, const RectI& roi,
                        const std::vector<ScoredEllipse>& cands, const internal::ReducedFrame& frame,
                        double refit_scale, double refit_band, double working_factor,
-                       DeckDetection* best) {
-    double best_rank = -1;
+                       DeckDetection* best, double* best_rank) {
     int verified = 0;
     const int nv = std::min(static_cast<int>(cands.size()), params.max_verified);
     for (int i = 0; i < nv; ++i) {
       const ScoredEllipse& c = cands[i];
-      if (c.support < params.min_support) continue;
+      // Cheap bound first: the support cannot rise above c.support / (1 - the largest fraction
+      // the verifier may leave out as hidden).
+      if (c.support < params.min_support * (1.0 - params.verify.max_occluded_fraction)) continue;
       Ellipse full = frame.ToFull(c.ellipse);
       if (refit_scale > 0) {
         internal::EdgeRefitParams rp;
@@ -163,14 +164,22 @@ struct DeckDetector::Impl {
       // working factor), whatever pass found the candidate.
       const DeckVerification v = verifier.Verify(image, full, working_factor);
       if (!v.accepted || v.confidence < params.min_confidence) continue;
+      // Support where the ring is not hidden: the validation samples and the verifier's rays are
+      // both evenly spaced in the ellipse's parameter, so the hidden rays' fraction is that of
+      // the samples an occluder took away.
+      const double support = std::min(1.0, c.support / (1.0 - v.occluded_fraction()));
+      if (support < params.min_support) continue;
       ++verified;
-      const double rank = v.confidence * c.score;
-      if (rank > best_rank) {
-        best_rank = rank;
+      // Ranked by the verification's confidence and the support and coverage where the ring is
+      // not hidden.
+      const double coverage = std::min(1.0, c.coverage / (1.0 - v.occluded_fraction()));
+      const double rank = v.confidence * support * std::sqrt(coverage);
+      if (rank > *best_rank) {
+        *best_rank = rank;
         best->found = true;
         best->ellipse = full;
         best->confidence = v.confidence;
-        best->support = c.support;
+        best->support = support;
         best->verification = v;
       }
     }
@@ -237,6 +246,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
   const bool usable = !in.empty() && in.width >= 8 && in.height >= 8;
   EllipseDetectorStats es;
   int verified = 0;
+  double best_rank = -1;  // of the accepted candidate in *best, over both passes
   double verify_ms = 0;
   if (usable) {
     const std::vector<ScoredEllipse>& cands = ellipses.Detect(in, in_roi, &es);
@@ -244,7 +254,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
     // The prereduced primary pass is as coarse as the native one before its full-image refit
     // (d px of the working image), hence the same band in working px.
     verified = VerifyCandidates(image, roi, cands, frame, refit_scale,
-                                params.ellipses.refine_search_px, k, &best);
+                                params.ellipses.refine_search_px, k, &best, &best_rank);
     verify_ms = MsSince(tv);
   }
   bool fallback = false;
@@ -252,7 +262,10 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
   const double primary_px = k > 1 ? static_cast<double>(in_roi.width) * in_roi.height
                                   : static_cast<double>(roi.width) * roi.height / (d * d);
   const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * primary_px;
-  if (!best.found && fallback_allowed && !cluttered && usable) {
+  // A deck accepted only by judging around hidden sectors is weak evidence: the fallback may
+  // still find one seen whole (ranked above it).
+  const bool weak = best.found && best.verification.hidden_rays > 0;
+  if ((!best.found || weak) && fallback_allowed && !cluttered && usable) {
     if (k > 1) reduce(k);
     if (!in.empty() && in.width >= 8 && in.height >= 8) {
       fallback = true;
@@ -260,7 +273,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
       const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(in, in_roi, &fs);
       auto tv = std::chrono::steady_clock::now();
       verified += VerifyCandidates(image, roi, c2, frame, refit_scale,
-                                   params.ellipses.refine_search_px, k, &best);
+                                   params.ellipses.refine_search_px, k, &best, &best_rank);
       verify_ms += MsSince(tv);
       es.edges.ms += fs.edges.ms;
       es.arcs.ms += fs.arcs.ms;

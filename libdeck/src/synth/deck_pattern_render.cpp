@@ -12,18 +12,7 @@ bool Fail(std::string* why, const char* msg) {
   return false;
 }
 
-bool Invert3(const Homography& m, Homography* inv) {
-  const double a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7],
-               i = m[8];
-  const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
-  const double det = a * A + b * B + c * C;
-  if (!std::isfinite(det) || std::abs(det) < 1e-300) return false;
-  const double s = 1.0 / det;
-  *inv = {A * s, -(b * i - c * h) * s, (b * f - c * e) * s,
-          B * s, (a * i - c * g) * s,  -(a * f - c * d) * s,
-          C * s, -(a * h - b * g) * s, (a * e - b * d) * s};
-  return true;
-}
+bool Invert3(const Homography& m, Homography* inv) { return deck::InvertHomography(m, inv); }
 
 }  // namespace
 
@@ -115,33 +104,7 @@ bool ProjectPoint(const Homography& H, double x, double y, double* u, double* v)
 }
 
 bool ProjectCircle(const Homography& H, double radius_m, deck::Ellipse* out) {
-  if (!(radius_m > 0)) return false;
-  // Every circle point must be in front: min depth = h33 - r * |(h31, h32)|.
-  if (!(H[8] - radius_m * std::hypot(H[6], H[7]) > 0)) return false;
-  Homography Hi;
-  if (!Invert3(H, &Hi)) return false;
-  // Circle x^2 + y^2 - r^2 = 0 as a symmetric matrix Q = diag(1, 1, -r^2); Q' = Hi^T Q Hi.
-  const double q[3] = {1.0, 1.0, -radius_m * radius_m};
-  double M[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      double acc = 0;
-      for (int k = 0; k < 3; ++k) acc += Hi[k * 3 + r] * q[k] * Hi[k * 3 + c];
-      M[r][c] = acc;
-    }
-  // Normalise the scale for numerical comfort (the conic is homogeneous).
-  double norm = 0;
-  for (auto& row : M)
-    for (double v : row) norm = std::max(norm, std::abs(v));
-  if (!(norm > 0) || !std::isfinite(norm)) return false;
-  deck::Conic cq;
-  cq.A = M[0][0] / norm;
-  cq.B = 2 * M[0][1] / norm;
-  cq.C = M[1][1] / norm;
-  cq.D = 2 * M[0][2] / norm;
-  cq.E = 2 * M[1][2] / norm;
-  cq.F = M[2][2] / norm;
-  return deck::FromConic(cq, out);
+  return deck::ImageOfCircle(H, radius_m, out);
 }
 
 Homography HomographyFromPose(double fx, double fy, double cx, double cy,

@@ -28,13 +28,14 @@
 #include <opencv2/core.hpp>
 
 #include "deck/core/ellipse.hpp"
+#include "deck/core/homography.hpp"
 
 namespace deck::synth {
 
 /// Row-major 3x3 homography from deck-plane metres (x, y, 1) to homogeneous pixels. Scale it so
 /// that the third output component is the depth (positive in front of the camera), as
 /// H = K [r1 r2 t] is; points whose depth is not positive are never drawn.
-using Homography = std::array<double, 9>;
+using Homography = deck::Homography;
 
 /// Optional hook for a central marker (e.g. an AprilTag drawn later): given a point of the
 /// central square in the square's own coordinates u, v in [0, 1) (u along deck x, v along deck

@@ -8,6 +8,17 @@
 /// of a ray against its own white), so glare and shadows only cost the rays they cover, and
 /// samples outside the image are skipped, so partial views are verified on their visible part.
 ///
+/// Occlusion: a failing ray where the deck's white is not seen on a side of the ring (a dark
+/// object over it, a leg or a pole, hides that edge of the ring) or where the ring is as bright as
+/// the white and the white saturates (glare) is a hidden ray. Runs of hidden rays (at most
+/// `max_occluded_sectors` sectors of at least `min_occluded_sector_rays` rays, in all at most
+/// `max_occluded_fraction` of the visible rays) are left out of the ring score and their directions
+/// out of the cross test, so a deck with a sector hidden is judged on the rest; scattered failing
+/// rays stay failures.
+///
+/// `VerifyProjective` runs the same tests through a homography of the ring-normalised deck
+/// plane (exact under perspective, e.g. after the pattern fit of `DeckDetector`).
+///
 /// \code
 ///   deck::DeckVerifier verifier(deck::DeckPattern::Mbzirc());
 ///   deck::DeckVerification v = verifier.Verify(view, candidate);
@@ -18,6 +29,7 @@
 #include <string>
 
 #include "deck/core/ellipse.hpp"
+#include "deck/core/homography.hpp"
 #include "deck/core/image_view.hpp"
 
 namespace deck {
@@ -69,6 +81,24 @@ struct VerifyParams {
   /// Smallest cross score (darkness of the weaker cross line relative to half the ring
   /// contrast, clamped to [0, 1]). Range [0, 1].
   double min_cross_score = 0.7;
+  /// Largest fraction of the visible rays whose part of the ring's outline may be left out as
+  /// hidden (see the file comment), [0, 1); 0 judges every visible ray. More hidden than this:
+  /// every ray is judged.
+  double max_occluded_fraction = 0.45;
+  /// Smallest ring fraction (of the rays judged) when some rays were left out as hidden: the
+  /// rest of an occluded deck's ring is clean, a texture's is not. (0, 1].
+  double min_ring_fraction_hidden = 0.85;
+  /// Hidden sectors are only left out when the passing rays' median ring contrast is at least
+  /// this fraction of the deck's white level W (a black ring on white paint, not a faint
+  /// texture; a thin ring blurred at a small scale keeps about a third of W), [0, 1].
+  double min_occlusion_contrast = 0.25;
+  /// Smallest fraction of the visible rays left to judge after the hidden ones (outline hidden,
+  /// or only the inner disc hidden) are left out, (0, 1]; fewer: every ray is judged.
+  double min_judged_fraction = 0.25;
+  /// Shortest run of consecutive hidden rays taken as a hidden sector, rays, [1, rays].
+  int min_occluded_sector_rays = 3;
+  /// Most hidden sectors left out (a leg or glare hides one, a pole across the ring two), >= 0.
+  int max_occluded_sectors = 2;
 
   bool IsValid(std::string* why) const;
 };
@@ -77,11 +107,21 @@ struct VerifyParams {
 struct DeckVerification {
   bool accepted = false;
   double confidence = 0.0;       ///< in [0, 1]: mean of ring and cross scores
-  double ring_score = 0.0;       ///< fraction of visible rays showing the dark ring
+  double ring_score = 0.0;       ///< fraction of the visible, not hidden rays showing the ring
   double cross_score = 0.0;      ///< [0, 1]
   double ring_contrast = 0.0;    ///< median white - ring over passing rays, grey levels
   double cross_angle_rad = 0.0;  ///< direction of the strongest cross line, normalised frame
   int visible_rays = 0;
+  /// Visible rays left out of the ring score because their part of the ring's outer outline is
+  /// hidden (an occluder or glare over it).
+  int occluded_rays = 0;
+  /// All rays left out as hidden: occluded_rays plus those where only the inner disc is hidden
+  /// (the outer edge seen).
+  int hidden_rays = 0;
+  /// Fraction of the visible rays whose outline is hidden (occluded_rays / visible_rays).
+  double occluded_fraction() const {
+    return visible_rays > 0 ? static_cast<double>(occluded_rays) / visible_rays : 0.0;
+  }
 };
 
 class DeckVerifier {
@@ -94,11 +134,18 @@ class DeckVerifier {
   /// allocates.
   DeckVerification Verify(const ImageView& image, const Ellipse& outer,
                           double px_scale = 1.0) const noexcept;
+  /// The same tests through `H_img_ring`: the deck plane in units of the ring's outer radius
+  /// (outer edge = unit circle, centre at the origin, the cross on the diagonals of the square's
+  /// axes) to image px.
+  DeckVerification VerifyProjective(const ImageView& image, const Homography& H_img_ring,
+                                    double px_scale = 1.0) const noexcept;
 
   const DeckPattern& pattern() const { return pattern_; }
   const VerifyParams& params() const { return params_; }
 
  private:
+  template <class Frame>
+  DeckVerification VerifyIn(const ImageView& image, const Frame& frame, double bmin) const noexcept;
   DeckPattern pattern_;
   VerifyParams params_;
 };
