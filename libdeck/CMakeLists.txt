@@ -42,7 +42,7 @@ deck_add_library(synth
   SOURCES
     src/synth/deck_pattern_render.cpp
     src/synth/synthesizer.cpp
-  PUBLIC_DEPS deck::core opencv_core
+  PUBLIC_DEPS deck::core opencv_core Eigen3::Eigen
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs
 )
 
@@ -99,9 +99,14 @@ find_package(Threads REQUIRED)
 # Renders the scene with OpenCV (deck via deck::synth) and runs tracker -> servo -> mission.
 deck_add_library(sim
   SOURCES
+    src/sim/world.cpp
+    src/sim/vehicles.cpp
+    src/sim/sensors.cpp
+    src/sim/pipeline.cpp
     src/sim/scene_renderer.cpp
     src/sim/truck_pass.cpp
     src/sim/monte_carlo.cpp
   PUBLIC_DEPS deck::track deck::servo deck::mission deck::synth deck::core opencv_core
+    Eigen3::Eigen
   PRIVATE_DEPS deck::detector opencv_imgproc opencv_imgcodecs Threads::Threads
 )

@@ -41,7 +41,17 @@ struct SimOptions {
   std::string trigger = "auto";
   std::string catch_up_switch;
   double catch_up_accel = -1.0, catch_up_extra = -1.0;
+  // Simulator realism (issue 14): vehicle, wind, truck events, sensors.
+  std::string vehicle;  // "" = the default (quadrotor; kinematic with --legacy)
+  bool legacy = false;
+  double wind_mps = 0.0, wind_from_deg = std::nan("");
+  std::string turbulence = "off", gimbal = "pitch";
+  bool gusts = false, truck_events = false, no_ground_effect = false, no_gear_check = false;
+  double gear_limit_mps = 1.0, frame_drop = -1.0;
+  std::vector<double> camera_latency_ms;
 };
+
+const char* TurbulenceName(deck::sim::Turbulence t) { return deck::sim::ToString(t); }
 
 nlohmann::json QuantilesJson(const deck::sim::Quantiles& q) {
   return {{"n", q.n}, {"median", q.median}, {"p95", q.p95}, {"mean", q.mean}, {"max", q.max}};
@@ -52,8 +62,11 @@ nlohmann::json SummaryJson(const deck::sim::MonteCarloSummary& s) {
       {"landed", s.landed}, {"aborted", s.aborted}, {"missed", s.missed}, {"timeout", s.timeout}};
   nlohmann::json by_detail = nlohmann::json::object();
   for (const auto& kv : s.by_detail) by_detail[kv.first] = kv.second;
+  by_outcome["hard"] = s.hard;
   return {{"runs", s.runs},
           {"landed_rate", s.landed_rate},
+          {"on_deck_rate", s.on_deck_rate},
+          {"contact_v_vertical_m_s", QuantilesJson(s.contact_v_vertical_m_s)},
           {"time_to_land_s", QuantilesJson(s.time_to_land_s)},
           {"touchdown_error_m", QuantilesJson(s.touchdown_error_m)},
           {"v_rel_horizontal_m_s", QuantilesJson(s.v_rel_horizontal_m_s)},
@@ -64,7 +77,37 @@ nlohmann::json SummaryJson(const deck::sim::MonteCarloSummary& s) {
 }
 
 nlohmann::json RunJson(const deck::sim::RunResult& r) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const deck::sim::TruckEvent& e : r.truck_events) {
+    nlohmann::json je = {{"kind", deck::sim::ToString(e.kind)}, {"t_start_s", e.t_start_s}};
+    if (e.kind == deck::sim::TruckEventKind::kLaneChange) {
+      je["lateral_m"] = e.lateral_m;
+      je["duration_s"] = e.duration_s;
+    } else {
+      je["accel_m_s2"] = e.accel_m_s2;
+      je["speed_change_m_s"] = e.speed_change_m_s;
+      je["hold_s"] = e.hold_s;
+    }
+    events.push_back(je);
+  }
+  constexpr double kDeg = 180.0 / M_PI;
   return {{"seed", r.seed},
+          {"vehicle", r.vehicle},
+          {"pipeline", r.pipeline},
+          {"wind",
+           {{"speed_m_s", r.wind_speed_m_s},
+            {"from_deg", r.wind_from_deg},
+            {"turbulence", TurbulenceName(r.turbulence)},
+            {"gusts", r.gusts}}},
+          {"truck_events", events},
+          {"contact",
+           {{"v_vertical_m_s", r.v_rel_vertical_m_s},
+            {"v_horizontal_m_s", r.v_rel_horizontal_m_s},
+            {"roll_deg", r.contact_roll_rad * kDeg},
+            {"pitch_deg", r.contact_pitch_rad * kDeg},
+            {"tilt_deg", r.contact_tilt_rad * kDeg}}},
+          {"camera_latency_s", r.camera_latency_s},
+          {"frames_dropped", r.frames_dropped},
           {"outcome", deck::sim::ToString(r.outcome)},
           {"detail", r.detail},
           {"trigger", r.trigger == deck::TriggerSource::kLaser    ? "laser"
@@ -93,6 +136,9 @@ void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
       label, s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
       s.touchdown_error_m.median, s.touchdown_error_m.p95, s.v_rel_horizontal_m_s.median,
       100.0 * s.detection_rate.median);
+  std::printf("%26s on deck %5.1f%% (hard %d)  contact v_z med %4.2f p95 %4.2f m/s\n", "",
+              100.0 * s.on_deck_rate, s.hard, s.contact_v_vertical_m_s.median,
+              s.contact_v_vertical_m_s.p95);
   for (const auto& kv : s.by_detail)
     std::printf("%26s %-28s %d\n", "", kv.first.c_str(), kv.second);
 }
@@ -254,8 +300,65 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
   return true;
 }
 
+// Vehicle, wind, events and sensor options (issue 14). Returns false with *why on bad values.
+bool ApplyRealism(const SimOptions& o, deck::sim::ScenarioParams* p, std::string* why) {
+  if (o.legacy) p->DisableNewEffects();
+  if (o.vehicle == "kinematic") {
+    p->vehicle = deck::sim::VehicleKind::kKinematic;
+  } else if (o.vehicle == "quadrotor") {
+    p->vehicle = deck::sim::VehicleKind::kQuadrotor;
+  } else if (!o.vehicle.empty()) {
+    *why = "--vehicle must be quadrotor or kinematic";
+    return false;
+  }
+  p->wind.mean_m_s = o.wind_mps;
+  if (std::isfinite(o.wind_from_deg)) {
+    p->wind.direction_deg = o.wind_from_deg;
+    p->wind.direction_spread_deg = 0.0;
+  }
+  if (o.turbulence == "off") {
+    p->wind.turbulence = deck::sim::Turbulence::kOff;
+  } else if (o.turbulence == "light") {
+    p->wind.turbulence = deck::sim::Turbulence::kLight;
+  } else if (o.turbulence == "moderate") {
+    p->wind.turbulence = deck::sim::Turbulence::kModerate;
+  } else if (o.turbulence == "severe") {
+    p->wind.turbulence = deck::sim::Turbulence::kSevere;
+  } else {
+    *why = "--turbulence must be off, light, moderate or severe";
+    return false;
+  }
+  if (o.gusts) p->wind.gusts = true;
+  if (o.truck_events) p->truck.events.enabled = true;
+  if (o.gimbal == "pitch") {
+    p->gimbal.axes = deck::sim::GimbalAxes::kPitch;
+  } else if (o.gimbal == "2axis") {
+    p->gimbal.axes = deck::sim::GimbalAxes::kPitchRoll;
+  } else if (o.gimbal == "3axis") {
+    p->gimbal.axes = deck::sim::GimbalAxes::kThreeAxis;
+  } else {
+    *why = "--gimbal must be pitch, 2axis or 3axis";
+    return false;
+  }
+  if (o.no_ground_effect) p->quadrotor.ground_effect = false;
+  if (o.no_gear_check) p->uav.gear_check = false;
+  p->uav.gear_max_vertical_m_s = o.gear_limit_mps;
+  if (o.frame_drop >= 0.0) p->camera.frame_drop_probability = o.frame_drop;
+  if (!o.camera_latency_ms.empty()) {
+    if (o.camera_latency_ms.size() != 2) {
+      *why = "--camera-latency-ms takes MIN MAX";
+      return false;
+    }
+    p->camera.latency_min_s = 1e-3 * o.camera_latency_ms[0];
+    p->camera.latency_max_s = 1e-3 * o.camera_latency_ms[1];
+  }
+  return true;
+}
+
 deck::sim::ScenarioParams MakeScenario(const SimOptions& o, double speed_kmh) {
   deck::sim::ScenarioParams p = deck::sim::ScenarioParams::ForSpeed(speed_kmh);
+  std::string why_realism;
+  ApplyRealism(o, &p, &why_realism);  // checked once in RunSim
   if (o.trigger == "laser" || o.trigger == "vision") {
     const bool laser = o.trigger == "laser";
     p.pipeline.mission.laser_trigger = laser;
@@ -290,6 +393,14 @@ int RunSim(const SimOptions& o) {
     return kExitUsage;
   }
   deck::sim::ScenarioParams p = MakeScenario(o, o.speed_kmh);
+  {
+    deck::sim::ScenarioParams check = p;
+    std::string bad;
+    if (!ApplyRealism(o, &check, &bad)) {
+      std::fprintf(stderr, "deckbench sim: %s\n", bad.c_str());
+      return kExitUsage;
+    }
+  }
   if (o.trigger != "auto" && o.trigger != "laser" && o.trigger != "vision") {
     std::fprintf(stderr, "deckbench sim: --trigger must be auto, laser or vision\n");
     return kExitUsage;
@@ -379,6 +490,17 @@ int RunSim(const SimOptions& o) {
                  {"features", o.features},      {"curvature_1_m", o.curvature},
                  {"tracker", !o.no_tracker},    {"measured_delay", o.measured_delay},
                  {"randomize", !o.no_randomize}};
+  j["config"]["vehicle"] = deck::sim::ToString(p.vehicle);
+  j["config"]["legacy"] = o.legacy;
+  j["config"]["wind_mps"] = p.wind.mean_m_s;
+  j["config"]["turbulence"] = TurbulenceName(p.wind.turbulence);
+  j["config"]["gusts"] = p.wind.gusts;
+  j["config"]["truck_events"] = p.truck.events.enabled;
+  j["config"]["gimbal"] = deck::sim::ToString(p.gimbal.axes);
+  j["config"]["gear_check"] = p.uav.gear_check;
+  j["config"]["gear_max_vertical_m_s"] = p.uav.gear_max_vertical_m_s;
+  j["config"]["camera_latency_s"] = {p.camera.latency_min_s, p.camera.latency_max_s};
+  j["config"]["frame_drop_probability"] = p.camera.frame_drop_probability;
   if (!o.json.empty() && !WriteTextFile(o.json, j.dump(2) + "\n", &why)) {
     std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
     return kExitOutput;
@@ -448,6 +570,38 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--trigger", opt->trigger,
                   "landing trigger: auto (lasers from 10 km/h, vision below) | laser | vision")
       ->capture_default_str();
+  cmd->add_option("--vehicle", opt->vehicle,
+                  "UAV model: quadrotor (rigid body, PX4-like inner loops; default) | kinematic "
+                  "(the first simulator's first-order velocity response)");
+  cmd->add_flag("--legacy", opt->legacy,
+                "every effect added after the first simulator off (kinematic UAV, no camera "
+                "latency or drops, no gimbal lag, no IMU noise, no 'hard' outcome): its results "
+                "bit for bit");
+  cmd->add_option("--wind-mps", opt->wind_mps,
+                  "mean wind, m/s, [0, 20]; per run speed +-20%, direction any (see "
+                  "--wind-from-deg)")
+      ->capture_default_str();
+  cmd->add_option("--wind-from-deg", opt->wind_from_deg,
+                  "fixed wind direction it blows from, deg (0: from ahead of the truck, 90: from "
+                  "its right); default: drawn per run");
+  cmd->add_option("--turbulence", opt->turbulence,
+                  "Dryden turbulence (MIL-F-8785C low altitude): off | light | moderate | severe")
+      ->capture_default_str();
+  cmd->add_flag("--gusts", opt->gusts, "discrete 1-cosine gusts (0.1/s, up to 3 m/s)");
+  cmd->add_flag("--truck-events", opt->truck_events,
+                "truck braking / accelerating (up to 3 m/s^2) and lane changes at random times");
+  cmd->add_option("--gimbal", opt->gimbal, "gimbal axes: pitch | 2axis | 3axis")
+      ->capture_default_str();
+  cmd->add_option("--camera-latency-ms", opt->camera_latency_ms,
+                  "exposure-to-available latency range MIN MAX, ms (default 30 60)")
+      ->expected(2);
+  cmd->add_option("--frame-drop", opt->frame_drop,
+                  "probability that a frame is lost in transport, [0, 1) (default 0.01)");
+  cmd->add_option("--gear-limit-mps", opt->gear_limit_mps,
+                  "deck contact faster than this (vertical) is 'hard', not 'landed', m/s")
+      ->capture_default_str();
+  cmd->add_flag("--no-gear-check", opt->no_gear_check, "no 'hard' outcome (any speed lands)");
+  cmd->add_flag("--no-ground-effect", opt->no_ground_effect, "quadrotor without ground effect");
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
                   "exit 4 when the landed rate (lowest over a sweep) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });

@@ -10,7 +10,8 @@
 namespace deck::sim {
 
 std::vector<RunResult> RunMonteCarlo(const ScenarioParams& params, std::uint64_t first_seed,
-                                     int runs, int jobs, const std::function<void(int)>& progress) {
+                                     int runs, int jobs, const std::function<void(int)>& progress,
+                                     const RunPlugins* plugins) {
   std::vector<RunResult> out(static_cast<size_t>(std::max(0, runs)));
   if (runs <= 0) return out;
   jobs = std::clamp(jobs, 1, runs);
@@ -21,7 +22,7 @@ std::vector<RunResult> RunMonteCarlo(const ScenarioParams& params, std::uint64_t
       if (i >= runs) return;
       // Each run owns its renderer, tracker, servo and mission: nothing is shared.
       out[static_cast<size_t>(i)] =
-          RunTruckPass(params, first_seed + static_cast<std::uint64_t>(i));
+          RunTruckPass(params, first_seed + static_cast<std::uint64_t>(i), nullptr, plugins);
       const int d = done.fetch_add(1) + 1;
       if (progress) progress(d);
     }
@@ -60,16 +61,23 @@ Quantiles ComputeQuantiles(std::vector<double> v) {
 MonteCarloSummary Summarize(const std::vector<RunResult>& results) {
   MonteCarloSummary s;
   s.runs = static_cast<int>(results.size());
-  std::vector<double> ttl, err, vh, vv, det;
+  std::vector<double> ttl, err, vh, vv, det, cv;
   std::map<std::string, int> by;
   for (const RunResult& r : results) {
+    // Touchdown figures over every deck contact (landed or hard).
+    if (r.outcome == Outcome::kLanded || r.outcome == Outcome::kHard) {
+      if (r.time_to_land_s >= 0) ttl.push_back(r.time_to_land_s);
+      err.push_back(r.touchdown_error_m);
+      vh.push_back(r.v_rel_horizontal_m_s);
+      vv.push_back(r.v_rel_vertical_m_s);
+      cv.push_back(r.v_rel_vertical_m_s);
+    }
     switch (r.outcome) {
       case Outcome::kLanded:
         ++s.landed;
-        if (r.time_to_land_s >= 0) ttl.push_back(r.time_to_land_s);
-        err.push_back(r.touchdown_error_m);
-        vh.push_back(r.v_rel_horizontal_m_s);
-        vv.push_back(r.v_rel_vertical_m_s);
+        break;
+      case Outcome::kHard:
+        ++s.hard;
         break;
       case Outcome::kAborted:
         ++s.aborted;
@@ -85,6 +93,8 @@ MonteCarloSummary Summarize(const std::vector<RunResult>& results) {
     ++by[std::string(ToString(r.outcome)) + ": " + r.detail];
   }
   s.landed_rate = s.runs > 0 ? static_cast<double>(s.landed) / s.runs : 0.0;
+  s.on_deck_rate = s.runs > 0 ? static_cast<double>(s.landed + s.hard) / s.runs : 0.0;
+  s.contact_v_vertical_m_s = ComputeQuantiles(cv);
   s.time_to_land_s = ComputeQuantiles(ttl);
   s.touchdown_error_m = ComputeQuantiles(err);
   s.v_rel_horizontal_m_s = ComputeQuantiles(vh);

@@ -11,21 +11,17 @@
 namespace deck::sim::internal {
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using Vec3 = Eigen::Vector3d;
 
-Vec3 Mul(const std::array<double, 9>& R, const Vec3& v) {
-  return {R[0] * v[0] + R[1] * v[1] + R[2] * v[2], R[3] * v[0] + R[4] * v[1] + R[5] * v[2],
-          R[6] * v[0] + R[7] * v[1] + R[8] * v[2]};
+// HomographyFromPose with Eigen vectors (its public signature takes std::array).
+synth::Homography HomographyOf(double fx, double fy, double cx, double cy, const Vec3& r1,
+                               const Vec3& r2, const Vec3& t) {
+  return synth::HomographyFromPose(fx, fy, cx, cy, {r1[0], r1[1], r1[2]}, {r2[0], r2[1], r2[2]},
+                                   {t[0], t[1], t[2]});
 }
-Vec3 MulT(const std::array<double, 9>& R, const Vec3& v) {
-  return {R[0] * v[0] + R[3] * v[1] + R[6] * v[2], R[1] * v[0] + R[4] * v[1] + R[7] * v[2],
-          R[2] * v[0] + R[5] * v[1] + R[8] * v[2]};
-}
-Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 Add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 
 // World point -> camera frame.
-Vec3 ToCam(const Pose3& T_w_cam, const Vec3& p_w) { return MulT(T_w_cam.R, Sub(p_w, T_w_cam.t)); }
+Vec3 ToCam(const Pose& T_w_cam, const Vec3& p_w) { return T_w_cam.InverseTimes(p_w); }
 
 // Pixel (corner convention of CameraIntrinsics shifted to OpenCV's pixel centres).
 cv::Point2d Project(const CameraIntrinsics& K, const Vec3& p_c) {
@@ -43,7 +39,7 @@ void ClipNear(const std::vector<Vec3>& in, double z_min, std::vector<Vec3>* out)
     if (ain) out->push_back(a);
     if (ain != bin) {
       const double t = (z_min - a[2]) / (b[2] - a[2]);
-      out->push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), z_min});
+      out->emplace_back(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), z_min);
     }
   }
 }
@@ -141,28 +137,25 @@ SceneRenderer::SceneRenderer(const SceneConfig& config, std::uint64_t seed)
 void SceneRenderer::DrawTruck(const SceneState& s, cv::Mat* img) {
   const double L = 0.5 * c_.truck_length_m, W = 0.5 * c_.truck_width_m, H = c_.truck_height_m;
   // Camera centre in the truck frame (for back-face culling).
-  const Vec3 cam_t = MulT(s.T_w_truck.R, Sub(s.T_w_cam.t, s.T_w_truck.t));
+  const Vec3 cam_t = s.T_w_truck.InverseTimes(s.T_w_cam.t);
   struct Face {
     Vec3 n;
     std::array<Vec3, 4> v;
     double level;
   };
   const std::array<Face, 5> faces{{
-      {{0, 0, -1}, {{{-L, -W, 0}, {L, -W, 0}, {L, W, 0}, {-L, W, 0}}}, 125.0},   // roof
-      {{1, 0, 0}, {{{L, -W, 0}, {L, W, 0}, {L, W, H}, {L, -W, H}}}, 100.0},      // front
-      {{-1, 0, 0}, {{{-L, -W, 0}, {-L, W, 0}, {-L, W, H}, {-L, -W, H}}}, 60.0},  // back
-      {{0, 1, 0}, {{{-L, W, 0}, {L, W, 0}, {L, W, H}, {-L, W, H}}}, 85.0},       // right
-      {{0, -1, 0}, {{{-L, -W, 0}, {L, -W, 0}, {L, -W, H}, {-L, -W, H}}}, 75.0},  // left
-  }};
+      {Vec3(0, 0, -1), {Vec3(-L, -W, 0), Vec3(L, -W, 0), Vec3(L, W, 0), Vec3(-L, W, 0)}, 125.0},
+      {Vec3(1, 0, 0), {Vec3(L, -W, 0), Vec3(L, W, 0), Vec3(L, W, H), Vec3(L, -W, H)}, 100.0},
+      {Vec3(-1, 0, 0), {Vec3(-L, -W, 0), Vec3(-L, W, 0), Vec3(-L, W, H), Vec3(-L, -W, H)}, 60.0},
+      {Vec3(0, 1, 0), {Vec3(-L, W, 0), Vec3(L, W, 0), Vec3(L, W, H), Vec3(-L, W, H)}, 85.0},
+      {Vec3(0, -1, 0), {Vec3(-L, -W, 0), Vec3(L, -W, 0), Vec3(L, -W, H), Vec3(-L, -W, H)}, 75.0},
+  }};  // roof, front, back, right, left
   std::vector<Vec3> poly;
   for (const Face& f : faces) {
-    const Vec3 d = Sub(cam_t, f.v[0]);
-    if (d[0] * f.n[0] + d[1] * f.n[1] + d[2] * f.n[2] <= 0.0) continue;
+    const Vec3 d = cam_t - f.v[0];
+    if (d.dot(f.n) <= 0.0) continue;
     poly.clear();
-    for (const Vec3& v : f.v) {
-      const Vec3 p_w = Add(Mul(s.T_w_truck.R, v), s.T_w_truck.t);
-      poly.push_back(ToCam(s.T_w_cam, p_w));
-    }
+    for (const Vec3& v : f.v) poly.push_back(ToCam(s.T_w_cam, s.T_w_truck * v));
     FillPolygonCam(c_.K, poly, f.level, img);
   }
 }
@@ -178,7 +171,7 @@ void SceneRenderer::DrawShadow(const SceneState& s) {
     return Vec3{s.uav_w[0] - lam * sun[0], s.uav_w[1] - lam * sun[1], z0};
   };
   Vec3 h = hit(-c_.truck_height_m);
-  const Vec3 h_t = MulT(s.T_w_truck.R, Sub(h, s.T_w_truck.t));
+  const Vec3 h_t = s.T_w_truck.InverseTimes(h);
   const bool on_roof = s.uav_w[2] < -c_.truck_height_m &&
                        std::abs(h_t[0]) <= 0.5 * c_.truck_length_m &&
                        std::abs(h_t[1]) <= 0.5 * c_.truck_width_m;
@@ -190,7 +183,7 @@ void SceneRenderer::DrawShadow(const SceneState& s) {
     for (int i = 0; i < 14; ++i) {
       const double a = 2.0 * M_PI * i / 14.0;
       const double bx = ox + r * std::cos(a), by = oy + r * std::sin(a);
-      const Vec3 p_w{h[0] + cy * bx - sy * by, h[1] + sy * bx + cy * by, h[2]};
+      const Vec3 p_w(h[0] + cy * bx - sy * by, h[1] + sy * bx + cy * by, h[2]);
       poly.push_back(ToCam(s.T_w_cam, p_w));
     }
     FillPolygonCam(c_.K, poly, 255.0, &shadow_mask_);
@@ -207,31 +200,40 @@ void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
   const CameraIntrinsics& K = c_.K;
   const cv::Size size(K.width, K.height);
   // --- ground: homography from texture pixels to image pixels ---
-  const std::array<double, 9>& R = s.T_w_cam.R;  // camera -> world
-  const Vec3 r1 = MulT(R, {1, 0, 0}), r2 = MulT(R, {0, 1, 0});
-  const Vec3 t = MulT(R, {-s.T_w_cam.t[0], -s.T_w_cam.t[1], -s.T_w_cam.t[2]});
-  const synth::Homography Hg =
-      synth::HomographyFromPose(K.fx, K.fy, K.cx - 0.5, K.cy - 0.5, r1, r2, t);
+  const Eigen::Matrix3d& R = s.T_w_cam.R;  // camera -> world
+  const Vec3 r1 = R.transpose() * Vec3(1, 0, 0), r2 = R.transpose() * Vec3(0, 1, 0);
+  const Vec3 t = R.transpose() * (-s.T_w_cam.t);
+  const synth::Homography Hg = HomographyOf(K.fx, K.fy, K.cx - 0.5, K.cy - 0.5, r1, r2, t);
   const double res = c_.texture_m_per_px;
   cv::Matx33d H_img_ground(Hg[0], Hg[1], Hg[2], Hg[3], Hg[4], Hg[5], Hg[6], Hg[7], Hg[8]);
   cv::Matx33d A(res, 0, c_.ground_x_min_m, 0, res, -c_.ground_half_width_m, 0, 0, 1);
   cv::warpPerspective(texture_, frame_, cv::Mat(H_img_ground * A), size, cv::INTER_LINEAR,
                       cv::BORDER_REFLECT);
-  // Sky above the horizon (the camera has no roll: one test per row).
+  // Sky above the horizon: the world z (down) of the ray through pixel (u, v) is
+  // dz = R20 x + R21 y + R22 with x, y its normalised coordinates; sky where dz < 0 (haze
+  // band up to 0.03). Without camera roll (R20 = 0) one test per row.
   for (int v = 0; v < K.height; ++v) {
     const double y = (v + 0.5 - K.cy) / K.fy;
-    const double dz = R[6] * 0.0 + R[7] * y + R[8];  // world z (down) of the ray
-    if (dz < 0.03) frame_.row(v).setTo(cv::Scalar(dz < 0.0 ? 205 : 160));
+    if (R(2, 0) == 0.0) {
+      const double dz = R(2, 0) * 0.0 + R(2, 1) * y + R(2, 2);
+      if (dz < 0.03) frame_.row(v).setTo(cv::Scalar(dz < 0.0 ? 205 : 160));
+      continue;
+    }
+    unsigned char* row = frame_.ptr<unsigned char>(v);
+    for (int u = 0; u < K.width; ++u) {
+      const double x = (u + 0.5 - K.cx) / K.fx;
+      const double dz = R(2, 0) * x + R(2, 1) * y + R(2, 2);
+      if (dz < 0.03) row[u] = dz < 0.0 ? 205 : 160;
+    }
   }
   // --- truck, deck ---
   DrawTruck(s, &frame_);
   {
-    const Vec3 deck_w = Add(Mul(s.T_w_truck.R, {c_.deck_x_in_truck_m, 0.0, 0.0}), s.T_w_truck.t);
+    const Vec3 deck_w = s.T_w_truck * Vec3(c_.deck_x_in_truck_m, 0.0, 0.0);
     const Vec3 td = ToCam(s.T_w_cam, deck_w);
-    const Vec3 dx = MulT(R, Mul(s.T_w_truck.R, {1, 0, 0}));
-    const Vec3 dy = MulT(R, Mul(s.T_w_truck.R, {0, 1, 0}));
-    const synth::Homography Hd =
-        synth::HomographyFromPose(K.fx, K.fy, K.cx - 0.5, K.cy - 0.5, dx, dy, td);
+    const Vec3 dx = R.transpose() * (s.T_w_truck.R * Vec3(1, 0, 0));
+    const Vec3 dy = R.transpose() * (s.T_w_truck.R * Vec3(0, 1, 0));
+    const synth::Homography Hd = HomographyOf(K.fx, K.fy, K.cx - 0.5, K.cy - 0.5, dx, dy, td);
     synth::DeckShading shading;
     shading.supersample = c_.deck_supersample;
     if (!synth::RenderDeck(c_.deck, Hd, shading, &frame_, &coverage_)) {
@@ -275,7 +277,7 @@ void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
   }
   if (s.glare_level > 0.0) {
     const Vec3& sun = c_.sun_dir_w;
-    const Vec3 m_c = MulT(R, {sun[0], sun[1], -sun[2]});  // mirror image of the sun
+    const Vec3 m_c = R.transpose() * Vec3(sun[0], sun[1], -sun[2]);  // mirror image of the sun
     if (m_c[2] > 0.05) {
       const cv::Point2d g = Project(K, m_c);
       const double sigma = 30.0;

@@ -8,19 +8,20 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "deck/core/camera.hpp"
-#include "deck/servo/frames.hpp"
 #include "deck/synth/deck_pattern_render.hpp"
+#include "sim/geometry.hpp"
 
 namespace deck::sim::internal {
 
 /// What the renderer needs of the world at one instant (world frame: x road, y right, z down).
 struct SceneState {
-  Pose3 T_w_cam;                  ///< camera pose (optical frame)
-  Pose3 T_w_truck;                ///< truck body frame: origin at the roof centre, x forward
-  std::array<double, 3> uav_w{};  ///< UAV body origin, for the shadow
+  Pose T_w_cam;    ///< camera pose (optical frame); it may roll
+  Pose T_w_truck;  ///< truck body frame: origin at the roof centre, x forward
+  Eigen::Vector3d uav_w = Eigen::Vector3d::Zero();  ///< UAV body origin, for the shadow
   double uav_yaw_rad = 0.0;
   std::array<double, 2> blur_px{0.0, 0.0};  ///< image motion during the exposure, px
   double illumination = 1.0;                ///< global gain
@@ -36,7 +37,7 @@ struct SceneConfig {
   double deck_x_in_truck_m = -0.7;  ///< deck centre along the truck x from the roof centre
   synth::DeckPatternSpec deck;
   int deck_supersample = 2;
-  std::array<double, 3> sun_dir_w{0.3, 0.2, -0.93};       ///< unit, towards the sun (z down)
+  Eigen::Vector3d sun_dir_w{0.3, 0.2, -0.93};             ///< unit, towards the sun (z down)
   double ground_x_min_m = -80.0, ground_x_max_m = 320.0;  ///< textured extent along x
   double ground_half_width_m = 40.0;
   double texture_m_per_px = 0.05;

@@ -1,4 +1,6 @@
-// The closed loop: world models, sensors, the pipeline under test, scoring.
+// The closed loop: it steps the world (deck/sim/world.hpp), the vehicle (VehicleModel), the
+// sensors (deck/sim/sensors.hpp, the renderer) and the pipeline under test (OnboardPipeline),
+// and scores the run. Parameters checks and defaults first, then the loop.
 #include "deck/sim/truck_pass.hpp"
 
 #include <algorithm>
@@ -8,17 +10,16 @@
 #include <memory>
 
 #include "deck/core/status.hpp"
-#include "deck/detector.hpp"
+#include "sim/geometry.hpp"
 #include "sim/scene_renderer.hpp"
 #include "synth/rng.hpp"
 
 namespace deck::sim {
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using internal::Pose;
 using synth::internal::Mix;
 using synth::internal::Rng;
-constexpr double kGravity = 9.81;
 
 bool Fail(std::string* why, const std::string& m) {
   if (why) *why = m;
@@ -27,121 +28,55 @@ bool Fail(std::string* why, const std::string& m) {
 bool Pos(double x) { return std::isfinite(x) && x > 0; }
 bool NonNeg(double x) { return std::isfinite(x) && x >= 0; }
 
-std::array<double, 9> Rz(double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c, -s, 0, s, c, 0, 0, 0, 1};
-}
-Vec3 Mul(const std::array<double, 9>& R, const Vec3& v) {
-  return {R[0] * v[0] + R[1] * v[1] + R[2] * v[2], R[3] * v[0] + R[4] * v[1] + R[5] * v[2],
-          R[6] * v[0] + R[7] * v[1] + R[8] * v[2]};
-}
-Vec3 MulT(const std::array<double, 9>& R, const Vec3& v) {
-  return {R[0] * v[0] + R[3] * v[1] + R[6] * v[2], R[1] * v[0] + R[4] * v[1] + R[7] * v[2],
-          R[2] * v[0] + R[5] * v[1] + R[8] * v[2]};
-}
-Vec3 Add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 Scale(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-
-Pose3 Compose(const Pose3& A, const Pose3& B) {
-  Pose3 out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      double s = 0;
-      for (int k = 0; k < 3; ++k) s += A.R[3 * r + k] * B.R[3 * k + c];
-      out.R[3 * r + c] = s;
-    }
-  out.t = Add(Mul(A.R, B.t), A.t);
-  return out;
-}
-
-// --- road: centreline through the origin, heading +x there, curvature k (right positive) ---
-struct Road {
-  double k = 0.0;
-  Vec3 Point(double s) const {
-    if (std::abs(k) < 1e-9) return {s, 0.0, 0.0};
-    return {std::sin(k * s) / k, (1.0 - std::cos(k * s)) / k, 0.0};
-  }
-  double Heading(double s) const { return k * s; }
-  double ArcLength(double x, double y) const {
-    if (std::abs(k) < 1e-9) return x;
-    return std::atan2(k * x, 1.0 - k * y) / k;
-  }
+// The run's random streams. The first three are the first simulator's (their draws are
+// unchanged); each later effect has a stream of its own, so that switching one effect on or
+// off changes no other draw.
+enum Stream : std::uint64_t {
+  kScenario = 1,    // scenario draws and the truck's speed fluctuation
+  kNoise = 2,       // laser, encoder-pitch, odometry noise and the processing delay
+  kRenderer = 3,    // image noise and texture
+  kWind = 4,        // mean wind and gusts
+  kTurbulence = 5,  // Dryden white noise
+  kCamera = 6,      // camera latency and frame drops
+  kImu = 7,         // IMU attitude, gyro and the roll/yaw encoders
+  kEvents = 8,      // truck events
 };
-
-// Ray against the truck box (truck frame: x forward, y right, z down from the roof, z in
-// [0, H]) and the ground; returns the range or +inf.
-double CastRay(const Vec3& o_w, const Vec3& d_w, const Pose3& T_w_truck, double L, double W,
-               double H) {
-  double best = std::numeric_limits<double>::infinity();
-  if (d_w[2] > 1e-9) best = (0.0 - o_w[2]) / d_w[2];
-  const Vec3 o = MulT(T_w_truck.R, Sub(o_w, T_w_truck.t));
-  const Vec3 d = MulT(T_w_truck.R, d_w);
-  const double lo[3] = {-0.5 * L, -0.5 * W, 0.0}, hi[3] = {0.5 * L, 0.5 * W, H};
-  double t0 = 0.0, t1 = best;
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(d[i]) < 1e-12) {
-      if (o[i] < lo[i] || o[i] > hi[i]) return best;
-      continue;
-    }
-    double a = (lo[i] - o[i]) / d[i], b = (hi[i] - o[i]) / d[i];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (t0 > t1) return best;
-  }
-  return std::min(best, t0);
-}
 
 struct TimedCommand {
   double t_s;
-  Vec3 v_body;
-  double yaw_rate;
-  bool motors_off;
+  VelocitySetpoint sp;
 };
+
+// A frame between exposure and processing.
+struct PendingFrame {
+  double t_exposure_s = 0.0, t_available_s = 0.0;
+  int slot = 0;
+  GimbalAngles encoder;
+  bool visible = false;
+  // Truth at exposure, for the observer.
+  double height_above_deck_m = 0.0, gimbal_pitch_rad = 0.0, roll_rad = 0.0, pitch_rad = 0.0;
+  Eigen::Vector3d uav_in_deck_m = Eigen::Vector3d::Zero(), v_rel_w_m_s = Eigen::Vector3d::Zero();
+  GimbalAngles joints;
+};
+
+// Euler-angle rates (roll, pitch, yaw) from body rates.
+Eigen::Vector3d EulerRates(double roll, double pitch, const Eigen::Vector3d& w) {
+  const double sr = std::sin(roll), cr = std::cos(roll), tp = std::tan(pitch);
+  const double cp = std::cos(pitch);
+  const double a = w[1] * sr + w[2] * cr;
+  return {w[0] + a * tp, w[1] * cr - w[2] * sr, a / cp};
+}
 
 }  // namespace
 
 // ------------------------------------------------------------------------- params ---------
 
-bool RoadParams::IsValid(std::string* why) const {
-  if (!Pos(width_m)) return Fail(why, "RoadParams.width_m must be > 0");
-  if (!(std::isfinite(curvature_1_m) && std::abs(curvature_1_m) <= 0.02))
-    return Fail(why, "RoadParams.curvature_1_m must be in [-0.02, 0.02]");
-  return true;
-}
-
-bool TruckParams::IsValid(std::string* why) const {
-  if (!(Pos(speed_kmh) && speed_kmh <= 100))
-    return Fail(why, "TruckParams.speed_kmh must be in (0, 100]");
-  if (!(NonNeg(speed_bias) && speed_bias < 0.5))
-    return Fail(why, "TruckParams.speed_bias must be in [0, 0.5)");
-  if (!(NonNeg(speed_variation) && speed_variation < 0.5))
-    return Fail(why, "TruckParams.speed_variation must be in [0, 0.5)");
-  if (!Pos(speed_variation_tau_s))
-    return Fail(why, "TruckParams.speed_variation_tau_s must be > 0");
-  if (!Pos(width_m)) return Fail(why, "TruckParams.width_m must be > 0");
-  if (!Pos(height_m)) return Fail(why, "TruckParams.height_m must be > 0");
-  if (!Pos(length_m)) return Fail(why, "TruckParams.length_m must be > 0");
-  if (!(Pos(deck_from_front_m) && deck_from_front_m < length_m))
-    return Fail(why, "TruckParams.deck_from_front_m must be in (0, length_m)");
-  if (!NonNeg(lateral_offset_max_m))
-    return Fail(why, "TruckParams.lateral_offset_max_m must be >= 0");
-  if (!Pos(lead_time_s)) return Fail(why, "TruckParams.lead_time_s must be > 0");
-  if (!(NonNeg(lead_time_jitter_s) && lead_time_jitter_s < lead_time_s))
-    return Fail(why, "TruckParams.lead_time_jitter_s must be in [0, lead_time_s)");
-  return true;
-}
-
 bool UavParams::IsValid(std::string* why) const {
-  if (!Pos(tau_xy_s) || !Pos(tau_z_s) || !Pos(tau_yaw_s))
-    return Fail(why, "UavParams.tau_xy_s, tau_z_s and tau_yaw_s must be > 0");
-  if (!Pos(max_accel_m_s2)) return Fail(why, "UavParams.max_accel_m_s2 must be > 0");
+  std::string w;
+  if (!Kinematic().IsValid(&w)) return Fail(why, w);
   if (!NonNeg(command_latency_s)) return Fail(why, "UavParams.command_latency_s must be >= 0");
   if (!NonNeg(command_latency_jitter_s))
     return Fail(why, "UavParams.command_latency_jitter_s must be >= 0");
-  std::string w;
-  if (!limits.IsValid(&w)) return Fail(why, "UavParams." + w);
   if (!Pos(hover_altitude_m)) return Fail(why, "UavParams.hover_altitude_m must be > 0");
   if (!(NonNeg(hover_altitude_jitter_m) && hover_altitude_jitter_m < hover_altitude_m))
     return Fail(why, "UavParams.hover_altitude_jitter_m must be in [0, hover_altitude_m)");
@@ -149,69 +84,21 @@ bool UavParams::IsValid(std::string* why) const {
   if (!NonNeg(yaw_offset_max_rad)) return Fail(why, "UavParams.yaw_offset_max_rad must be >= 0");
   if (!Pos(legs_below_body_m)) return Fail(why, "UavParams.legs_below_body_m must be > 0");
   if (!NonNeg(odom_pos_noise_m) || !NonNeg(odom_pos_walk_m_sqrt_s) || !NonNeg(odom_yaw_noise_rad) ||
-      !NonNeg(odom_yaw_bias_max_rad))
+      !NonNeg(odom_yaw_bias_max_rad) || !NonNeg(odom_attitude_noise_rad) ||
+      !NonNeg(odom_gyro_noise_rad_s))
     return Fail(why, "UavParams.odom_* noise levels must be >= 0");
+  if (!Pos(gear_max_vertical_m_s)) return Fail(why, "UavParams.gear_max_vertical_m_s must be > 0");
   return true;
 }
 
-bool GimbalSimParams::IsValid(std::string* why) const {
-  if (!Pos(max_rate_rad_s)) return Fail(why, "GimbalSimParams.max_rate_rad_s must be > 0");
-  if (!(std::isfinite(hover_pitch_rad) && hover_pitch_rad >= -M_PI / 2 && hover_pitch_rad <= 0.5))
-    return Fail(why, "GimbalSimParams.hover_pitch_rad must be in [-pi/2, 0.5]");
-  if (!NonNeg(encoder_noise_rad))
-    return Fail(why, "GimbalSimParams.encoder_noise_rad must be >= 0");
-  for (double v : t_body_cam_m)
-    if (!std::isfinite(v)) return Fail(why, "GimbalSimParams.t_body_cam_m must be finite");
-  return true;
-}
-
-bool LaserSimParams::IsValid(std::string* why) const {
-  if (!(Pos(rate_hz) && rate_hz <= 1000))
-    return Fail(why, "LaserSimParams.rate_hz must be in (0, 1000]");
-  if (!(NonNeg(side_angle_rad) && side_angle_rad < 1.4))
-    return Fail(why, "LaserSimParams.side_angle_rad must be in [0, 1.4)");
-  if (!NonNeg(noise_m)) return Fail(why, "LaserSimParams.noise_m must be >= 0");
-  if (!(NonNeg(dropout_probability) && dropout_probability < 1))
-    return Fail(why, "LaserSimParams.dropout_probability must be in [0, 1)");
-  if (!Pos(max_range_m)) return Fail(why, "LaserSimParams.max_range_m must be > 0");
-  return true;
-}
-
-bool CameraSimParams::IsValid(std::string* why) const {
-  std::string w;
-  if (!K.IsValid(&w)) return Fail(why, "CameraSimParams.K: " + w);
-  if (!(Pos(fps) && fps <= 240)) return Fail(why, "CameraSimParams.fps must be in (0, 240]");
-  if (!NonNeg(exposure_s) || exposure_s > 0.1)
-    return Fail(why, "CameraSimParams.exposure_s must be in [0, 0.1]");
-  if (!(NonNeg(noise_sigma_min) && NonNeg(noise_sigma_max) && noise_sigma_min <= noise_sigma_max))
-    return Fail(why, "CameraSimParams.noise_sigma_min must be in [0, noise_sigma_max]");
-  if (!(Pos(illumination_min) && Pos(illumination_max) && illumination_min <= illumination_max))
-    return Fail(why, "CameraSimParams.illumination_min must be in (0, illumination_max]");
-  if (!(NonNeg(illumination_drift) && illumination_drift <= 0.5))
-    return Fail(why, "CameraSimParams.illumination_drift must be in [0, 0.5]");
-  if (!(NonNeg(glare_probability) && glare_probability <= 1))
-    return Fail(why, "CameraSimParams.glare_probability must be in [0, 1]");
-  if (!NonNeg(glare_max_level)) return Fail(why, "CameraSimParams.glare_max_level must be >= 0");
-  if (jpeg_quality < 0 || jpeg_quality > 100)
-    return Fail(why, "CameraSimParams.jpeg_quality must be in [0, 100]");
-  if (deck_supersample < 1 || deck_supersample > 8)
-    return Fail(why, "CameraSimParams.deck_supersample must be in [1, 8]");
-  return true;
-}
-
-bool PipelineParams::IsValid(std::string* why) const {
-  std::string w;
-  if (use_tracker && !tracker.IsValid(&w)) return Fail(why, "PipelineParams.tracker: " + w);
-  if (!use_tracker && !tracker.detector.IsValid(&w))
-    return Fail(why, "PipelineParams.tracker.detector: " + w);
-  if (!gimbal.IsValid(&w)) return Fail(why, "PipelineParams.gimbal: " + w);
-  if (!mission.IsValid(&w)) return Fail(why, "PipelineParams.mission: " + w);
-  if (!lasers.IsValid(&w)) return Fail(why, "PipelineParams.lasers: " + w);
-  if (!(NonNeg(processing_delay_s) && processing_delay_s < 1))
-    return Fail(why, "PipelineParams.processing_delay_s must be in [0, 1)");
-  if (!NonNeg(processing_delay_jitter_s))
-    return Fail(why, "PipelineParams.processing_delay_jitter_s must be >= 0");
-  return true;
+KinematicParams UavParams::Kinematic() const {
+  KinematicParams k;
+  k.tau_xy_s = tau_xy_s;
+  k.tau_z_s = tau_z_s;
+  k.tau_yaw_s = tau_yaw_s;
+  k.max_accel_m_s2 = max_accel_m_s2;
+  k.limits = limits;
+  return k;
 }
 
 ScenarioParams ScenarioParams::Default() {
@@ -252,11 +139,28 @@ ScenarioParams ScenarioParams::ForSpeed(double speed_kmh) {
   return p;
 }
 
+ScenarioParams& ScenarioParams::DisableNewEffects() {
+  vehicle = VehicleKind::kKinematic;
+  camera.latency_min_s = camera.latency_max_s = camera.latency_jitter_s = 0.0;
+  camera.frame_drop_probability = 0.0;
+  gimbal.lag_s = 0.0;
+  gimbal.stabilisation_lag_s = 0.0;
+  uav.odom_attitude_noise_rad = 0.0;
+  uav.odom_gyro_noise_rad_s = 0.0;
+  uav.gear_check = false;
+  wind = WindParams{};
+  truck.events.enabled = false;
+  return *this;
+}
+
 bool ScenarioParams::IsValid(std::string* why) const {
-  if (!road.IsValid(why) || !truck.IsValid(why) || !uav.IsValid(why) || !gimbal.IsValid(why) ||
-      !lasers.IsValid(why) || !camera.IsValid(why) || !pipeline.IsValid(why))
+  if (!road.IsValid(why) || !truck.IsValid(why) || !wind.IsValid(why) || !uav.IsValid(why) ||
+      !gimbal.IsValid(why) || !lasers.IsValid(why) || !camera.IsValid(why) ||
+      !pipeline.IsValid(why))
     return false;
   std::string w;
+  if (vehicle == VehicleKind::kQuadrotor && !quadrotor.IsValid(&w))
+    return Fail(why, "ScenarioParams.quadrotor: " + w.substr(w.find('.') + 1));
   if (!deck.IsValid(&w)) return Fail(why, "ScenarioParams.deck: " + w);
   if (deck.square_side_m > truck.width_m + 1e-9 ||
       truck.deck_from_front_m + 0.5 * deck.square_side_m > truck.length_m + 1e-9 ||
@@ -281,24 +185,50 @@ const char* ToString(Outcome o) {
       return "missed";
     case Outcome::kTimeout:
       return "timeout";
+    case Outcome::kHard:
+      return "hard";
   }
   return "?";
 }
 
+std::unique_ptr<VehicleModel> MakeVehicle(const ScenarioParams& P) {
+  if (P.vehicle == VehicleKind::kKinematic)
+    return std::make_unique<KinematicVehicle>(P.uav.Kinematic());
+  QuadrotorParams q = P.quadrotor;
+  q.control.limits = P.uav.limits;
+  return std::make_unique<QuadrotorVehicle>(q);
+}
+
+PipelineSetup MakePipelineSetup(const ScenarioParams& P) {
+  PipelineSetup s;
+  s.K = P.camera.K;
+  const int steps_per_frame =
+      std::max(1, static_cast<int>(std::lround(1.0 / (P.camera.fps * P.physics_dt_s))));
+  s.frame_period_s = steps_per_frame * P.physics_dt_s;
+  s.exposure_s = P.camera.exposure_s;
+  s.deck = P.deck;
+  s.t_body_cam_m = P.gimbal.t_body_cam_m;
+  s.gimbal_axes = P.gimbal.axes;
+  s.gimbal_search_pitch_rad = P.gimbal.hover_pitch_rad;
+  s.lasers = P.lasers;
+  return s;
+}
+
 // --------------------------------------------------------------------------- run -----------
 
-RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObserver* obs) {
+RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObserver* obs,
+                       const RunPlugins* plugins) {
   std::string why;
   DECK_ENSURE(P.IsValid(&why), "RunTruckPass: invalid ScenarioParams (check IsValid)");
   RunResult res;
   res.seed = seed;
-  Rng scen(Mix(seed, 1));   // scenario draws
-  Rng noise(Mix(seed, 2));  // sensor noise streams
+  Rng scen(Mix(seed, kScenario));
+  Rng noise(Mix(seed, kNoise));
   const bool rnd = P.randomize;
   auto U = [&](double lo, double hi) { return rnd ? scen.Uniform(lo, hi) : 0.5 * (lo + hi); };
   auto Sym = [&](double a) { return rnd ? scen.Uniform(-a, a) : 0.0; };
 
-  // --- scenario draws (fixed order) ---
+  // --- scenario draws (fixed order: the first simulator's) ---
   const double v_nom = P.truck.speed_kmh / 3.6;
   const double speed_bias = Sym(P.truck.speed_bias);
   const double lead = P.truck.lead_time_s + Sym(P.truck.lead_time_jitter_s);
@@ -316,11 +246,37 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
   const double sun_el = U(0.6, 1.3), sun_az = U(-M_PI, M_PI);
   const double delay_base = P.pipeline.processing_delay_s;
 
-  // --- models ---
+  // --- the later effects' draws (own streams) ---
+  Rng wind_rng(Mix(seed, kWind)), turb_rng(Mix(seed, kTurbulence)), cam_rng(Mix(seed, kCamera));
+  Rng imu_rng(Mix(seed, kImu)), event_rng(Mix(seed, kEvents));
+  const WindDraw wind = DrawWind(
+      P.wind, P.max_time_s, [&] { return wind_rng.Uniform(); }, rnd);
+  std::vector<TruckEvent> events = DrawTruckEvents(
+      P.truck, [&] { return event_rng.Uniform(); }, rnd);
+  const double cam_latency = rnd ? cam_rng.Uniform(P.camera.latency_min_s, P.camera.latency_max_s)
+                                 : 0.5 * (P.camera.latency_min_s + P.camera.latency_max_s);
+  res.wind_speed_m_s = wind.speed_m_s;
+  res.wind_from_deg = P.wind.mean_m_s > 0.0 ? wind.from_deg : 0.0;
+  res.turbulence = P.wind.turbulence;
+  res.gusts = static_cast<int>(wind.gusts.size());
+  res.camera_latency_s = cam_latency;
+  res.truck_events = events;
+
+  // --- world ---
   const Road road{P.road.curvature_1_m};
   const double L = P.truck.length_m, W = P.truck.width_m, H = P.truck.height_m;
   const double deck_x = 0.5 * L - P.truck.deck_from_front_m;  // deck centre in truck frame
   const double half_side = 0.5 * P.deck.square_side_m;
+  Truck truck(P.truck, road, speed_bias, lane, -v_nom * lead, std::move(events));
+  DrydenFilter dryden;
+  const bool turbulent = P.wind.turbulence != Turbulence::kOff;
+  const double w20 = W20Of(P.wind.turbulence);
+  const Eigen::Vector3d wind_u_axis = wind.speed_m_s > 1e-6
+                                          ? Eigen::Vector3d(wind.mean_w_m_s.normalized())
+                                          : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d wind_v_axis(-wind_u_axis.y(), wind_u_axis.x(), 0.0);
+
+  // --- sensors: renderer, gimbal, lasers ---
   internal::SceneConfig sc;
   sc.K = P.camera.K;
   sc.road_width_m = P.road.width_m;
@@ -343,70 +299,83 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
   sc.ground_x_max_m = v_nom * (lead + std::min(P.max_time_s, 15.0)) * 1.2 + 25.0;
   sc.ground_half_width_m = 25.0;
   sc.texture_m_per_px = std::clamp((sc.ground_x_max_m - sc.ground_x_min_m) / 3000.0, 0.05, 0.2);
-  internal::SceneRenderer renderer(sc, Mix(seed, 3));
+  internal::SceneRenderer renderer(sc, Mix(seed, kRenderer));
+  GimbalSim gimbal(P.gimbal);
+  const std::array<Eigen::Vector3d, 3> laser_dirs_b = LaserDirectionsBody(P.lasers);
+  const Eigen::Vector3d t_body_cam(P.gimbal.t_body_cam_m[0], P.gimbal.t_body_cam_m[1],
+                                   P.gimbal.t_body_cam_m[2]);
 
-  // --- pipeline under test ---
-  const PipelineParams& PP = P.pipeline;
-  std::unique_ptr<DeckTracker> tracker;
-  std::unique_ptr<DeckDetector> detector;
-  if (PP.use_tracker) {
-    tracker = std::make_unique<DeckTracker>(PP.tracker);
-  } else {
-    detector = std::make_unique<DeckDetector>(PP.tracker.detector);
+  // --- vehicle and pipeline under test ---
+  std::unique_ptr<VehicleModel> uav =
+      plugins && plugins->vehicle ? plugins->vehicle() : MakeVehicle(P);
+  DECK_ENSURE(uav != nullptr, "RunTruckPass: the vehicle factory returned null");
+  const PipelineSetup setup = MakePipelineSetup(P);
+  std::unique_ptr<OnboardPipeline> pipeline =
+      plugins && plugins->pipeline ? plugins->pipeline(setup)
+                                   : std::make_unique<PaperPipeline>(P.pipeline, setup);
+  DECK_ENSURE(pipeline != nullptr, "RunTruckPass: the pipeline factory returned null");
+  res.vehicle = std::string(uav->name());
+  res.pipeline = std::string(pipeline->name());
+  {
+    VehicleState s0;
+    s0.p_w_m = {0.0, hover_lat, -hover_alt};
+    s0.yaw_rad = yaw0;
+    s0.q_w_body = Eigen::Quaterniond(Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()));
+    uav->Reset(s0);
   }
-  IbvsParams ibp = PP.ibvs;
-  ibp.deck_radius_m = P.deck.ring_outer_radius_m;
-  ibp.t_body_cam_m = P.gimbal.t_body_cam_m;
-  std::unique_ptr<Ibvs> ibvs = Ibvs::Create(ibp, P.camera.K, &why);
-  DECK_ENSURE(ibvs != nullptr, "RunTruckPass: IBVS rejected the params");
-  GimbalController gimbal(PP.gimbal, P.camera.K);
-  gimbal.SetDesiredCenterPx(ibvs->DesiredEllipse().cx, ibvs->DesiredEllipse().cy);
-  Mission mission(PP.mission);
-  PassingVehicleDetector laser_det(PP.lasers);
+  gimbal.Reset(P.gimbal.hover_pitch_rad, 0.0, 0.0, yaw0);
 
-  // --- state ---
+  // --- loop state ---
   const double dt = P.physics_dt_s;
-  double truck_s = -v_nom * lead;  // arc length of the truck's front
-  double truck_v = v_nom * (1.0 + speed_bias);
-  double ou = 0.0;
-  Vec3 p{0.0, hover_lat, -hover_alt}, v{0.0, 0.0, 0.0};
-  double yaw = yaw0, yaw_rate = 0.0;
-  double pitch = P.gimbal.hover_pitch_rad, pitch_sp = pitch, pitch_rate = 0.0;
-  Vec3 odom_bias{0.0, 0.0, 0.0};
+  Eigen::Vector3d odom_bias = Eigen::Vector3d::Zero();
   std::deque<TimedCommand> cmd_queue;
   std::deque<std::pair<double, double>> gimbal_queue;
-  TimedCommand cmd{0.0, {0.0, 0.0, 0.0}, 0.0, false};
-  std::array<double, 3> laser_last{std::nan(""), std::nan(""), std::nan("")};
+  VelocitySetpoint cmd;
+  MissionState state = MissionState::kHover;
   const int steps_per_frame = std::max(1, static_cast<int>(std::lround(1.0 / (P.camera.fps * dt))));
   const int steps_per_laser =
       std::max(1, static_cast<int>(std::lround(1.0 / (P.lasers.rate_hz * dt))));
-  const double frame_dt = steps_per_frame * dt;
-  double busy_until = -1.0, last_frame_t = -1.0;
+  double busy_until = -1.0, last_available = -1.0, last_measured_s = delay_base;
   double speed_sum = 0.0, pipeline_ms_sum = 0.0;
   long steps_done = 0;
-  double prev_legs_z = p[2] + P.uav.legs_below_body_m;
   double t_done = -1.0;
-  cv::Mat frame;
+  std::deque<PendingFrame> pending;
+  std::vector<cv::Mat> slots(1);
+  std::vector<int> free_slots{0};
+  bool in_drop = false;
+  const double drop_p = P.camera.frame_drop_probability;
+  const double drop_stay = 1.0 - 1.0 / P.camera.frame_drop_burst;
+  const double drop_enter = drop_p > 0.0 ? drop_p * (1.0 - drop_stay) / (1.0 - drop_p) : 0.0;
   const long max_steps = static_cast<long>(std::ceil(P.max_time_s / dt));
+  const Eigen::Vector3d leg_tips[4] = {{0.2, 0.2, P.uav.legs_below_body_m},
+                                       {0.2, -0.2, P.uav.legs_below_body_m},
+                                       {-0.2, 0.2, P.uav.legs_below_body_m},
+                                       {-0.2, -0.2, P.uav.legs_below_body_m}};
+  auto lowest_leg_z = [&](const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+    double z = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& leg : leg_tips)
+      z = std::max(z, R(2, 0) * leg[0] + R(2, 1) * leg[1] + R(2, 2) * leg[2]);
+    return p[2] + z;
+  };
+  double prev_legs_z = -std::numeric_limits<double>::infinity();
+  {
+    const VehicleState& x0 = uav->state();
+    const Eigen::Vector2d rp = RollPitchOf(x0.q_w_body);
+    prev_legs_z = lowest_leg_z(internal::RotZYX(x0.yaw_rad, rp[1], rp[0]), x0.p_w_m);
+  }
 
-  auto truck_pose = [&](double s_front) {
-    const double s_c = s_front - 0.5 * L;
-    const double psi = road.Heading(s_c);
-    const Vec3 c = road.Point(s_c);
-    Pose3 T;
-    T.R = Rz(psi);
-    T.t = {c[0] - std::sin(psi) * lane, c[1] + std::cos(psi) * lane, -H};
-    return T;
-  };
-  auto camera_pose = [&](const Vec3& pos, double yaw_rad, double pitch_rad) {
-    Pose3 T_w_body;
-    T_w_body.R = Rz(yaw_rad);
+  auto camera_pose = [&](const Eigen::Vector3d& pos, const Eigen::Matrix3d& R_w_body,
+                         const std::array<double, 9>& R_body_cam) {
+    Pose3 T_body_cam;
+    T_body_cam.R = R_body_cam;
+    T_body_cam.t = P.gimbal.t_body_cam_m;
+    Pose T_w_body;
+    T_w_body.R = R_w_body;
     T_w_body.t = pos;
-    return Compose(T_w_body,
-                   BodyFromCamera(GimbalAngles{0.0, pitch_rad, 0.0}, P.gimbal.t_body_cam_m));
+    return T_w_body * internal::FromPose3(T_body_cam);
   };
-  auto project = [&](const Pose3& T_w_cam, const Vec3& p_w, double* u, double* vv) {
-    const Vec3 c = MulT(T_w_cam.R, Sub(p_w, T_w_cam.t));
+  auto project = [&](const Pose& T_w_cam, const Eigen::Vector3d& p_w, double* u, double* vv) {
+    const Eigen::Vector3d c = T_w_cam.InverseTimes(p_w);
     if (c[2] < 0.05) return false;
     *u = P.camera.K.fx * c[0] / c[2] + P.camera.K.cx;
     *vv = P.camera.K.fy * c[1] / c[2] + P.camera.K.cy;
@@ -415,40 +384,65 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
 
   for (long step = 0; step <= max_steps; ++step) {
     const double t = step * dt;
-    const Pose3 T_w_truck = truck_pose(truck_s);
-    const Vec3 deck_w = Add(Mul(T_w_truck.R, {deck_x, 0.0, 0.0}), T_w_truck.t);
-    const double psi_truck = road.Heading(truck_s - 0.5 * L);
-    const Vec3 v_truck{truck_v * std::cos(psi_truck), truck_v * std::sin(psi_truck), 0.0};
+    const VehicleState& x = uav->state();
+    const Eigen::Vector3d p = x.p_w_m, v = x.v_w_m_s;
+    const Eigen::Vector2d rp = RollPitchOf(x.q_w_body);
+    const double roll = rp[0], pitch = rp[1];
+    const Eigen::Matrix3d R_w_body = internal::RotZYX(x.yaw_rad, pitch, roll);
+    Eigen::Matrix3d R_w_truck;
+    Eigen::Vector3d t_w_truck;
+    truck.Pose(&R_w_truck, &t_w_truck);
+    const Eigen::Vector3d deck_w = R_w_truck * Eigen::Vector3d(deck_x, 0.0, 0.0) + t_w_truck;
+    const Eigen::Vector3d v_truck = truck.Velocity();
 
-    // ---- lasers ----
+    // ---- lasers (fixed to the body) ----
     if (step % steps_per_laser == 0) {
       LaserReading r;
       r.t_s = t;
-      const double sa = std::sin(P.lasers.side_angle_rad), ca = std::cos(P.lasers.side_angle_rad);
-      const std::array<Vec3, 3> dirs_b{{{0.0, -sa, ca}, {0.0, 0.0, 1.0}, {0.0, sa, ca}}};
       for (int i = 0; i < kNumLasers; ++i) {
-        const Vec3 d_w = Mul(Rz(yaw), dirs_b[i]);
-        double range = CastRay(p, d_w, T_w_truck, L, W, H);
+        const Eigen::Vector3d d_w = R_w_body * laser_dirs_b[static_cast<size_t>(i)];
+        double range = CastRay(p, d_w, R_w_truck, t_w_truck, L, W, H);
         range += P.lasers.noise_m * noise.Normal();
         if (!(range <= P.lasers.max_range_m) || noise.Chance(P.lasers.dropout_probability))
           range = std::nan("");
-        r.range_m[i] = range;
+        r.range_m[static_cast<size_t>(i)] = range;
       }
-      laser_last = r.range_m;
-      laser_det.Update(r);
+      pipeline->OnLaser(r);
     }
 
-    // ---- camera frame + pipeline ----
+    // ---- camera: exposure (render now, deliver after the latency) ----
     if (step % steps_per_frame == 0 && t_done < 0.0) {
-      if (t < busy_until - 1e-9) {
+      bool dropped = false;
+      if (drop_p > 0.0) {
+        in_drop = cam_rng.Chance(in_drop ? drop_stay : drop_enter);
+        dropped = in_drop;
+      }
+      double t_avail = t + cam_latency;
+      if (P.camera.latency_jitter_s > 0.0)
+        t_avail += cam_rng.Uniform(0.0, P.camera.latency_jitter_s);
+      t_avail = std::max(t_avail, last_available);
+      if (dropped) {
+        ++res.frames_dropped;
+      } else if (t_avail < busy_until - 1e-9) {
         ++res.frames_skipped;
       } else {
-        const Pose3 T_w_cam = camera_pose(p, yaw, pitch);
+        last_available = t_avail;
+        PendingFrame pf;
+        pf.t_exposure_s = t;
+        pf.t_available_s = t_avail;
+        if (free_slots.empty()) {
+          free_slots.push_back(static_cast<int>(slots.size()));
+          slots.emplace_back();
+        }
+        pf.slot = free_slots.back();
+        free_slots.pop_back();
+        const Pose T_w_cam = camera_pose(p, R_w_body, gimbal.BodyFromCameraRotation());
         internal::SceneState ss;
         ss.T_w_cam = T_w_cam;
-        ss.T_w_truck = T_w_truck;
+        ss.T_w_truck.R = R_w_truck;
+        ss.T_w_truck.t = t_w_truck;
         ss.uav_w = p;
-        ss.uav_yaw_rad = yaw;
+        ss.uav_yaw_rad = x.yaw_rad;
         ss.illumination = illum * (1.0 + P.camera.illumination_drift *
                                              std::sin(2.0 * M_PI * t / 7.0 + illum_phase));
         ss.glare_level = glare_level;
@@ -456,210 +450,218 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
         // Image motion of the deck centre (or of a ground point ahead) during the exposure.
         if (P.camera.exposure_s > 0.0) {
           const double e = P.camera.exposure_s;
-          const Pose3 T_prev =
-              camera_pose(Sub(p, Scale(v, e)), yaw - yaw_rate * e, pitch - pitch_rate * e);
-          Vec3 q = deck_w, q_prev = Sub(deck_w, Scale(v_truck, e));
+          const Eigen::Vector3d er = EulerRates(roll, pitch, x.omega_body_rad_s);
+          const Eigen::Matrix3d R_prev =
+              internal::RotZYX(x.yaw_rad - er[2] * e, pitch - er[1] * e, roll - er[0] * e);
+          const Pose T_prev = camera_pose(p - v * e, R_prev, gimbal.BodyFromCameraRotationAgo(e));
+          Eigen::Vector3d q = deck_w, q_prev = deck_w - v_truck * e;
           double u1 = 0, v1 = 0, u0 = 0, v0 = 0;
           if (!project(T_w_cam, q, &u1, &v1)) {
-            q = Add(T_w_cam.t, Mul(T_w_cam.R, {0.0, 0.0, 5.0}));
+            q = T_w_cam * Eigen::Vector3d(0.0, 0.0, 5.0);
             q_prev = q;
             project(T_w_cam, q, &u1, &v1);
           }
           if (project(T_prev, q_prev, &u0, &v0)) ss.blur_px = {u1 - u0, v1 - v0};
         }
-        renderer.Render(ss, &frame);
-        ++res.frames;
-
+        renderer.Render(ss, &slots[static_cast<size_t>(pf.slot)]);
         // Scoring only: is the ring mostly in view?
-        bool visible = false;
         {
           double u, vv;
-          const Vec3 c = MulT(T_w_cam.R, Sub(deck_w, T_w_cam.t));
-          visible = project(T_w_cam, deck_w, &u, &vv) && u >= 0 && vv >= 0 &&
-                    u < P.camera.K.width && vv < P.camera.K.height &&
-                    P.camera.K.fy * P.deck.ring_outer_radius_m / c[2] < 0.6 * P.camera.K.height;
-          if (visible) ++res.frames_deck_visible;
+          const Eigen::Vector3d c = T_w_cam.InverseTimes(deck_w);
+          pf.visible = project(T_w_cam, deck_w, &u, &vv) && u >= 0 && vv >= 0 &&
+                       u < P.camera.K.width && vv < P.camera.K.height &&
+                       P.camera.K.fy * P.deck.ring_outer_radius_m / c[2] < 0.6 * P.camera.K.height;
         }
-
-        const auto w0 = std::chrono::steady_clock::now();
-        const ImageView view(frame.data, frame.cols, frame.rows,
-                             static_cast<std::ptrdiff_t>(frame.step));
-        TrackedDeck td;
-        if (tracker) {
-          td = tracker->Track(view, t);
-        } else {
-          td.detection = detector->Detect(view);
-          td.status = td.detection.found ? TrackStatus::kDetected : TrackStatus::kLost;
-          td.ellipse = td.detection.ellipse;
+        // Encoders: the pitch noise on the first simulator's stream, the others on the IMU's.
+        const GimbalAngles j = gimbal.joints();
+        pf.encoder.pitch_rad = j.pitch_rad + P.gimbal.encoder_noise_rad * noise.Normal();
+        if (P.gimbal.axes != GimbalAxes::kPitch) {
+          pf.encoder.roll_rad = j.roll_rad + P.gimbal.encoder_noise_rad * imu_rng.Normal();
+          pf.encoder.yaw_rad = j.yaw_rad + P.gimbal.encoder_noise_rad * imu_rng.Normal();
         }
-        const bool detected = td.status == TrackStatus::kDetected;
-        const bool have =
-            detected || (PP.servo_on_prediction && td.status == TrackStatus::kPredicted);
-        if (detected) {
-          if (visible) ++res.frames_detected;
-          if (res.t_first_detection_s < 0) res.t_first_detection_s = t;
-        }
-        // Onboard estimates.
-        const double pitch_meas = pitch + P.gimbal.encoder_noise_rad * noise.Normal();
-        const double yaw_odom = yaw + yaw_bias + P.uav.odom_yaw_noise_rad * noise.Normal();
-        Vec3 p_odom = Add(p, odom_bias);
-        for (double& x : p_odom) x += P.uav.odom_pos_noise_m * noise.Normal();
-        const double psi_road = road.Heading(road.ArcLength(p_odom[0], p_odom[1]));
-        const Vec3 v_known_w{v_nom * std::cos(psi_road), v_nom * std::sin(psi_road), 0.0};
-        const Vec3 v_ff_body = MulT(Rz(yaw_odom), v_known_w);
-        ServoCommand sc_cmd;
-        sc_cmd.status = ServoStatus::kInvalidEllipse;
-        GimbalCommand gc;
-        if (have) {
-          IbvsInput in;
-          in.deck_px = td.ellipse;
-          in.gimbal = GimbalAngles{0.0, pitch_meas, 0.0};
-          in.v_ff_body_m_s = v_ff_body;
-          in.yaw_rate_ff_rad_s = P.road.curvature_1_m * v_nom;
-          sc_cmd = ibvs->Compute(in);
-          const double gdt = last_frame_t >= 0 ? t - last_frame_t : frame_dt;
-          gc = gimbal.Compute(td.ellipse, pitch_meas, gdt);
-        }
-        const double measured_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0)
-                .count();
-        pipeline_ms_sum += measured_ms;
-        double delay = PP.use_measured_delay
-                           ? 1e-3 * measured_ms
-                           : delay_base + noise.Uniform(0.0, PP.processing_delay_jitter_s);
-        const double t_out = t + delay;
-        MissionInput mi;
-        mi.t_s = t_out;
-        mi.laser_triggered = laser_det.last().triggered;
-        mi.nadir_range_m = laser_last[kNadirLaser];
-        mi.altitude_m = -p_odom[2];
-        mi.deck_detected = detected;
-        mi.servo_ok = have && sc_cmd.ok();
-        mi.servo_v_body_m_s = sc_cmd.cmd.v_body_m_s;
-        mi.servo_yaw_rate_rad_s = sc_cmd.cmd.yaw_rate_rad_s;
-        mi.servo_error_norm = sc_cmd.error_norm;
-        mi.v_vehicle_body_m_s = v_ff_body;
-        mi.v_uav_body_m_s = MulT(Rz(yaw_odom), v);  // odometry velocity (no noise modelled)
-        const MissionOutput mo = mission.Step(mi);
-        if (mo.trigger != TriggerSource::kNone && res.t_trigger_s < 0) {
-          res.t_trigger_s = mo.t_trigger_s;
-          res.trigger = mo.trigger;
-        }
-        cmd_queue.push_back({t_out + latency, mo.v_body_m_s, mo.yaw_rate_rad_s, mo.motors_off});
-        const bool servo_phase = mo.state == MissionState::kServo ||
-                                 mo.state == MissionState::kBlind ||
-                                 mo.state == MissionState::kTouchdown;
-        // Over the vehicle: the nadir laser sees a surface well above the ground.
-        const bool over_truck = std::isfinite(laser_last[kNadirLaser]) &&
-                                laser_last[kNadirLaser] < -p_odom[2] - PP.gimbal_fix_above_ground_m;
-        if (PP.gimbal_mode == GimbalMode::kFixedInServo && servo_phase && over_truck) {
-          gimbal_queue.emplace_back(t_out, ibp.landing_gimbal.pitch_rad);
-        } else if (gc.ok) {
-          gimbal_queue.emplace_back(t_out, gc.pitch_setpoint_rad);
-        } else if (td.status == TrackStatus::kLost && !servo_phase) {
-          gimbal_queue.emplace_back(t_out, P.gimbal.hover_pitch_rad);  // back to searching
-        }
-        busy_until = t_out;
-        last_frame_t = t;
-        if (obs && obs->on_frame) {
-          FrameRecord fr;
-          fr.t_s = t;
-          fr.image = &frame;
-          fr.track = td;
-          fr.servo_ok = mi.servo_ok;
-          fr.mission = mo;
-          fr.gimbal_pitch_rad = pitch;
-          fr.height_above_deck_m = deck_w[2] - p[2];
-          fr.uav_in_deck_m = MulT(T_w_truck.R, Sub(p, deck_w));
-          fr.v_rel_w_m_s = Sub(v, v_truck);
-          fr.servo = sc_cmd;
-          obs->on_frame(fr);
-        }
-        if (mo.state == MissionState::kAbort) {
-          res.outcome = Outcome::kAborted;
-          res.abort_reason = mo.abort_reason;
-          res.detail = ToString(mo.abort_reason);
-          res.final_state = mo.state;
-          res.t_end_s = t_out;
-          break;
-        }
-        if (mo.state == MissionState::kDone && t_done < 0) t_done = t_out;
-        res.final_state = mo.state;
+        pf.joints = j;
+        pf.gimbal_pitch_rad = gimbal.stabilised_pitch_rad();
+        pf.roll_rad = roll;
+        pf.pitch_rad = pitch;
+        pf.height_above_deck_m = deck_w[2] - p[2];
+        pf.uav_in_deck_m = R_w_truck.transpose() * (p - deck_w);
+        pf.v_rel_w_m_s = v - v_truck;
+        pending.push_back(pf);
       }
     }
+
+    // ---- frames that have arrived: the pipeline under test ----
+    while (!pending.empty() && pending.front().t_available_s <= t + 1e-12 && t_done < 0.0) {
+      const PendingFrame pf = pending.front();
+      pending.pop_front();
+      free_slots.push_back(pf.slot);
+      if (t < busy_until - 1e-9) {
+        ++res.frames_skipped;
+        continue;
+      }
+      const cv::Mat& frame = slots[static_cast<size_t>(pf.slot)];
+      ++res.frames;
+      if (pf.visible) ++res.frames_deck_visible;
+      // Odometry (the first simulator's draws first, then the IMU's).
+      OnboardInput in;
+      Odometry& od = in.odometry;
+      od.t_s = t;
+      od.yaw_rad = x.yaw_rad + yaw_bias + P.uav.odom_yaw_noise_rad * noise.Normal();
+      od.p_w_m = p + odom_bias;
+      for (int i = 0; i < 3; ++i) od.p_w_m[i] += P.uav.odom_pos_noise_m * noise.Normal();
+      od.roll_rad = roll + P.uav.odom_attitude_noise_rad * imu_rng.Normal();
+      od.pitch_rad = pitch + P.uav.odom_attitude_noise_rad * imu_rng.Normal();
+      od.q_w_body = Eigen::Quaterniond(internal::RotZYX(od.yaw_rad, od.pitch_rad, od.roll_rad));
+      od.v_w_m_s = v;  // odometry velocity (no noise modelled)
+      od.omega_body_rad_s = x.omega_body_rad_s;
+      for (int i = 0; i < 3; ++i)
+        od.omega_body_rad_s[i] += P.uav.odom_gyro_noise_rad_s * imu_rng.Normal();
+      const double psi_road = road.Heading(road.ArcLength(od.p_w_m[0], od.p_w_m[1]));
+      in.v_vehicle_nominal_w_m_s = {v_nom * std::cos(psi_road), v_nom * std::sin(psi_road), 0.0};
+      in.yaw_rate_nominal_rad_s = P.road.curvature_1_m * v_nom;
+      in.t_available_s = t;
+      const double delay =
+          P.pipeline.use_measured_delay
+              ? last_measured_s
+              : delay_base + noise.Uniform(0.0, P.pipeline.processing_delay_jitter_s);
+      in.t_decision_s = t + delay;
+      CameraFrame cf;
+      cf.image =
+          ImageView(frame.data, frame.cols, frame.rows, static_cast<std::ptrdiff_t>(frame.step));
+      cf.t_exposure_s = pf.t_exposure_s;
+      cf.exposure_s = P.camera.exposure_s;
+      cf.gimbal_encoder_rad = pf.encoder;
+
+      const auto w0 = std::chrono::steady_clock::now();
+      const PipelineOutput out = pipeline->OnFrame(cf, in);
+      const double measured_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
+      pipeline_ms_sum += measured_ms;
+      // Measured mode: outputs act after the measured time (the pipeline was told the
+      // previous frame's, as it cannot know its own in advance).
+      const double t_out = P.pipeline.use_measured_delay ? t + 1e-3 * measured_ms : t + delay;
+      last_measured_s = 1e-3 * measured_ms;
+      if (out.status.deck_detected) {
+        if (pf.visible) ++res.frames_detected;
+        if (res.t_first_detection_s < 0) res.t_first_detection_s = pf.t_exposure_s;
+      }
+      if (out.status.trigger != TriggerSource::kNone && res.t_trigger_s < 0) {
+        res.t_trigger_s = out.status.t_trigger_s;
+        res.trigger = out.status.trigger;
+      }
+      cmd_queue.push_back({t_out + latency, out.setpoint});
+      if (out.gimbal.valid) gimbal_queue.emplace_back(t_out, out.gimbal.angles_rad.pitch_rad);
+      busy_until = t_out;
+      state = out.status.state;
+      if (obs && obs->on_frame) {
+        FrameRecord fr;
+        fr.t_s = pf.t_exposure_s;
+        fr.t_exposure_s = pf.t_exposure_s;
+        fr.image = &frame;
+        fr.track = out.track;
+        fr.servo_ok = out.servo_ok;
+        fr.mission = out.mission;
+        fr.gimbal_pitch_rad = pf.gimbal_pitch_rad;
+        fr.height_above_deck_m = pf.height_above_deck_m;
+        fr.uav_in_deck_m = pf.uav_in_deck_m;
+        fr.v_rel_w_m_s = pf.v_rel_w_m_s;
+        fr.servo = out.servo;
+        fr.roll_rad = pf.roll_rad;
+        fr.pitch_rad = pf.pitch_rad;
+        fr.gimbal_joints = pf.joints;
+        obs->on_frame(fr);
+      }
+      if (state == MissionState::kAbort) {
+        res.outcome = Outcome::kAborted;
+        res.abort_reason = out.status.abort_reason;
+        res.detail = ToString(out.status.abort_reason);
+        res.final_state = state;
+        res.t_end_s = t_out;
+        break;
+      }
+      if (state == MissionState::kDone && t_done < 0) t_done = t_out;
+      res.final_state = state;
+    }
+    if (res.outcome == Outcome::kAborted) break;
+
+    // ---- wind at the UAV ----
+    VehicleEnvironment env;
+    if (P.wind.Any()) {
+      Eigen::Vector3d w = wind.mean_w_m_s;
+      if (turbulent) {
+        const double alt = std::max(-p[2], P.wind.min_altitude_m);
+        const DrydenScales ds = LowAltitudeDryden(alt, w20);
+        const double airspeed = std::max((v - wind.mean_w_m_s).norm(), P.wind.min_airspeed_m_s);
+        std::array<double, DrydenFilter::kNormalsPerStep> n{};
+        for (double& z : n) z = turb_rng.Normal();
+        const Eigen::Vector3d uvw = dryden.Step(ds, airspeed, dt, n);
+        w += uvw[0] * wind_u_axis + uvw[1] * wind_v_axis + Eigen::Vector3d(0.0, 0.0, uvw[2]);
+      }
+      for (const Gust& g : wind.gusts) w += g.At(t);
+      env.wind_w_m_s = w;
+    }
     if (obs && obs->on_sample && step % std::max(1, obs->sample_every) == 0) {
-      obs->on_sample(TraceSample{t, p, deck_w, mission.state()});
+      TraceSample ts;
+      ts.t_s = t;
+      ts.uav_w = p;
+      ts.deck_w = deck_w;
+      ts.state = state;
+      ts.roll_rad = roll;
+      ts.pitch_rad = pitch;
+      ts.wind_w_m_s = env.wind_w_m_s;
+      ts.truck_speed_m_s = truck.speed_m_s();
+      obs->on_sample(ts);
     }
 
-    // ---- actuators: queued commands, gimbal slew, UAV dynamics ----
+    // ---- actuators: queued commands, gimbal, vehicle ----
     while (!cmd_queue.empty() && cmd_queue.front().t_s <= t + 1e-12) {
-      cmd = cmd_queue.front();
+      cmd = cmd_queue.front().sp;
       cmd_queue.pop_front();
     }
     while (!gimbal_queue.empty() && gimbal_queue.front().first <= t + 1e-12) {
-      pitch_sp = gimbal_queue.front().second;
+      gimbal.SetSetpoint(gimbal_queue.front().second);
       gimbal_queue.pop_front();
     }
+    gimbal.Step(dt, roll, pitch, x.yaw_rad);
     {
-      const double step_max = P.gimbal.max_rate_rad_s * dt;
-      const double dp = std::clamp(pitch_sp - pitch, -step_max, step_max);
-      pitch += dp;
-      pitch_rate = dp / dt;
+      const Eigen::Vector3d q = R_w_truck.transpose() * (p - t_w_truck);
+      const bool over = std::abs(q[0]) <= 0.5 * L && std::abs(q[1]) <= 0.5 * W;
+      env.height_above_surface_m = (over ? -H : 0.0) - p[2];
     }
-    if (cmd.motors_off) {
-      v[2] += kGravity * dt;
-      yaw_rate = 0.0;
-    } else {
-      BodyVelocity bv;
-      bv.v_body_m_s = cmd.v_body;
-      bv.yaw_rate_rad_s = cmd.yaw_rate;
-      Saturate(P.uav.limits, &bv);
-      const Vec3 vc = Mul(Rz(yaw), bv.v_body_m_s);
-      double ax = (vc[0] - v[0]) / P.uav.tau_xy_s, ay = (vc[1] - v[1]) / P.uav.tau_xy_s;
-      const double an = std::hypot(ax, ay);
-      if (an > P.uav.max_accel_m_s2) {
-        ax *= P.uav.max_accel_m_s2 / an;
-        ay *= P.uav.max_accel_m_s2 / an;
-      }
-      v[0] += ax * dt;
-      v[1] += ay * dt;
-      v[2] += (vc[2] - v[2]) / P.uav.tau_z_s * dt;
-      yaw_rate += (bv.yaw_rate_rad_s - yaw_rate) / P.uav.tau_yaw_s * dt;
-    }
-    p = Add(p, Scale(v, dt));
-    yaw += yaw_rate * dt;
+    uav->Step(cmd, env, dt);
     const double walk = P.uav.odom_pos_walk_m_sqrt_s * std::sqrt(dt);
-    for (double& b : odom_bias) b += walk * noise.Normal();
-    // Truck: human-driver speed (OU process around the biased nominal speed).
-    ou += -ou / P.truck.speed_variation_tau_s * dt +
-          (rnd ? P.truck.speed_variation * std::sqrt(2.0 * dt / P.truck.speed_variation_tau_s) *
-                     scen.Normal()
-               : 0.0);
-    truck_v = std::max(0.0, v_nom * (1.0 + speed_bias + ou));
-    truck_s += truck_v * dt;
-    speed_sum += truck_v;
+    for (int i = 0; i < 3; ++i) odom_bias[i] += walk * noise.Normal();
+    truck.Step(t, dt, rnd ? scen.Normal() : 0.0);
+    speed_sum += truck.speed_m_s();
     ++steps_done;
 
     // ---- contact ----
-    const Pose3 T2 = truck_pose(truck_s);
-    const Vec3 q = MulT(T2.R, Sub(p, T2.t));
+    const VehicleState& x2 = uav->state();
+    const Eigen::Vector2d rp2 = RollPitchOf(x2.q_w_body);
+    const Eigen::Matrix3d R2 = internal::RotZYX(x2.yaw_rad, rp2[1], rp2[0]);
+    truck.Pose(&R_w_truck, &t_w_truck);
+    const Eigen::Vector3d q = R_w_truck.transpose() * (x2.p_w_m - t_w_truck);
     const bool inside = std::abs(q[0]) <= 0.5 * L && std::abs(q[1]) <= 0.5 * W;
-    const double legs_z = p[2] + P.uav.legs_below_body_m;
+    const double legs_z = lowest_leg_z(R2, x2.p_w_m);
     const double surface = inside ? -H : 0.0;
     if (legs_z >= surface) {
       res.t_end_s = t + dt;
-      const Vec3 dq{q[0] - deck_x, q[1], 0.0};
-      res.touchdown_dx_m = dq[0];
-      res.touchdown_dy_m = dq[1];
-      res.touchdown_error_m = std::hypot(dq[0], dq[1]);
-      const double psi2 = road.Heading(truck_s - 0.5 * L);
-      res.v_rel_horizontal_m_s =
-          std::hypot(v[0] - truck_v * std::cos(psi2), v[1] - truck_v * std::sin(psi2));
-      res.v_rel_vertical_m_s = v[2];
+      const double dqx = q[0] - deck_x, dqy = q[1];
+      res.touchdown_dx_m = dqx;
+      res.touchdown_dy_m = dqy;
+      res.touchdown_error_m = std::hypot(dqx, dqy);
+      const Eigen::Vector3d vt = truck.Velocity();
+      res.v_rel_horizontal_m_s = std::hypot(x2.v_w_m_s[0] - vt[0], x2.v_w_m_s[1] - vt[1]);
+      res.v_rel_vertical_m_s = x2.v_w_m_s[2];
+      res.contact_roll_rad = rp2[0];
+      res.contact_pitch_rad = rp2[1];
+      res.contact_tilt_rad = std::acos(std::clamp(R2(2, 2), -1.0, 1.0));
       if (inside && prev_legs_z < -H) {
-        if (std::abs(dq[0]) <= half_side && std::abs(dq[1]) <= half_side) {
-          res.outcome = Outcome::kLanded;
-          res.detail = "deck";
+        if (std::abs(dqx) <= half_side && std::abs(dqy) <= half_side) {
+          const bool hard =
+              P.uav.gear_check && res.v_rel_vertical_m_s > P.uav.gear_max_vertical_m_s;
+          res.outcome = hard ? Outcome::kHard : Outcome::kLanded;
+          res.detail = hard ? "deck, too fast" : "deck";
           if (res.t_first_detection_s >= 0)
             res.time_to_land_s = res.t_end_s - res.t_first_detection_s;
         } else {

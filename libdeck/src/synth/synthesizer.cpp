@@ -8,6 +8,8 @@
 #include <fstream>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,7 +20,14 @@ namespace {
 
 using internal::Mix;
 using internal::Rng;
-using Vec3 = std::array<double, 3>;
+using Vec3 = Eigen::Vector3d;
+
+// HomographyFromPose with Eigen vectors (its public signature takes std::array).
+Homography HomographyOf(double fx, double fy, double cx, double cy, const Vec3& r1, const Vec3& r2,
+                        const Vec3& t) {
+  return HomographyFromPose(fx, fy, cx, cy, {r1[0], r1[1], r1[2]}, {r2[0], r2[1], r2[2]},
+                            {t[0], t[1], t[2]});
+}
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
@@ -26,17 +35,6 @@ constexpr double kDeg = kPi / 180.0;
 bool Fail(std::string* why, const std::string& msg) {
   if (why) *why = msg;
   return false;
-}
-
-Vec3 Cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 Normalized(const Vec3& a) {
-  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
-Vec3 Lin(double a, const Vec3& u, double b, const Vec3& v) {
-  return {a * u[0] + b * v[0], a * u[1] + b * v[1], a * u[2] + b * v[2]};
 }
 
 // ---- background -------------------------------------------------------------------------------
@@ -232,18 +230,18 @@ bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, 
       u = rng.Uniform(r_px, W - 1 - r_px);
       v = rng.Uniform(r_px, Hh - 1 - r_px);
     }
-    const Vec3 ray = Normalized({(u - k.cx) / k.f, (v - k.cy) / k.f, 1.0});
+    const Vec3 ray = Vec3((u - k.cx) / k.f, (v - k.cy) / k.f, 1.0).normalized();
     const double d = k.f * radius_m / r_px;
-    const Vec3 P = Lin(d, ray, 0, ray);
-    const Vec3 n0 = {-ray[0], -ray[1], -ray[2]};
-    const Vec3 a1 = Normalized(Cross(ray, {0, 1, 0}));
-    const Vec3 a2 = Cross(ray, a1);
-    const Vec3 axis = Lin(std::cos(phi), a1, std::sin(phi), a2);
-    const Vec3 n = Lin(std::cos(tilt), n0, std::sin(tilt), Cross(axis, n0));
-    const Vec3 b2 = Cross(n, axis);
-    const Vec3 e1 = Lin(std::cos(psi), axis, std::sin(psi), b2);
-    const Vec3 e2 = Cross(n, e1);
-    const Homography h = HomographyFromPose(k.f, k.f, k.cx, k.cy, e1, e2, P);
+    const Vec3 P = d * ray + 0.0 * ray;
+    const Vec3 n0 = -ray;
+    const Vec3 a1 = ray.cross(Vec3(0, 1, 0)).normalized();
+    const Vec3 a2 = ray.cross(a1);
+    const Vec3 axis = std::cos(phi) * a1 + std::sin(phi) * a2;
+    const Vec3 n = std::cos(tilt) * n0 + std::sin(tilt) * axis.cross(n0);
+    const Vec3 b2 = n.cross(axis);
+    const Vec3 e1 = std::cos(psi) * axis + std::sin(psi) * b2;
+    const Vec3 e2 = n.cross(e1);
+    const Homography h = HomographyOf(k.f, k.f, k.cx, k.cy, e1, e2, P);
     Ellipse e;
     if (!ProjectCircle(h, radius_m, &e)) continue;
     if (e.b < 3.0) continue;
@@ -508,31 +506,30 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
     const double s = p.frames > 1 ? static_cast<double>(index) / (p.frames - 1) : 0.0;
     const double h = c.start_distance_m * std::pow(c.end_distance_m / c.start_distance_m, s);
     const double ofs = off_mag * std::pow(1 - s, 1.5);
-    const Vec3 C = {ofs * std::cos(off_dir) + sway * std::sin(5 * s + ph1),
-                    ofs * std::sin(off_dir) + sway * std::sin(7 * s + ph2), h};
+    const Vec3 C(ofs * std::cos(off_dir) + sway * std::sin(5 * s + ph1),
+                 ofs * std::sin(off_dir) + sway * std::sin(7 * s + ph2), h);
     const double yaw = yaw0 + yaw_rate * s;
     const double ax = c.max_tilt_deg * kDeg * std::sin(9 * s + ph1);
     const double ay = c.max_tilt_deg * kDeg * std::sin(11 * s + ph2);
     // Camera axes in the deck frame (z up): level camera looking down, then the wobble.
-    Vec3 cx = {std::cos(yaw), std::sin(yaw), 0}, cy = {std::sin(yaw), -std::cos(yaw), 0},
-         cz = {0, 0, -1};
+    Vec3 cx(std::cos(yaw), std::sin(yaw), 0), cy(std::sin(yaw), -std::cos(yaw), 0), cz(0, 0, -1);
     {  // rotate about camera x by ax, then about camera y by ay
-      const Vec3 cy1 = Lin(std::cos(ax), cy, std::sin(ax), cz);
-      const Vec3 cz1 = Lin(-std::sin(ax), cy, std::cos(ax), cz);
-      const Vec3 cx2 = Lin(std::cos(ay), cx, -std::sin(ay), cz1);
-      const Vec3 cz2 = Lin(std::sin(ay), cx, std::cos(ay), cz1);
+      const Vec3 cy1 = std::cos(ax) * cy + std::sin(ax) * cz;
+      const Vec3 cz1 = -std::sin(ax) * cy + std::cos(ax) * cz;
+      const Vec3 cx2 = std::cos(ay) * cx + -std::sin(ay) * cz1;
+      const Vec3 cz2 = std::sin(ay) * cx + std::cos(ay) * cz1;
       cx = cx2, cy = cy1, cz = cz2;
     }
-    // Deck point X -> camera: (cx.(X-C), cy.(X-C), cz.(X-C)).
-    const Vec3 r1 = {cx[0], cy[0], cz[0]}, r2 = {cx[1], cy[1], cz[1]};
-    auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-    const Vec3 t = {-dot(cx, C), -dot(cy, C), -dot(cz, C)};
+    // Deck point X -> camera: (cx.(X-C), cy.(X-C), cz.(X-C)), i.e. R_cam_deck has the camera
+    // axes as rows.
+    const Vec3 r1(cx[0], cy[0], cz[0]), r2(cx[1], cy[1], cz[1]);
+    const Vec3 t(-cx.dot(C), -cy.dot(C), -cz.dot(C));
     const Pinhole k = MakePinhole(p);
-    const Homography Hd = HomographyFromPose(k.f, k.f, k.cx, k.cy, r1, r2, t);
+    const Homography Hd = HomographyOf(k.f, k.f, k.cx, k.cy, r1, r2, t);
     // Ground plane z = -deck_height, textured: texture px (i, j) -> ground metres.
-    const Vec3 r3 = {cx[2], cy[2], cz[2]};
-    const Vec3 tg = Lin(1.0, t, -c.deck_height_m, r3);
-    const Homography Hg = HomographyFromPose(k.f, k.f, k.cx, k.cy, r1, r2, tg);
+    const Vec3 r3(cx[2], cy[2], cz[2]);
+    const Vec3 tg = 1.0 * t + -c.deck_height_m * r3;
+    const Homography Hg = HomographyOf(k.f, k.f, k.cx, k.cy, r1, r2, tg);
     const double half = 0.5 * kTex * kTexM;
     cv::Matx33d A(kTexM, 0, -half, 0, kTexM, -half, 0, 0, 1);
     cv::Matx33d G(Hg[0], Hg[1], Hg[2], Hg[3], Hg[4], Hg[5], Hg[6], Hg[7], Hg[8]);
@@ -540,8 +537,7 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
                         cv::BORDER_REFLECT);
     if (look.roof) FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img);
     RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage);
-    FillTruth(p, Hd, look.spec.ring_outer_radius_m,
-              std::sqrt(C[0] * C[0] + C[1] * C[1] + C[2] * C[2]), look.thin, &out->truth);
+    FillTruth(p, Hd, look.spec.ring_outer_radius_m, C.norm(), look.thin, &out->truth);
     out->truth.has_target = cv::countNonZero(out->deck_coverage) > 0;
   }
 

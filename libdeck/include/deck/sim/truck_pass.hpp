@@ -1,84 +1,77 @@
 /// \file
 /// \brief Seeded closed-loop truck-pass simulation: a UAV hovering over a road lands on the
-/// MBZIRC deck of a passing truck, running the real pipeline on rendered frames
-/// (tracker -> IBVS + gimbal law -> mission -> velocity-controlled quadrotor).
+/// MBZIRC deck of a passing truck, running the pipeline under test on rendered frames.
+///
+/// The simulator's parts, each in its own header, stepped by a short loop (truck_pass.cpp):
+///   - world (deck/sim/world.hpp): road, truck with driver events, wind and turbulence;
+///   - vehicle (deck/sim/vehicle_model.hpp, vehicles.hpp): a `VehicleModel`, by default the
+///     rigid-body quadrotor with PX4-like inner loops, or the first simulator's kinematic UAV;
+///   - sensors (deck/sim/sensors.hpp): camera timing and image effects (the renderer is
+///     internal), gimbal, lasers, odometry;
+///   - the pipeline under test (deck/sim/pipeline.hpp): an `OnboardPipeline`, by default the
+///     paper's tracker -> IBVS + gimbal law -> mission.
 ///
 /// World frame `w` ("road frame"): origin on the road centreline under the UAV's hover point,
 /// x along the truck's direction of travel there, y to the right, z down (NED-like), metres.
-/// The ground is the plane z = 0; the deck lies at z = -truck.height_m. The UAV is kinematic
-/// (velocity-controlled, levelled attitude), so the body control frame is the world frame
-/// turned by the yaw (deck/servo/frames.hpp).
+/// The ground is the plane z = 0; the deck lies at z = -truck.height_m. Body frame FRD.
 ///
 /// What the pipeline sees: rendered 8-bit frames, gimbal encoder angles, three laser ranges,
-/// odometry (GPS/IMU-grade noise) and the *nominal* truck speed with the road direction
-/// (known a priori, as in the paper). No ground truth enters the loop; it is used only to
-/// score the run. A run depends only on (params, seed): the processing delay is modelled
-/// (`PipelineParams::processing_delay_s`) unless `use_measured_delay` is set.
+/// odometry (GPS/IMU-grade noise, with attitude and body rates) and the *nominal* truck speed
+/// with the road direction (known a priori, as in the paper). No ground truth enters the
+/// loop; it is used only to score the run. A run depends only on (params, seed): the
+/// processing delay is modelled (`PipelineParams::processing_delay_s`) unless
+/// `use_measured_delay` is set.
 ///
 /// \code
-///   deck::sim::ScenarioParams p;              // 15 km/h, straight road, paper-like set-up
-///   p.truck.speed_kmh = 30.0;
+///   deck::sim::ScenarioParams p = deck::sim::ScenarioParams::ForSpeed(30.0);  // quadrotor
+///   p.wind.mean_m_s = 5.0;
+///   p.wind.turbulence = deck::sim::Turbulence::kModerate;
 ///   std::string why;
 ///   if (!p.IsValid(&why)) { /* report why */ }
 ///   deck::sim::RunResult r = deck::sim::RunTruckPass(p, /*seed=*/7);
 ///   if (r.outcome == deck::sim::Outcome::kLanded) printf("%.2f m\n", r.touchdown_error_m);
 ///   std::vector<deck::sim::RunResult> all = deck::sim::RunMonteCarlo(p, 1, 200, /*jobs=*/2);
 ///   deck::sim::MonteCarloSummary s = deck::sim::Summarize(all);
+///   deck::sim::ScenarioParams old = deck::sim::ScenarioParams::ForSpeed(30.0);
+///   old.DisableNewEffects();                  // the first simulator, bit for bit
 /// \endcode
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#include <Eigen/Core>
 
 #include "deck/core/camera.hpp"
 #include "deck/mission/lasers.hpp"
 #include "deck/mission/mission.hpp"
 #include "deck/servo/gimbal.hpp"
 #include "deck/servo/ibvs.hpp"
+#include "deck/sim/pipeline.hpp"
+#include "deck/sim/sensors.hpp"
+#include "deck/sim/vehicle_model.hpp"
+#include "deck/sim/vehicles.hpp"
+#include "deck/sim/world.hpp"
 #include "deck/synth/deck_pattern_render.hpp"
 #include "deck/track/deck_tracker.hpp"
 
 namespace deck::sim {
 
-/// The road: 3 m wide (paper), straight or a constant-curvature arc.
-struct RoadParams {
-  double width_m = 3.0;  ///< asphalt width, m, > 0
-  /// Curvature of the centreline, 1/m, |k| <= 0.02; 0 = straight, 0.005 = a gentle curve of
-  /// 200 m radius (positive turns right). The feed-forward uses the road tangent at the UAV.
-  double curvature_1_m = 0.0;
-  bool IsValid(std::string* why) const;
-};
-
-/// The truck (Toro-like utility vehicle) with the deck on its rear.
-struct TruckParams {
-  double speed_kmh = 15.0;  ///< nominal speed, known to the UAV, km/h, (0, 100]
-  /// Human driver: per-run mean offset, uniform in +-speed_bias (fraction of the nominal).
-  double speed_bias = 0.03;
-  /// Human driver: Ornstein-Uhlenbeck speed fluctuation, std-dev as a fraction, >= 0 ...
-  double speed_variation = 0.04;
-  double speed_variation_tau_s = 2.0;  ///< ... and its correlation time, s, > 0
-  double length_m = 3.0;               ///< body length, m, > deck side
-  double width_m = 1.5;                ///< body width, m (paper: 1.5)
-  double height_m = 1.5;               ///< deck height above the ground, m (paper: 1.5)
-  double deck_from_front_m = 2.2;      ///< deck centre behind the front of the body, m
-  double lateral_offset_max_m = 0.25;  ///< lane offset of the truck, uniform +-, m, >= 0
-  /// The truck's front passes under the hover point this long after the start, s, > 0 ...
-  double lead_time_s = 1.5;
-  double lead_time_jitter_s = 0.3;  ///< ... +- this (uniform), s, >= 0
-  bool IsValid(std::string* why) const;
-};
-
-/// Velocity-controlled quadrotor (DJI Matrice 100-like) and its odometry.
+/// The UAV (DJI Matrice 100-like): start, limits, legs, odometry, and the kinematic model's
+/// response (the quadrotor's own parameters are in `ScenarioParams::quadrotor`).
 struct UavParams {
-  double tau_xy_s = 0.35;                  ///< first-order horizontal velocity response, s, > 0
-  double tau_z_s = 0.25;                   ///< vertical, s, > 0
-  double tau_yaw_s = 0.2;                  ///< yaw rate, s, > 0
-  double max_accel_m_s2 = 6.0;             ///< horizontal acceleration limit, m/s^2, > 0
+  // --- kinematic model (VehicleKind::kKinematic) ---
+  double tau_xy_s = 0.35;       ///< first-order horizontal velocity response, s, > 0
+  double tau_z_s = 0.25;        ///< vertical, s, > 0
+  double tau_yaw_s = 0.2;       ///< yaw rate, s, > 0
+  double max_accel_m_s2 = 6.0;  ///< horizontal acceleration limit, m/s^2, > 0
+  // --- both models ---
   double command_latency_s = 0.05;         ///< command to actuation, s, >= 0 ...
   double command_latency_jitter_s = 0.02;  ///< ... + uniform [0, this) per run, s, >= 0
   /// Paper Table 1: 17 m/s horizontal, 4 m/s vertical (the flight controller's limits).
@@ -89,93 +82,27 @@ struct UavParams {
   double yaw_offset_max_rad = 0.05;      ///< initial yaw off the road direction, uniform +-
   double legs_below_body_m = 0.15;       ///< bottom of the legs below the body origin, m, > 0
   // --- odometry (GPS + IMU fusion) ---
-  double odom_pos_noise_m = 0.05;        ///< white position noise, m, >= 0
-  double odom_pos_walk_m_sqrt_s = 0.05;  ///< position bias random walk, m/sqrt(s), >= 0
-  double odom_yaw_noise_rad = 0.01;      ///< white yaw noise, rad, >= 0
-  double odom_yaw_bias_max_rad = 0.02;   ///< constant yaw bias, uniform +-, rad, >= 0
+  double odom_pos_noise_m = 0.05;          ///< white position noise, m, >= 0
+  double odom_pos_walk_m_sqrt_s = 0.05;    ///< position bias random walk, m/sqrt(s), >= 0
+  double odom_yaw_noise_rad = 0.01;        ///< white yaw noise, rad, >= 0
+  double odom_yaw_bias_max_rad = 0.02;     ///< constant yaw bias, uniform +-, rad, >= 0
+  double odom_attitude_noise_rad = 0.003;  ///< white roll/pitch noise (IMU), rad, >= 0
+  double odom_gyro_noise_rad_s = 0.005;    ///< white body-rate noise, rad/s, >= 0
+  // --- landing gear ---
+  /// A deck contact faster than this (vertical, relative to the deck) is "hard", not
+  /// "landed", m/s, > 0 (typical small-UAV gear: 1 m/s) ...
+  double gear_max_vertical_m_s = 1.0;
+  bool gear_check = true;  ///< ... unless this is false (the first simulator's scoring)
   bool IsValid(std::string* why) const;
-};
-
-/// Stabilised pitch gimbal (Zenmuse X3-like), roll and yaw held at 0.
-struct GimbalSimParams {
-  double max_rate_rad_s = 2.0;       ///< slew-rate limit of the pitch axis, rad/s, > 0
-  double hover_pitch_rad = -1.5;     ///< pitch while hovering (nearly straight down), rad
-  double encoder_noise_rad = 0.002;  ///< noise on the reported angle, rad, >= 0
-  /// Camera centre in the body frame, m (also given to the IBVS as t_body_cam_m).
-  std::array<double, 3> t_body_cam_m{0.10, 0.0, 0.10};
-  bool IsValid(std::string* why) const;
-};
-
-/// Three SF30-like point lasers at the body origin: nadir and +-side_angle about body x.
-struct LaserSimParams {
-  double rate_hz = 100.0;             ///< sample rate, Hz, (0, 1000]
-  double side_angle_rad = 0.5236;     ///< outward skew of the side lasers (paper: ~30 deg)
-  double noise_m = 0.02;              ///< range noise std-dev, m, >= 0
-  double dropout_probability = 0.01;  ///< reading lost (NaN), [0, 1)
-  double max_range_m = 100.0;         ///< no return beyond, m, > 0
-  bool IsValid(std::string* why) const;
-};
-
-/// The onboard camera and the image effects (each randomised per run within its range).
-struct CameraSimParams {
-  CameraIntrinsics K{380.0, 380.0, 320.0, 180.0, 640, 360};  ///< 640x360, ~80 deg HFOV
-  double fps = 30.0;                                         ///< frame rate, Hz, (0, 240]
-  double exposure_s = 0.008;  ///< exposure for motion blur, s, >= 0 (0 = no motion blur)
-  double noise_sigma_min = 1.0, noise_sigma_max = 4.0;      ///< grey levels, 0 <= min <= max
-  double illumination_min = 0.65, illumination_max = 1.25;  ///< global gain range, > 0
-  double illumination_drift = 0.06;  ///< slow (cloud) gain oscillation amplitude, [0, 0.5]
-  /// Sun glare: with this probability a run has a glossy deck; the sun's specular
-  /// reflection adds a bright blob (up to glare_max_level grey levels) where it falls.
-  double glare_probability = 0.5;
-  double glare_max_level = 180.0;
-  bool shadow = true;                 ///< draw the UAV's shadow
-  int jpeg_quality = 85;              ///< JPEG round trip quality, [1, 100]; 0 = no JPEG
-  int deck_supersample = 2;           ///< RenderDeck samples per pixel per axis, [1, 8]
-  bool apriltag_placeholder = false;  ///< a grey square in the deck centre
-  bool IsValid(std::string* why) const;
-};
-
-/// How the gimbal is driven during the servo phase.
-enum class GimbalMode {
-  /// Paper: the pitch law (Eq. 3) keeps the deck centred in every state. The horizontal
-  /// offset then lives in the gimbal angle, which the constant-L IBVS only corrects along
-  /// the line of sight (the UAV trails the deck; see docs/sim.md).
-  kTrackAlways,
-  /// The law acquires and follows the deck (HOVER, CATCH_UP, and SERVO while chasing);
-  /// once in SERVO with the nadir laser on the vehicle
-  /// (`PipelineParams::gimbal_fix_above_ground_m`) the gimbal slews to the IBVS landing pitch
-  /// and stays there, so the image error carries the horizontal offset.
-  kFixedInServo,
-};
-
-/// The pipeline under test and its timing model.
-struct PipelineParams {
-  GimbalMode gimbal_mode = GimbalMode::kFixedInServo;
-  /// kFixedInServo: "over the vehicle" when the nadir range is this much shorter than the
-  /// odometry altitude, m, > 0.
-  double gimbal_fix_above_ground_m = 0.8;
-  /// Use deck::DeckTracker (ROI, coasting); false: DeckDetector per frame.
-  bool use_tracker = true;
-  DeckTrackerParams tracker;
-  /// IBVS; deck_radius_m and t_body_cam_m are overwritten from the deck spec and gimbal.
-  IbvsParams ibvs;
-  GimbalParams gimbal;
-  MissionParams mission;
-  LaserParams lasers;
-  /// Feed the servo with the tracker's coasted predictions too (not only fresh detections).
-  bool servo_on_prediction = false;
-  /// Modelled processing time per frame, s, [0, 1): the frame's outputs act this long after
-  /// it was taken; frames arriving while busy are skipped.
-  double processing_delay_s = 0.025;
-  double processing_delay_jitter_s = 0.01;  ///< + uniform [0, this) per frame, s, >= 0
-  /// Use the measured wall time of tracker + servo instead (non-deterministic!).
-  bool use_measured_delay = false;
-  bool IsValid(std::string* why) const;
+  KinematicParams Kinematic() const;  ///< the kinematic model's parameters
 };
 
 struct ScenarioParams {
   RoadParams road;
-  TruckParams truck;
+  TruckParams truck;  ///< includes the driver events (truck.events)
+  WindParams wind;
+  VehicleKind vehicle = VehicleKind::kQuadrotor;
+  QuadrotorParams quadrotor;  ///< VehicleKind::kQuadrotor (limits set from uav.limits)
   UavParams uav;
   GimbalSimParams gimbal;
   LaserSimParams lasers;
@@ -193,6 +120,10 @@ struct ScenarioParams {
   /// Default() at `speed_kmh`, with the trigger the paper suggests for that speed: the
   /// lasers (on the cab) from 10 km/h up, the deck seen by the camera below that.
   static ScenarioParams ForSpeed(double speed_kmh);
+  /// Switches off every effect added after the first simulator: kinematic vehicle, no camera
+  /// latency or frame drops, gimbal without lag, no IMU attitude noise, no "hard" outcome,
+  /// no wind, no truck events. Results are then bit-identical to the first simulator's.
+  ScenarioParams& DisableNewEffects();
   bool IsValid(std::string* why) const;
 };
 
@@ -201,6 +132,9 @@ enum class Outcome {
   kAborted,  ///< the mission aborted (see abort_reason)
   kMissed,   ///< contact elsewhere: truck roof off the deck, truck side, ground
   kTimeout,  ///< nothing happened before max_time_s
+  /// On the deck square but faster than the landing gear allows
+  /// (UavParams::gear_max_vertical_m_s).
+  kHard,
 };
 const char* ToString(Outcome o);
 
@@ -215,27 +149,43 @@ struct RunResult {
   double t_trigger_s = -1.0;          ///< mission trigger time, s (-1: none)
   double t_first_detection_s = -1.0;  ///< first frame with a detection, s (-1: none)
   double t_end_s = 0.0;               ///< contact, abort or time-out, s
-  double time_to_land_s = -1.0;       ///< first detection to touchdown (landed only), s
+  double time_to_land_s = -1.0;       ///< first detection to touchdown (deck contacts only), s
   /// Touchdown: body origin relative to the deck centre in the deck frame (x forward), m.
   double touchdown_dx_m = 0.0, touchdown_dy_m = 0.0;
   double touchdown_error_m = -1.0;  ///< horizontal distance, m (contact only)
   /// UAV minus truck velocity at contact: horizontal norm, vertical (down +), m/s.
   double v_rel_horizontal_m_s = 0.0, v_rel_vertical_m_s = 0.0;
+  /// Attitude at contact: roll, pitch (z-y-x Euler) and tilt (angle of body z from the
+  /// vertical), rad.
+  double contact_roll_rad = 0.0, contact_pitch_rad = 0.0, contact_tilt_rad = 0.0;
   int frames = 0;               ///< frames processed
   int frames_skipped = 0;       ///< frames dropped while the pipeline was busy
+  int frames_dropped = 0;       ///< frames lost in transport (CameraSimParams drops)
   int frames_deck_visible = 0;  ///< processed frames with the ring centre in view
   int frames_detected = 0;      ///< ... of which the pipeline detected the deck
   double detection_rate = 0.0;  ///< frames_detected / frames_deck_visible
   double truck_speed_mean_m_s = 0.0;
-  double mean_pipeline_ms = 0.0;  ///< measured wall time of tracker + servo per frame
+  double mean_pipeline_ms = 0.0;  ///< measured wall time of the pipeline per frame
+  // --- the run's draws, for reports ---
+  std::string vehicle;          ///< VehicleModel::name()
+  std::string pipeline;         ///< OnboardPipeline::name()
+  double wind_speed_m_s = 0.0;  ///< mean wind drawn for the run
+  double wind_from_deg = 0.0;   ///< direction it comes from (0: from +x, 90: from +y)
+  Turbulence turbulence = Turbulence::kOff;
+  int gusts = 0;                  ///< discrete gusts drawn
+  double camera_latency_s = 0.0;  ///< the run's exposure-to-available latency (base)
+  std::vector<TruckEvent> truck_events;
 };
 
 /// One physics sample for plots (true states, world frame).
 struct TraceSample {
   double t_s = 0.0;
-  std::array<double, 3> uav_w{};
-  std::array<double, 3> deck_w{};  ///< deck centre
+  Eigen::Vector3d uav_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d deck_w = Eigen::Vector3d::Zero();  ///< deck centre
   MissionState state = MissionState::kHover;
+  double roll_rad = 0.0, pitch_rad = 0.0;                ///< UAV attitude
+  Eigen::Vector3d wind_w_m_s = Eigen::Vector3d::Zero();  ///< air velocity at the UAV
+  double truck_speed_m_s = 0.0;
 };
 
 /// One processed frame for videos.
@@ -246,10 +196,13 @@ struct FrameRecord {
   bool servo_ok = false;
   MissionOutput mission;
   double gimbal_pitch_rad = 0.0;
-  double height_above_deck_m = 0.0;       ///< truth, for the overlay only
-  std::array<double, 3> uav_in_deck_m{};  ///< truth: body origin in the deck frame, m
-  std::array<double, 3> v_rel_w_m_s{};    ///< truth: UAV minus truck velocity, world, m/s
-  ServoCommand servo;                     ///< this frame's servo output (when servo_ok)
+  double height_above_deck_m = 0.0;                         ///< truth, for the overlay only
+  Eigen::Vector3d uav_in_deck_m = Eigen::Vector3d::Zero();  ///< truth: body in the deck frame
+  Eigen::Vector3d v_rel_w_m_s = Eigen::Vector3d::Zero();    ///< truth: UAV minus truck, m/s
+  ServoCommand servo;                      ///< this frame's servo output (when servo_ok)
+  double roll_rad = 0.0, pitch_rad = 0.0;  ///< truth: UAV attitude at exposure
+  GimbalAngles gimbal_joints;              ///< truth: gimbal joints at exposure
+  double t_exposure_s = 0.0;               ///< the frame's exposure (t_s: processed)
 };
 
 /// Optional observer of a run (e.g. to record a trajectory or a video).
@@ -259,16 +212,30 @@ struct RunObserver {
   std::function<void(const FrameRecord&)> on_frame;  ///< every processed frame
 };
 
+/// Replaceable parts of a run. Empty factories give the defaults: the vehicle named by
+/// ScenarioParams::vehicle and the PaperPipeline with ScenarioParams::pipeline.
+struct RunPlugins {
+  std::function<std::unique_ptr<VehicleModel>()> vehicle;
+  PipelineFactory pipeline;
+};
+
+/// The default vehicle of `params` (kinematic or quadrotor).
+std::unique_ptr<VehicleModel> MakeVehicle(const ScenarioParams& params);
+/// What the pipeline knows before the run, from `params`.
+PipelineSetup MakePipelineSetup(const ScenarioParams& params);
+
 /// Runs one truck pass. Never throws for valid params (DECK_ENSURE on invalid ones).
 RunResult RunTruckPass(const ScenarioParams& params, std::uint64_t seed,
-                       const RunObserver* observer = nullptr);
+                       const RunObserver* observer = nullptr, const RunPlugins* plugins = nullptr);
 
 /// Runs seeds first_seed .. first_seed + runs - 1 on `jobs` threads (one pipeline per
 /// thread). Results are in seed order and identical for any `jobs`. `progress` (optional)
-/// is called from worker threads with the number of finished runs.
+/// is called from worker threads with the number of finished runs. The plugins' factories
+/// are called once per run, from the worker threads.
 std::vector<RunResult> RunMonteCarlo(const ScenarioParams& params, std::uint64_t first_seed,
                                      int runs, int jobs,
-                                     const std::function<void(int)>& progress = {});
+                                     const std::function<void(int)>& progress = {},
+                                     const RunPlugins* plugins = nullptr);
 
 struct Quantiles {
   int n = 0;
@@ -279,11 +246,14 @@ Quantiles ComputeQuantiles(std::vector<double> v);
 
 struct MonteCarloSummary {
   int runs = 0;
-  int landed = 0, aborted = 0, missed = 0, timeout = 0;
-  double landed_rate = 0.0;
-  Quantiles time_to_land_s;                            ///< landed runs
-  Quantiles touchdown_error_m;                         ///< landed runs
-  Quantiles v_rel_horizontal_m_s, v_rel_vertical_m_s;  ///< landed runs
+  int landed = 0, aborted = 0, missed = 0, timeout = 0, hard = 0;
+  double landed_rate = 0.0;   ///< landed (soft) / runs
+  double on_deck_rate = 0.0;  ///< (landed + hard) / runs: on the deck at any speed
+  /// Vertical speed at a deck contact (landed and hard runs), m/s.
+  Quantiles contact_v_vertical_m_s;
+  Quantiles time_to_land_s;                            ///< deck contacts (landed + hard)
+  Quantiles touchdown_error_m;                         ///< deck contacts
+  Quantiles v_rel_horizontal_m_s, v_rel_vertical_m_s;  ///< deck contacts
   Quantiles detection_rate;                            ///< all runs with a visible deck
   /// Counts per "outcome: detail" (e.g. "aborted: target lost"), sorted by key.
   std::vector<std::pair<std::string, int>> by_detail;

@@ -23,6 +23,7 @@
 /// \endcode
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string_view>
 
@@ -37,6 +38,10 @@ struct VelocitySetpoint {
   Eigen::Vector3d v_control_m_s = Eigen::Vector3d::Zero();  ///< FRD levelled, m/s
   double yaw_rate_rad_s = 0.0;                              ///< about world z (down), rad/s
   bool motors_off = false;
+  /// Optional acceleration feed-forward in the same frame, m/s^2 (MAVLink
+  /// SET_POSITION_TARGET_LOCAL_NED afx/afy/afz). Models with a velocity controller add it to
+  /// their acceleration set-point; the kinematic model ignores it. Zero: none.
+  Eigen::Vector3d a_ff_control_m_s2 = Eigen::Vector3d::Zero();
 };
 
 /// What the world does to the vehicle at this step.
@@ -68,6 +73,17 @@ class VehicleModel {
   virtual const VehicleState& state() const = 0;
   /// A short name for reports ("kinematic", "quadrotor", ...).
   virtual std::string_view name() const = 0;
+  /// Collective thrust over weight (1 in hover), for traces; models without one return NaN.
+  virtual double thrust_over_weight() const { return std::numeric_limits<double>::quiet_NaN(); }
 };
+
+/// Roll and pitch (z-y-x Euler angles) of `q_w_body`, rad. Exactly 0 for a yaw-only quaternion.
+inline Eigen::Vector2d RollPitchOf(const Eigen::Quaterniond& q_w_body) {
+  const double w = q_w_body.w(), x = q_w_body.x(), y = q_w_body.y(), z = q_w_body.z();
+  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double sp = 2.0 * (w * y - z * x);
+  const double pitch = std::asin(sp > 1.0 ? 1.0 : (sp < -1.0 ? -1.0 : sp));
+  return {roll, pitch};
+}
 
 }  // namespace deck::sim
