@@ -95,6 +95,9 @@ endif()
 # --- sim (owned by the sim module) ---------------------------------------------------------
 # Closed-loop regression on three fixed seeds (about 15 s on two busy cores).
 deck_test(truck_pass LIBS deck::sim LABELS sim)
+deck_test(vehicles LIBS deck::sim LABELS sim)
+deck_test(world LIBS deck::sim LABELS sim)
+deck_test(sensors LIBS deck::sim LABELS sim)
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)

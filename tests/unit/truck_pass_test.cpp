@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -92,9 +93,11 @@ TEST(Summarize, CountsOutcomesAndDetails) {
   EXPECT_EQ(s.by_detail[0].first, "aborted: target lost");
 }
 
-// The closed loop at 15 km/h on fixed seeds: lands near the centre, fast, on every seed.
+// The first simulator (every later effect off) at 15 km/h on fixed seeds: lands near the
+// centre, fast, on every seed.
 TEST(TruckPass, FixedSeedsLandAndRepeat) {
-  const ScenarioParams p = ScenarioParams::Default();
+  ScenarioParams p = ScenarioParams::Default();
+  p.DisableNewEffects();
   const std::vector<RunResult> serial = deck::sim::RunMonteCarlo(p, 1, 3, 1);
   ASSERT_EQ(serial.size(), 3u);
   for (const RunResult& r : serial) {
@@ -122,6 +125,118 @@ TEST(TruckPass, NoTruckIsATimeout) {
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_EQ(r.frames_detected, 0);
   EXPECT_LT(r.t_trigger_s, 0.0);
+}
+
+// The realistic default (quadrotor) with wind, turbulence, gusts and truck events: the run
+// records the vehicle, the draws and the contact, and is the same for any number of threads.
+TEST(TruckPass, QuadrotorInWindWithEventsRepeatsAcrossThreads) {
+  ScenarioParams p = ScenarioParams::Default();
+  p.wind.mean_m_s = 5.0;
+  p.wind.turbulence = deck::sim::Turbulence::kModerate;
+  p.wind.gusts = true;
+  p.truck.events.enabled = true;
+  std::string why;
+  ASSERT_TRUE(p.IsValid(&why)) << why;
+  const std::vector<RunResult> one = deck::sim::RunMonteCarlo(p, 11, 2, 1);
+  const std::vector<RunResult> two = deck::sim::RunMonteCarlo(p, 11, 2, 2);
+  for (size_t i = 0; i < one.size(); ++i) {
+    SCOPED_TRACE("seed " + std::to_string(one[i].seed));
+    ExpectSameRun(one[i], two[i]);
+    EXPECT_DOUBLE_EQ(one[i].contact_tilt_rad, two[i].contact_tilt_rad);
+    EXPECT_EQ(one[i].vehicle, "quadrotor");
+    EXPECT_EQ(one[i].pipeline, "paper");
+    EXPECT_GE(one[i].wind_speed_m_s, 4.0);
+    EXPECT_LE(one[i].wind_speed_m_s, 6.0);
+    EXPECT_EQ(one[i].truck_events.size(), 2u);
+    EXPECT_GE(one[i].camera_latency_s, 0.03);
+    EXPECT_GT(one[i].frames, 30);
+    if (one[i].outcome == Outcome::kLanded || one[i].outcome == Outcome::kHard) {
+      EXPECT_EQ(one[i].outcome == Outcome::kHard,
+                one[i].v_rel_vertical_m_s > p.uav.gear_max_vertical_m_s);
+      EXPECT_GT(one[i].v_rel_vertical_m_s, 0.0);
+      EXPECT_LT(one[i].contact_tilt_rad, 0.6);
+    }
+  }
+}
+
+// A contact faster than the gear limit is "hard"; with the check off the same run lands.
+TEST(TruckPass, FastDeckContactIsHard) {
+  ScenarioParams p = ScenarioParams::Default();
+  p.uav.gear_max_vertical_m_s = 0.2;  // far below the paper's final descent
+  const RunResult hard = deck::sim::RunTruckPass(p, 2);
+  p.uav.gear_check = false;
+  const RunResult soft = deck::sim::RunTruckPass(p, 2);
+  ASSERT_TRUE(soft.outcome == Outcome::kLanded) << soft.detail;
+  EXPECT_EQ(hard.outcome, Outcome::kHard);
+  EXPECT_DOUBLE_EQ(hard.t_end_s, soft.t_end_s);  // the scoring changed, not the run
+  const deck::sim::MonteCarloSummary s = deck::sim::Summarize({hard, soft});
+  EXPECT_EQ(s.hard, 1);
+  EXPECT_EQ(s.landed, 1);
+  EXPECT_DOUBLE_EQ(s.on_deck_rate, 1.0);
+  EXPECT_EQ(s.contact_v_vertical_m_s.n, 2);
+}
+
+// The pipeline is a replaceable part: a probe that only hovers sees frames after the camera
+// latency, lasers at their rate, odometry with the IMU attitude, and the nominal truck speed;
+// the run times out (nothing else moves the UAV).
+class ProbePipeline : public deck::sim::OnboardPipeline {
+ public:
+  struct Seen {
+    int frames = 0, lasers = 0;
+    double min_latency = 1e9, max_latency = 0.0, max_decision_lag = 0.0;
+    double v_nominal = 0.0, max_abs_roll = 0.0;
+    bool ordered = true;
+  };
+  explicit ProbePipeline(Seen* seen) : seen_(seen) {}
+  void OnLaser(const deck::LaserReading& r) override {
+    ++seen_->lasers;
+    if (r.t_s < last_laser_) seen_->ordered = false;
+    last_laser_ = r.t_s;
+  }
+  deck::sim::PipelineOutput OnFrame(const deck::sim::CameraFrame& f,
+                                    const deck::sim::OnboardInput& in) override {
+    ++seen_->frames;
+    const double lat = in.t_available_s - f.t_exposure_s;
+    seen_->min_latency = std::min(seen_->min_latency, lat);
+    seen_->max_latency = std::max(seen_->max_latency, lat);
+    seen_->max_decision_lag = std::max(seen_->max_decision_lag, in.t_decision_s - in.t_available_s);
+    seen_->v_nominal = in.v_vehicle_nominal_w_m_s.norm();
+    seen_->max_abs_roll = std::max(seen_->max_abs_roll, std::abs(in.odometry.roll_rad));
+    EXPECT_EQ(f.image.width, 640);
+    EXPECT_NEAR(in.odometry.p_w_m.z(), -4.0, 0.6);
+    deck::sim::PipelineOutput out;
+    out.status.state = deck::MissionState::kHover;
+    return out;
+  }
+  std::string_view name() const override { return "probe"; }
+
+ private:
+  Seen* seen_;
+  double last_laser_ = -1.0;
+};
+
+TEST(TruckPass, PipelineIsReplaceable) {
+  ScenarioParams p = ScenarioParams::Default();
+  p.max_time_s = 2.0;
+  ProbePipeline::Seen seen;
+  deck::sim::RunPlugins plugins;
+  plugins.pipeline = [&seen](const deck::sim::PipelineSetup& setup) {
+    EXPECT_EQ(setup.K.width, 640);
+    EXPECT_GT(setup.deck.ring_outer_radius_m, 0.0);
+    return std::make_unique<ProbePipeline>(&seen);
+  };
+  const RunResult r = deck::sim::RunTruckPass(p, 3, nullptr, &plugins);
+  EXPECT_EQ(r.pipeline, "probe");
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_TRUE(seen.ordered);
+  EXPECT_NEAR(seen.lasers, 200, 2);
+  EXPECT_GT(seen.frames, 40);  // 30 Hz minus drops and busy frames
+  EXPECT_GE(seen.min_latency, p.camera.latency_min_s - 1e-9);
+  EXPECT_LE(seen.max_latency, p.camera.latency_max_s + p.camera.latency_jitter_s + 1.0 / 300.0);
+  EXPECT_NEAR(seen.v_nominal, p.truck.speed_kmh / 3.6, 1e-9);
+  EXPECT_GT(seen.max_decision_lag, 0.02);
+  EXPECT_LT(seen.max_abs_roll, 0.05);  // hovering level, IMU noise only
+  EXPECT_EQ(r.frames, seen.frames);
 }
 
 }  // namespace

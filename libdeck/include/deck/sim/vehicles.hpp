@@ -77,8 +77,9 @@ struct VelocityControllerParams {
   double max_tilt_rad = 0.6109;  ///< MPC_TILTMAX_AIR (35 deg), (0, pi/2)
   double thrust_min = 0.12;      ///< MPC_THR_MIN, fraction of the maximum thrust, [0, 1)
   double thrust_max = 1.0;       ///< MPC_THR_MAX, (thrust_min, 1]
-  /// Integrators are clamped to this acceleration, m/s^2, > 0.
-  double max_integrator_m_s2 = 4.0;
+  /// Integrators are clamped to this acceleration, m/s^2, > 0 (PX4 clamps the vertical one
+  /// to g and bounds the horizontal ones by anti-windup at the tilt limit, as here).
+  double max_integrator_m_s2 = 9.81;
   double yaw_p = 2.8;  ///< MC_YAW_P: yaw set-point (integrated yaw rate) tracking, 1/s, > 0
   bool IsValid(std::string* why) const;
 };
