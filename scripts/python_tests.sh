@@ -25,6 +25,8 @@ need=()
 "$VPY" -c "import pybind11" 2>/dev/null || need+=("pybind11>=2.12")
 "$VPY" -c "import numpy, pytest, nbclient, nbformat, ipykernel, matplotlib" 2>/dev/null ||
   need+=(numpy pytest nbclient nbformat ipykernel matplotlib)
+# RotorPy: the outside cross-check of the simulator's quadrotor (python/tests/test_rotorpy.py).
+"$VPY" -c "import rotorpy" 2>/dev/null || need+=("rotorpy==3.0.0")
 if ((${#need[@]})); then
   echo "== installing ${need[*]}"
   "$VPY" -m pip install -q --disable-pip-version-check "${need[@]}"

@@ -1,5 +1,8 @@
 // Bindings of deck/sim: the seeded closed-loop truck-pass simulator (params, one run with an
-// optional trace recorded in C++ and returned as numpy arrays, Monte Carlo, summary).
+// optional trace recorded in C++ and returned as numpy arrays, Monte Carlo, summary), and the
+// vehicle models with a trampoline so that a Python object (RotorPy) can be the vehicle.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -25,6 +28,8 @@ struct PyTrace {
   std::vector<double> t_s;
   std::vector<std::array<double, 3>> uav_w, deck_w;
   std::vector<int> state;
+  std::vector<double> roll_rad, pitch_rad, truck_speed_m_s;
+  std::vector<std::array<double, 3>> wind_w_m_s;
   // Processed frames.
   std::vector<double> frame_t_s, gimbal_pitch_rad, height_above_deck_m;
   std::vector<std::array<double, 3>> uav_in_deck_m, v_rel_w_m_s;
@@ -56,6 +61,10 @@ const std::vector<std::string> kTraceArrays = {"t_s",
                                                "uav_w",
                                                "deck_w",
                                                "state",
+                                               "roll_rad",
+                                               "pitch_rad",
+                                               "wind_w_m_s",
+                                               "truck_speed_m_s",
                                                "frame_t_s",
                                                "gimbal_pitch_rad",
                                                "height_above_deck_m",
@@ -70,6 +79,10 @@ py::array TraceArray(const PyTrace& t, const std::string& name) {
   if (name == "uav_w") return Vec3(t.uav_w);
   if (name == "deck_w") return Vec3(t.deck_w);
   if (name == "state") return VecT(t.state);
+  if (name == "roll_rad") return Vec(t.roll_rad);
+  if (name == "pitch_rad") return Vec(t.pitch_rad);
+  if (name == "wind_w_m_s") return Vec3(t.wind_w_m_s);
+  if (name == "truck_speed_m_s") return Vec(t.truck_speed_m_s);
   if (name == "frame_t_s") return Vec(t.frame_t_s);
   if (name == "gimbal_pitch_rad") return Vec(t.gimbal_pitch_rad);
   if (name == "height_above_deck_m") return Vec(t.height_above_deck_m);
@@ -83,9 +96,310 @@ py::array TraceArray(const PyTrace& t, const std::string& name) {
 
 void RequireRunArgs(const ScenarioParams& p) { RequireValid(p, "ScenarioParams"); }
 
+std::array<double, 3> A3(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+// Quaternions cross as (w, x, y, z).
+py::array_t<double> QuatOut(const Eigen::Quaterniond& q) {
+  py::array_t<double> out(4);
+  double* d = out.mutable_data();
+  d[0] = q.w(), d[1] = q.x(), d[2] = q.y(), d[3] = q.z();
+  return out;
+}
+Eigen::Quaterniond QuatIn(const std::vector<double>& v, const char* what) {
+  if (v.size() != 4) throw py::value_error(std::string(what) + " must be (w, x, y, z)");
+  Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
+  const double n = q.norm();
+  if (!(n > 0.5 && n < 2.0))
+    throw py::value_error(std::string(what) + " must be a unit quaternion");
+  return q.normalized();
+}
+
+// A VehicleModel implemented in Python: subclass deck.sim.VehicleModel and define reset(state),
+// step(setpoint, env, dt), state() and name(). The loop calls it with the GIL re-acquired.
+class PyVehicleModel : public VehicleModel {
+ public:
+  void Reset(const VehicleState& initial) override {
+    PYBIND11_OVERRIDE_PURE_NAME(void, VehicleModel, "reset", Reset, initial);
+  }
+  void Step(const VelocitySetpoint& sp, const VehicleEnvironment& env, double dt_s) override {
+    PYBIND11_OVERRIDE_PURE_NAME(void, VehicleModel, "step", Step, sp, env, dt_s);
+  }
+  const VehicleState& state() const override {
+    py::gil_scoped_acquire gil;
+    py::function f = py::get_override(static_cast<const VehicleModel*>(this), "state");
+    if (!f) throw py::type_error("VehicleModel subclass must define state()");
+    cached_ = f().cast<VehicleState>();
+    return cached_;
+  }
+  std::string_view name() const override {
+    py::gil_scoped_acquire gil;
+    py::function f = py::get_override(static_cast<const VehicleModel*>(this), "name");
+    name_ = f ? f().cast<std::string>() : std::string("python");
+    return name_;
+  }
+  double thrust_over_weight() const override {
+    PYBIND11_OVERRIDE_NAME(double, VehicleModel, "thrust_over_weight", thrust_over_weight);
+  }
+
+ private:
+  mutable VehicleState cached_;
+  mutable std::string name_;
+};
+
+// Forwards to a vehicle owned elsewhere (the Python object passed to run_truck_pass).
+class BorrowedVehicle final : public VehicleModel {
+ public:
+  explicit BorrowedVehicle(VehicleModel* v) : v_(v) {}
+  void Reset(const VehicleState& s) override { v_->Reset(s); }
+  void Step(const VelocitySetpoint& sp, const VehicleEnvironment& env, double dt) override {
+    v_->Step(sp, env, dt);
+  }
+  const VehicleState& state() const override { return v_->state(); }
+  std::string_view name() const override { return v_->name(); }
+  double thrust_over_weight() const override { return v_->thrust_over_weight(); }
+
+ private:
+  VehicleModel* v_;
+};
+
+RunPlugins PluginsFor(VehicleModel* vehicle) {
+  RunPlugins plugins;
+  if (vehicle) plugins.vehicle = [vehicle] { return std::make_unique<BorrowedVehicle>(vehicle); };
+  return plugins;
+}
+
+std::string StateRepr(const VehicleState& s) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "VehicleState(p_w_m=[%.3f, %.3f, %.3f], v_w_m_s=[%.3f, %.3f, %.3f], yaw_rad=%.4f)",
+                s.p_w_m[0], s.p_w_m[1], s.p_w_m[2], s.v_w_m_s[0], s.v_w_m_s[1], s.v_w_m_s[2],
+                s.yaw_rad);
+  return buf;
+}
+
+void BindVehicles(py::module_& m) {
+  py::class_<VehicleState>(m, "VehicleState",
+                           "True state of a vehicle: world frame x along the road, y right, z "
+                           "down; body FRD; q_w_body as (w, x, y, z).")
+      .def(py::init<>())
+      .def_readwrite("p_w_m", &VehicleState::p_w_m, "body origin, world, m (3,)")
+      .def_readwrite("v_w_m_s", &VehicleState::v_w_m_s, "velocity, world, m/s (3,)")
+      .def_readwrite("a_w_m_s2", &VehicleState::a_w_m_s2, "acceleration, world, m/s^2 (3,)")
+      .def_property(
+          "q_w_body", [](const VehicleState& s) { return QuatOut(s.q_w_body); },
+          [](VehicleState& s, const std::vector<double>& q) { s.q_w_body = QuatIn(q, "q_w_body"); },
+          "attitude R_w_body as a unit quaternion (w, x, y, z)")
+      .def_readwrite("omega_body_rad_s", &VehicleState::omega_body_rad_s, "body rates, rad/s (3,)")
+      .def_readwrite("yaw_rad", &VehicleState::yaw_rad, "heading, unwrapped, rad")
+      .def(
+          "roll_pitch",
+          [](const VehicleState& s) {
+            const Eigen::Vector2d rp = RollPitchOf(s.q_w_body);
+            return std::make_pair(rp[0], rp[1]);
+          },
+          "(roll, pitch) z-y-x Euler angles of q_w_body, rad")
+      .def("copy", [](const VehicleState& s) { return VehicleState(s); })
+      .def("__repr__", &StateRepr);
+  py::class_<VelocitySetpoint>(m, "VelocitySetpoint",
+                               "The autopilot's input: velocity (levelled body frame FRD) and yaw "
+                               "rate, optional acceleration feed-forward, or motors off.")
+      .def(py::init<>())
+      .def_readwrite("v_control_m_s", &VelocitySetpoint::v_control_m_s, "m/s (3,)")
+      .def_readwrite("yaw_rate_rad_s", &VelocitySetpoint::yaw_rate_rad_s, "rad/s")
+      .def_readwrite("motors_off", &VelocitySetpoint::motors_off, "")
+      .def_readwrite("a_ff_control_m_s2", &VelocitySetpoint::a_ff_control_m_s2, "m/s^2 (3,)");
+  py::class_<VehicleEnvironment>(m, "VehicleEnvironment", "Wind and height above the surface.")
+      .def(py::init<>())
+      .def_readwrite("wind_w_m_s", &VehicleEnvironment::wind_w_m_s, "air velocity, world, m/s")
+      .def_readwrite("height_above_surface_m", &VehicleEnvironment::height_above_surface_m,
+                     "body origin above the surface below, m (inf: unknown)");
+  py::class_<VehicleModel, PyVehicleModel>(
+      m, "VehicleModel",
+      "A UAV model in the simulator's loop. Subclass it in Python (define reset(state), "
+      "step(setpoint, env, dt), state() -> VehicleState and name() -> str) and pass the instance "
+      "to run_truck_pass(..., vehicle=...).")
+      .def(py::init<>())
+      .def("reset", &VehicleModel::Reset, py::arg("initial"))
+      .def("step", &VehicleModel::Step, py::arg("setpoint"), py::arg("env"), py::arg("dt_s"))
+      .def("state", [](const VehicleModel& v) { return VehicleState(v.state()); })
+      .def("name", [](const VehicleModel& v) { return std::string(v.name()); })
+      .def("thrust_over_weight", &VehicleModel::thrust_over_weight);
+  {
+    using P = KinematicParams;
+    auto c = StructBinder<P>(m, "KinematicParams", "The first simulator's kinematic UAV.")
+                 .field("tau_xy_s", &P::tau_xy_s, "s, > 0")
+                 .field("tau_z_s", &P::tau_z_s, "s, > 0")
+                 .field("tau_yaw_s", &P::tau_yaw_s, "s, > 0")
+                 .field("max_accel_m_s2", &P::max_accel_m_s2, "m/s^2, > 0")
+                 .field("limits", &P::limits, "servo.VelocityLimits")
+                 .done();
+    AddValidity(c);
+  }
+  {
+    using P = VelocityControllerParams;
+    auto c =
+        StructBinder<P>(m, "VelocityControllerParams",
+                        "PX4-like velocity controller (mc_pos_control): gains and limits.")
+            .field("limits", &P::limits, "servo.VelocityLimits (set-point saturation)")
+            .field("kp_xy", &P::kp_xy, "MPC_XY_VEL_P_ACC")
+            .field("ki_xy", &P::ki_xy, "MPC_XY_VEL_I_ACC")
+            .field("kd_xy", &P::kd_xy, "MPC_XY_VEL_D_ACC")
+            .field("kp_z", &P::kp_z, "MPC_Z_VEL_P_ACC")
+            .field("ki_z", &P::ki_z, "MPC_Z_VEL_I_ACC")
+            .field("kd_z", &P::kd_z, "MPC_Z_VEL_D_ACC")
+            .field("accel_filter_tau_s", &P::accel_filter_tau_s, "D-term acceleration low-pass, s")
+            .field("max_tilt_rad", &P::max_tilt_rad, "MPC_TILTMAX_AIR, rad")
+            .field("thrust_min", &P::thrust_min, "MPC_THR_MIN, fraction")
+            .field("thrust_max", &P::thrust_max, "MPC_THR_MAX, fraction")
+            .field("max_integrator_m_s2", &P::max_integrator_m_s2, "integrator bound, m/s^2")
+            .field("yaw_p", &P::yaw_p, "MC_YAW_P, 1/s")
+            .done();
+    AddValidity(c);
+  }
+  {
+    using P = QuadrotorParams;
+    auto c = StructBinder<P>(m, "QuadrotorParams",
+                             "Rigid-body quadrotor (DJI M100-like) with PX4-like inner loops.")
+                 .field("mass_kg", &P::mass_kg, "kg")
+                 .field("inertia_kg_m2", &P::inertia_kg_m2, "principal moments x, y, z, kg m^2")
+                 .field("arm_length_m", &P::arm_length_m, "centre to rotor, m")
+                 .field("rotor_radius_m", &P::rotor_radius_m, "m (ground effect)")
+                 .field("thrust_to_weight", &P::thrust_to_weight, "> 1")
+                 .field("yaw_moment_per_n", &P::yaw_moment_per_n, "rotor drag torque per N, m")
+                 .field("motor_tau_s", &P::motor_tau_s, "thrust response, s")
+                 .field("attitude_p", &P::attitude_p, "MC_ROLL_P, MC_PITCH_P, MC_YAW_P, 1/s")
+                 .field("max_rate_rad_s", &P::max_rate_rad_s, "body-rate limits, rad/s")
+                 .field("rate_tau_s", &P::rate_tau_s, "closed rate loop, s")
+                 .field("linear_drag", &P::linear_drag, "body x, y, z, N/(m/s)")
+                 .field("quadratic_drag", &P::quadratic_drag, "body x, y, z, N/(m/s)^2")
+                 .field("ground_effect", &P::ground_effect, "Cheeseman-Bennett ground effect")
+                 .field("rotor_above_body_m", &P::rotor_above_body_m, "m")
+                 .field("max_substep_s", &P::max_substep_s, "internal step, s")
+                 .field("control", &P::control, "VelocityControllerParams")
+                 .done();
+    AddValidity(c);
+    c.def("max_thrust_n", &P::max_thrust_n);
+    c.def("max_angular_accel_rad_s2", [](const P& p) { return A3(p.max_angular_accel_rad_s2()); });
+  }
+  py::class_<AttitudeSetpoint>(m, "AttitudeSetpoint", "The velocity controller's output.")
+      .def_property_readonly(
+          "q_w_body", [](const AttitudeSetpoint& a) { return QuatOut(a.q_w_body); },
+          "desired attitude (w, x, y, z)")
+      .def_readonly("thrust_n", &AttitudeSetpoint::thrust_n, "collective thrust, N")
+      .def_readonly("yaw_rate_ff_rad_s", &AttitudeSetpoint::yaw_rate_ff_rad_s, "rad/s")
+      .def_readonly("a_sp_w_m_s2", &AttitudeSetpoint::a_sp_w_m_s2, "acceleration set-point")
+      .def_readonly("saturated", &AttitudeSetpoint::saturated, "tilt or thrust limit active");
+  py::class_<VelocityController>(m, "VelocityController",
+                                 "The quadrotor's PX4-like velocity controller on its own (to fly "
+                                 "another plant, e.g. RotorPy, with the same code).")
+      .def(py::init([](const VelocityControllerParams& p, double mass_kg, double max_thrust_n) {
+             RequireValid(p, "VelocityControllerParams");
+             if (!(mass_kg > 0 && max_thrust_n > 0))
+               throw py::value_error("mass_kg and max_thrust_n must be > 0");
+             return VelocityController(p, mass_kg, max_thrust_n);
+           }),
+           py::arg("params"), py::arg("mass_kg"), py::arg("max_thrust_n"))
+      .def("reset", &VelocityController::Reset, py::arg("state"))
+      .def("update", &VelocityController::Update, py::arg("setpoint"), py::arg("state"),
+           py::arg("dt_s"));
+  py::class_<KinematicVehicle, VehicleModel>(m, "KinematicVehicle", "The kinematic UAV model.")
+      .def(py::init([](const KinematicParams& p) {
+             RequireValid(p, "KinematicParams");
+             return std::make_unique<KinematicVehicle>(p);
+           }),
+           py::arg("params"));
+  py::class_<QuadrotorVehicle, VehicleModel>(m, "QuadrotorVehicle", "The rigid-body quadrotor.")
+      .def(py::init([](const QuadrotorParams& p) {
+             RequireValid(p, "QuadrotorParams");
+             return std::make_unique<QuadrotorVehicle>(p);
+           }),
+           py::arg("params"))
+      .def("last_setpoint", &QuadrotorVehicle::last_setpoint)
+      .def("drag_force", &QuadrotorVehicle::DragForce, py::arg("v_air_w_m_s"))
+      .def("ground_effect_factor", &QuadrotorVehicle::GroundEffectFactor,
+           py::arg("height_above_surface_m"));
+  m.def(
+      "make_vehicle",
+      [](const ScenarioParams& p) {
+        RequireRunArgs(p);
+        return MakeVehicle(p);
+      },
+      py::arg("params"), "The vehicle model ScenarioParams.vehicle names, with its parameters.");
+}
+
 }  // namespace
 
 void BindSim(py::module_& m) {
+  BindVehicles(m);
+  py::enum_<VehicleKind>(m, "VehicleKind", "Which UAV model a run uses.")
+      .value("QUADROTOR", VehicleKind::kQuadrotor, "rigid body, PX4-like inner loops (default)")
+      .value("KINEMATIC", VehicleKind::kKinematic, "the first simulator's first-order model");
+  py::enum_<Turbulence>(m, "Turbulence", "Dryden turbulence level (MIL-F-8785C W20).")
+      .value("OFF", Turbulence::kOff)
+      .value("LIGHT", Turbulence::kLight, "W20 = 15 kt")
+      .value("MODERATE", Turbulence::kModerate, "W20 = 30 kt")
+      .value("SEVERE", Turbulence::kSevere, "W20 = 45 kt");
+  py::enum_<GimbalAxes>(m, "GimbalAxes", "Which camera axes the gimbal stabilises.")
+      .value("PITCH", GimbalAxes::kPitch, "pitch only (default)")
+      .value("PITCH_ROLL", GimbalAxes::kPitchRoll, "2-axis")
+      .value("THREE_AXIS", GimbalAxes::kThreeAxis, "3-axis");
+  py::enum_<TruckEventKind>(m, "TruckEventKind", "A driver event.")
+      .value("BRAKE", TruckEventKind::kBrake)
+      .value("ACCELERATE", TruckEventKind::kAccelerate)
+      .value("LANE_CHANGE", TruckEventKind::kLaneChange);
+  {
+    using P = WindParams;
+    auto c =
+        StructBinder<P>(m, "WindParams", "Mean wind, Dryden turbulence and discrete gusts.")
+            .field("mean_m_s", &P::mean_m_s, "mean speed, m/s, [0, 20]")
+            .field("speed_spread", &P::speed_spread, "per-run speed spread, fraction, [0, 1]")
+            .field("direction_deg", &P::direction_deg, "direction it blows from (0: from +x), deg")
+            .field("direction_spread_deg", &P::direction_spread_deg, "+- deg, [0, 180]")
+            .field("turbulence", &P::turbulence, "Turbulence")
+            .field("min_altitude_m", &P::min_altitude_m, "height floor of the formulas, m")
+            .field("min_airspeed_m_s", &P::min_airspeed_m_s, "airspeed floor, m/s")
+            .field("gusts", &P::gusts, "discrete 1-cosine gusts")
+            .field("gust_rate_per_s", &P::gust_rate_per_s, "mean gusts per second")
+            .field("gust_max_m_s", &P::gust_max_m_s, "amplitude up to, m/s")
+            .field("gust_min_length_s", &P::gust_min_length_s, "s")
+            .field("gust_max_length_s", &P::gust_max_length_s, "s")
+            .done();
+    AddValidity(c);
+  }
+  {
+    using P = TruckEventParams;
+    auto c = StructBinder<P>(m, "TruckEventParams", "Braking, accelerating and lane-change events.")
+                 .field("enabled", &P::enabled, "off by default")
+                 .field("events_per_run", &P::events_per_run, "[1, 10]")
+                 .field("window_start_s", &P::window_start_s, "start times from, s")
+                 .field("window_end_s", &P::window_end_s, "... to, s")
+                 .field("brake_probability", &P::brake_probability, "")
+                 .field("accelerate_probability", &P::accelerate_probability, "else lane change")
+                 .field("min_accel_m_s2", &P::min_accel_m_s2, "m/s^2")
+                 .field("max_accel_m_s2", &P::max_accel_m_s2, "m/s^2, <= 3")
+                 .field("speed_change_min", &P::speed_change_min, "fraction of the nominal speed")
+                 .field("speed_change_max", &P::speed_change_max, "fraction, <= 0.7")
+                 .field("hold_min_s", &P::hold_min_s, "s")
+                 .field("hold_max_s", &P::hold_max_s, "s")
+                 .field("lane_change_m", &P::lane_change_m, "lateral shift, m")
+                 .field("lane_change_min_s", &P::lane_change_min_s, "s")
+                 .field("lane_change_max_s", &P::lane_change_max_s, "s")
+                 .done();
+    AddValidity(c);
+  }
+  {
+    using E = TruckEvent;
+    auto c = StructBinder<E>(m, "TruckEvent", "One drawn truck event.")
+                 .field("kind", &E::kind, "TruckEventKind")
+                 .field("t_start_s", &E::t_start_s, "s")
+                 .field("accel_m_s2", &E::accel_m_s2, "speed events, m/s^2")
+                 .field("speed_change_m_s", &E::speed_change_m_s, "signed, m/s")
+                 .field("hold_s", &E::hold_s, "s")
+                 .field("lateral_m", &E::lateral_m, "lane change, signed, m")
+                 .field("duration_s", &E::duration_s, "lane change, s")
+                 .done();
+    (void)c;
+  }
   {
     using P = RoadParams;
     auto c = StructBinder<P>(m, "RoadParams", "The road: straight or a constant-curvature arc.")
@@ -113,13 +427,16 @@ void BindSim(py::module_& m) {
             .field("lead_time_s", &P::lead_time_s,
                    "front passes under the hover point after this, s, > 0")
             .field("lead_time_jitter_s", &P::lead_time_jitter_s, "+- this, s, [0, lead_time_s)")
+            .field("events", &P::events, "TruckEventParams (off by default)")
             .done();
     AddValidity(c);
   }
   {
     using P = UavParams;
     auto c =
-        StructBinder<P>(m, "UavParams", "Velocity-controlled quadrotor and its odometry.")
+        StructBinder<P>(m, "UavParams",
+                        "The UAV: start, limits, legs, odometry, landing gear, and the kinematic "
+                        "model's response.")
             .field("tau_xy_s", &P::tau_xy_s, "horizontal velocity response, s, > 0")
             .field("tau_z_s", &P::tau_z_s, "vertical, s, > 0")
             .field("tau_yaw_s", &P::tau_yaw_s, "yaw rate, s, > 0")
@@ -138,16 +455,25 @@ void BindSim(py::module_& m) {
                    "position bias random walk, m/sqrt(s)")
             .field("odom_yaw_noise_rad", &P::odom_yaw_noise_rad, "white yaw noise, rad")
             .field("odom_yaw_bias_max_rad", &P::odom_yaw_bias_max_rad, "constant yaw bias, +-, rad")
+            .field("odom_attitude_noise_rad", &P::odom_attitude_noise_rad, "IMU roll/pitch, rad")
+            .field("odom_gyro_noise_rad_s", &P::odom_gyro_noise_rad_s, "gyro noise, rad/s")
+            .field("gear_max_vertical_m_s", &P::gear_max_vertical_m_s,
+                   "faster deck contact is 'hard', m/s")
+            .field("gear_check", &P::gear_check, "score hard contacts")
             .done();
     AddValidity(c);
   }
   {
     using P = GimbalSimParams;
-    auto c = StructBinder<P>(m, "GimbalSimParams", "Stabilised pitch gimbal.")
+    auto c = StructBinder<P>(m, "GimbalSimParams", "Stabilised gimbal (pitch-only by default).")
                  .field("max_rate_rad_s", &P::max_rate_rad_s, "pitch slew-rate limit, rad/s, > 0")
                  .field("hover_pitch_rad", &P::hover_pitch_rad, "pitch while hovering, rad")
                  .field("encoder_noise_rad", &P::encoder_noise_rad, "reported angle noise, rad")
                  .field("t_body_cam_m", &P::t_body_cam_m, "camera centre in the body frame, m")
+                 .field("axes", &P::axes, "GimbalAxes")
+                 .field("lag_s", &P::lag_s, "set-point response lag, s (0: pure slew)")
+                 .field("stabilisation_lag_s", &P::stabilisation_lag_s, "s (0: perfect)")
+                 .field("heading_follow_s", &P::heading_follow_s, "3-axis heading follow, s")
                  .done();
     AddValidity(c);
   }
@@ -181,6 +507,11 @@ void BindSim(py::module_& m) {
             .field("jpeg_quality", &P::jpeg_quality, "[1, 100]; 0 = no JPEG round trip")
             .field("deck_supersample", &P::deck_supersample, "[1, 8]")
             .field("apriltag_placeholder", &P::apriltag_placeholder, "grey square in the centre")
+            .field("latency_min_s", &P::latency_min_s, "exposure to available, per run from, s")
+            .field("latency_max_s", &P::latency_max_s, "... to, s")
+            .field("latency_jitter_s", &P::latency_jitter_s, "+ per frame, s")
+            .field("frame_drop_probability", &P::frame_drop_probability, "[0, 1)")
+            .field("frame_drop_burst", &P::frame_drop_burst, "mean burst length, frames, >= 1")
             .done();
     AddValidity(c);
   }
@@ -217,6 +548,9 @@ void BindSim(py::module_& m) {
                              "defaults; ScenarioParams.default() the tuned set-up.")
                  .field("road", &P::road, "RoadParams")
                  .field("truck", &P::truck, "TruckParams (speed_kmh sets the speed)")
+                 .field("wind", &P::wind, "WindParams (off by default)")
+                 .field("vehicle", &P::vehicle, "VehicleKind (QUADROTOR by default)")
+                 .field("quadrotor", &P::quadrotor, "QuadrotorParams")
                  .field("uav", &P::uav, "UavParams")
                  .field("gimbal", &P::gimbal, "GimbalSimParams")
                  .field("lasers", &P::lasers, "LaserSimParams")
@@ -230,6 +564,15 @@ void BindSim(py::module_& m) {
     AddValidity(c);
     c.def_static("default", &ScenarioParams::Default,
                  "The paper's set-up with the sim's tuned pipeline (15 km/h).");
+    c.def(
+        "disable_new_effects",
+        [](ScenarioParams& p) {
+          p.DisableNewEffects();
+          return p;
+        },
+        "Every effect added after the first simulator off (kinematic UAV, no camera latency or "
+        "drops, no gimbal lag, no IMU noise, no hard outcome, no wind or truck events); returns "
+        "self.");
     c.def_static("for_speed", &ScenarioParams::ForSpeed, py::arg("speed_kmh"),
                  "default() at speed_kmh with the suggested trigger (lasers from 10 km/h up, "
                  "the camera below).");
@@ -239,7 +582,8 @@ void BindSim(py::module_& m) {
       .value("LANDED", Outcome::kLanded, "legs touched the deck square")
       .value("ABORTED", Outcome::kAborted, "the mission aborted (see abort_reason)")
       .value("MISSED", Outcome::kMissed, "contact elsewhere (roof, side, ground)")
-      .value("TIMEOUT", Outcome::kTimeout, "nothing happened before max_time_s");
+      .value("TIMEOUT", Outcome::kTimeout, "nothing happened before max_time_s")
+      .value("HARD", Outcome::kHard, "on the deck, faster than the landing gear allows");
 
   {
     using R = RunResult;
@@ -262,16 +606,30 @@ void BindSim(py::module_& m) {
                  .field("v_rel_horizontal_m_s", &R::v_rel_horizontal_m_s,
                         "UAV minus truck velocity at contact, horizontal norm, m/s")
                  .field("v_rel_vertical_m_s", &R::v_rel_vertical_m_s, "vertical (down +), m/s")
+                 .field("contact_roll_rad", &R::contact_roll_rad, "attitude at contact, rad")
+                 .field("contact_pitch_rad", &R::contact_pitch_rad, "")
+                 .field("contact_tilt_rad", &R::contact_tilt_rad, "body z from vertical, rad")
                  .field("frames", &R::frames, "frames processed")
                  .field("frames_skipped", &R::frames_skipped, "dropped while busy")
+                 .field("frames_dropped", &R::frames_dropped, "lost in transport")
                  .field("frames_deck_visible", &R::frames_deck_visible, "")
                  .field("frames_detected", &R::frames_detected, "")
                  .field("detection_rate", &R::detection_rate, "detected / visible")
                  .field("truck_speed_mean_m_s", &R::truck_speed_mean_m_s, "")
                  .field("mean_pipeline_ms", &R::mean_pipeline_ms,
                         "measured wall time per frame (not deterministic)")
+                 .field("vehicle", &R::vehicle, "VehicleModel name")
+                 .field("pipeline", &R::pipeline, "OnboardPipeline name")
+                 .field("wind_speed_m_s", &R::wind_speed_m_s, "mean wind drawn, m/s")
+                 .field("wind_from_deg", &R::wind_from_deg, "its direction (from), deg")
+                 .field("turbulence", &R::turbulence, "Turbulence")
+                 .field("gusts", &R::gusts, "gusts drawn")
+                 .field("camera_latency_s", &R::camera_latency_s, "run's camera latency, s")
+                 .field("truck_events", &R::truck_events, "list of TruckEvent")
                  .done();
     c.def("landed", [](const R& r) { return r.outcome == Outcome::kLanded; });
+    c.def("on_deck",
+          [](const R& r) { return r.outcome == Outcome::kLanded || r.outcome == Outcome::kHard; });
   }
   {
     auto c = StructBinder<Quantiles>(m, "Quantiles", "Quantiles of a sample.")
@@ -289,11 +647,14 @@ void BindSim(py::module_& m) {
                  .field("aborted", &S::aborted, "")
                  .field("missed", &S::missed, "")
                  .field("timeout", &S::timeout, "")
-                 .field("landed_rate", &S::landed_rate, "")
-                 .field("time_to_land_s", &S::time_to_land_s, "landed runs")
-                 .field("touchdown_error_m", &S::touchdown_error_m, "landed runs")
-                 .field("v_rel_horizontal_m_s", &S::v_rel_horizontal_m_s, "landed runs")
-                 .field("v_rel_vertical_m_s", &S::v_rel_vertical_m_s, "landed runs")
+                 .field("hard", &S::hard, "")
+                 .field("landed_rate", &S::landed_rate, "landed (soft) / runs")
+                 .field("on_deck_rate", &S::on_deck_rate, "(landed + hard) / runs")
+                 .field("contact_v_vertical_m_s", &S::contact_v_vertical_m_s, "deck contacts")
+                 .field("time_to_land_s", &S::time_to_land_s, "deck contacts")
+                 .field("touchdown_error_m", &S::touchdown_error_m, "deck contacts")
+                 .field("v_rel_horizontal_m_s", &S::v_rel_horizontal_m_s, "deck contacts")
+                 .field("v_rel_vertical_m_s", &S::v_rel_vertical_m_s, "deck contacts")
                  .field("detection_rate", &S::detection_rate, "runs with a visible deck")
                  .field("by_detail", &S::by_detail, "(\"outcome: detail\", count), sorted")
                  .done();
@@ -304,7 +665,8 @@ void BindSim(py::module_& m) {
       m, "Trace",
       "Trace of one run as numpy arrays. Physics samples (true states, world "
       "frame x forward, y right, z down, m): t_s (N,), uav_w (N, 3), deck_w "
-      "(N, 3), state (N,) int MissionState. Processed frames: frame_t_s (M,), "
+      "(N, 3), state (N,) int MissionState, roll_rad / pitch_rad (N,), wind_w_m_s (N, 3), "
+      "truck_speed_m_s (N,). Processed frames: frame_t_s (M,), "
       "gimbal_pitch_rad, height_above_deck_m, uav_in_deck_m (M, 3), "
       "v_rel_w_m_s (M, 3), track_status / mission_state (int), servo_ok (bool).");
   for (const std::string& name : kTraceArrays) {
@@ -327,18 +689,21 @@ void BindSim(py::module_& m) {
 
   m.def(
       "run_truck_pass",
-      [](const ScenarioParams& p, std::uint64_t seed) {
+      [](const ScenarioParams& p, std::uint64_t seed, VehicleModel* vehicle) {
         RequireRunArgs(p);
+        const RunPlugins plugins = PluginsFor(vehicle);
         py::gil_scoped_release release;
-        return RunTruckPass(p, seed);
+        return RunTruckPass(p, seed, nullptr, &plugins);
       },
-      py::arg("params"), py::arg("seed"),
-      "Runs one seeded truck pass; the result depends only on (params, seed). Raises "
-      "ValueError naming the field for invalid params.");
+      py::arg("params"), py::arg("seed"), py::arg("vehicle") = nullptr,
+      "Runs one seeded truck pass; the result depends only on (params, seed). `vehicle` "
+      "(optional) replaces the model of params.vehicle: a VehicleModel, e.g. a Python subclass "
+      "(it is reset at the start). Raises ValueError naming the field for invalid params.");
   m.def(
       "run_truck_pass_traced",
-      [](const ScenarioParams& p, std::uint64_t seed, int sample_every) {
+      [](const ScenarioParams& p, std::uint64_t seed, int sample_every, VehicleModel* vehicle) {
         RequireRunArgs(p);
+        const RunPlugins plugins = PluginsFor(vehicle);
         if (sample_every < 1) {
           throw py::value_error("sample_every must be >= 1, got " + std::to_string(sample_every));
         }
@@ -350,25 +715,30 @@ void BindSim(py::module_& m) {
           obs.sample_every = sample_every;
           obs.on_sample = [&trace](const TraceSample& s) {
             trace.t_s.push_back(s.t_s);
-            trace.uav_w.push_back(s.uav_w);
-            trace.deck_w.push_back(s.deck_w);
+            trace.uav_w.push_back(A3(s.uav_w));
+            trace.deck_w.push_back(A3(s.deck_w));
             trace.state.push_back(static_cast<int>(s.state));
+            trace.roll_rad.push_back(s.roll_rad);
+            trace.pitch_rad.push_back(s.pitch_rad);
+            trace.wind_w_m_s.push_back(A3(s.wind_w_m_s));
+            trace.truck_speed_m_s.push_back(s.truck_speed_m_s);
           };
           obs.on_frame = [&trace](const FrameRecord& f) {
             trace.frame_t_s.push_back(f.t_s);
             trace.gimbal_pitch_rad.push_back(f.gimbal_pitch_rad);
             trace.height_above_deck_m.push_back(f.height_above_deck_m);
-            trace.uav_in_deck_m.push_back(f.uav_in_deck_m);
-            trace.v_rel_w_m_s.push_back(f.v_rel_w_m_s);
+            trace.uav_in_deck_m.push_back(A3(f.uav_in_deck_m));
+            trace.v_rel_w_m_s.push_back(A3(f.v_rel_w_m_s));
             trace.track_status.push_back(static_cast<int>(f.track.status));
             trace.mission_state.push_back(static_cast<int>(f.mission.state));
             trace.servo_ok.push_back(f.servo_ok ? 1 : 0);
           };
-          r = RunTruckPass(p, seed, &obs);
+          r = RunTruckPass(p, seed, &obs, &plugins);
         }
         return std::make_pair(std::move(r), std::move(trace));
       },
       py::arg("params"), py::arg("seed"), py::arg("sample_every") = 10,
+      py::arg("vehicle") = nullptr,
       "run_truck_pass that also records a Trace (a physics sample every `sample_every` steps "
       "of physics_dt_s, and every processed frame); returns (RunResult, Trace).");
   m.def(

@@ -135,6 +135,7 @@ TEST(TruckPass, QuadrotorInWindWithEventsRepeatsAcrossThreads) {
   p.wind.turbulence = deck::sim::Turbulence::kModerate;
   p.wind.gusts = true;
   p.truck.events.enabled = true;
+  p.max_time_s = 12.0;  // bounds the cost of a run that would hover on
   std::string why;
   ASSERT_TRUE(p.IsValid(&why)) << why;
   const std::vector<RunResult> one = deck::sim::RunMonteCarlo(p, 11, 2, 1);

@@ -40,7 +40,7 @@ TEST(QuadrotorParams, DefaultsValidAndBadValuesNamed) {
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("max_tilt_rad"), std::string::npos) << why;
   p = QuadrotorParams();
-  p.linear_drag.x() = -1.0;
+  p.linear_drag[0] = -1.0;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("linear_drag"), std::string::npos) << why;
 }
@@ -142,7 +142,7 @@ TEST(Quadrotor, DragIsEnergyConsistent) {
   EXPECT_NEAR(dke, w_gravity + work_drag, 0.01 * std::abs(dke));
   for (int i = 0; i < 300 * 60; ++i) uav.Step(off, VehicleEnvironment{}, kDt);
   // Terminal speed: k_l v + k_q v^2 = m g along body z.
-  const double kl = qp.linear_drag.z(), kq = qp.quadratic_drag.z();
+  const double kl = qp.linear_drag[2], kq = qp.quadratic_drag[2];
   const double v_term = (-kl + std::sqrt(kl * kl + 4.0 * kq * m * kG)) / (2.0 * kq);
   EXPECT_NEAR(uav.state().v_w_m_s.z(), v_term, 0.01 * v_term);
 }
@@ -159,7 +159,7 @@ TEST(Quadrotor, SteadyWindActsThroughTheDrag) {
   for (int i = 0; i < 300 * 30; ++i) uav.Step(VelocitySetpoint{}, env, kDt);
   const VehicleState& s = uav.state();
   EXPECT_LT(s.v_w_m_s.norm(), 0.01);
-  const double drag = qp.linear_drag.y() * 5.0 + qp.quadratic_drag.y() * 25.0;
+  const double drag = qp.linear_drag[1] * 5.0 + qp.quadratic_drag[1] * 25.0;
   EXPECT_NEAR(TiltOf(s), std::atan(drag / (qp.mass_kg * kG)), 0.3 * M_PI / 180.0);
   const Eigen::Vector2d rp = deck::sim::RollPitchOf(s.q_w_body);
   EXPECT_LT(rp[0], 0.0);  // rolled left, into the wind from the left

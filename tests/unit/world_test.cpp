@@ -72,7 +72,7 @@ TEST(Dryden, VarianceAndCorrelationLengthMatchTheSpectra) {
     for (double& x : z) x = N(eng);
     const Eigen::Vector3d g = f.Step(s, V, dt, z);
     u[static_cast<size_t>(i)] = g[0], v[static_cast<size_t>(i)] = g[1],
-                          w[static_cast<size_t>(i)] = g[2];
+    w[static_cast<size_t>(i)] = g[2];
   }
   auto var_of = [](const std::vector<double>& x) {
     double m = 0.0, q = 0.0;
@@ -129,7 +129,8 @@ TEST(WindDraw, MeanWithinTheDocumentedRange) {
   std::mt19937_64 eng(3);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   for (int i = 0; i < 100; ++i) {
-    const deck::sim::WindDraw w = deck::sim::DrawWind(p, 30.0, [&] { return U(eng); }, true);
+    const deck::sim::WindDraw w = deck::sim::DrawWind(
+        p, 30.0, [&] { return U(eng); }, true);
     EXPECT_GE(w.speed_m_s, 4.0 - 1e-12);
     EXPECT_LE(w.speed_m_s, 6.0 + 1e-12);
     EXPECT_NEAR(w.mean_w_m_s.norm(), w.speed_m_s, 1e-12);
@@ -137,7 +138,8 @@ TEST(WindDraw, MeanWithinTheDocumentedRange) {
   }
   p.gusts = true;
   p.gust_rate_per_s = 1.0;
-  const deck::sim::WindDraw w = deck::sim::DrawWind(p, 100.0, [&] { return U(eng); }, true);
+  const deck::sim::WindDraw w = deck::sim::DrawWind(
+      p, 100.0, [&] { return U(eng); }, true);
   EXPECT_GT(w.gusts.size(), 60u);
   EXPECT_LT(w.gusts.size(), 140u);
 }
@@ -162,7 +164,8 @@ TEST(TruckEvents, SpeedProfileAndBounds) {
   ASSERT_TRUE(tp.IsValid(&why)) << why;
   std::mt19937_64 eng(5);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  const auto events = deck::sim::DrawTruckEvents(tp, [&] { return U(eng); }, true);
+  const auto events = deck::sim::DrawTruckEvents(
+      tp, [&] { return U(eng); }, true);
   ASSERT_EQ(events.size(), 10u);
   for (const auto& ev : events) {
     EXPECT_LE(ev.accel_m_s2, 3.0);

@@ -1,4 +1,7 @@
 // deckbench sim: closed-loop truck-pass simulation (Monte Carlo over seeds), plots, video.
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -143,9 +146,19 @@ void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
     std::printf("%26s %-28s %d\n", "", kv.first.c_str(), kv.second);
 }
 
+// CPU time of the process (all threads), s.
+double ProcessCpuSeconds() {
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
+         1e-6 * u.ru_stime.tv_usec;
+}
+double g_cpu_s_per_run = 0.0;  // of the last RunSet (single-threaded CLI code only)
+
 deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const SimOptions& o,
                                     const std::string& label,
                                     std::vector<deck::sim::RunResult>* results) {
+  const double cpu0 = ProcessCpuSeconds();
   Progress progress(label, static_cast<size_t>(o.runs));
   std::mutex mu;
   *results = deck::sim::RunMonteCarlo(p, o.seed, o.runs, o.jobs, [&](int done) {
@@ -153,6 +166,8 @@ deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const Si
     progress.Step(static_cast<size_t>(done));
   });
   progress.Finish();
+  g_cpu_s_per_run = (ProcessCpuSeconds() - cpu0) / std::max(1, o.runs);
+  std::printf("%s: %.2f s CPU per run\n", label.c_str(), g_cpu_s_per_run);
   return deck::sim::Summarize(*results);
 }
 
@@ -481,6 +496,7 @@ int RunSim(const SimOptions& o) {
     const auto s = RunSet(p, o, label, &results);
     PrintSummary(label, s);
     j = SummaryJson(s);
+    j["cpu_s_per_run"] = g_cpu_s_per_run;
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& r : results) runs.push_back(RunJson(r));
     j["per_run"] = runs;

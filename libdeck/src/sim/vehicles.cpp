@@ -18,8 +18,11 @@ bool Fail(std::string* why, const std::string& m) {
 }
 bool Pos(double x) { return std::isfinite(x) && x > 0; }
 bool NonNeg(double x) { return std::isfinite(x) && x >= 0; }
-bool Pos3(const Eigen::Vector3d& v) { return Pos(v.x()) && Pos(v.y()) && Pos(v.z()); }
-bool NonNeg3(const Eigen::Vector3d& v) { return NonNeg(v.x()) && NonNeg(v.y()) && NonNeg(v.z()); }
+bool Pos3(const std::array<double, 3>& v) { return Pos(v[0]) && Pos(v[1]) && Pos(v[2]); }
+bool NonNeg3(const std::array<double, 3>& v) {
+  return NonNeg(v[0]) && NonNeg(v[1]) && NonNeg(v[2]);
+}
+Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 double WrapPi(double a) { return std::remainder(a, 2.0 * M_PI); }
 
@@ -261,7 +264,7 @@ Eigen::Vector3d QuadrotorParams::max_angular_accel_rad_s2() const {
   const double a = arm_length_m / std::sqrt(2.0);
   const double tau_xy = 4.0 * a * margin;
   const double tau_z = 4.0 * yaw_moment_per_n * margin;
-  return {tau_xy / inertia_kg_m2.x(), tau_xy / inertia_kg_m2.y(), tau_z / inertia_kg_m2.z()};
+  return {tau_xy / inertia_kg_m2[0], tau_xy / inertia_kg_m2[1], tau_z / inertia_kg_m2[2]};
 }
 
 QuadrotorVehicle::QuadrotorVehicle(const QuadrotorParams& p)
@@ -281,6 +284,7 @@ void QuadrotorVehicle::Reset(const VehicleState& initial) {
   const double cz = (s_.q_w_body.toRotationMatrix())(2, 2);
   thrust_n_ = p_.mass_kg * kGravity / std::max(0.3, cz);
   ctrl_.Reset(s_);
+  alpha_.setZero();
   att_sp_ = AttitudeSetpoint{};
   att_sp_.q_w_body = s_.q_w_body;
   att_sp_.thrust_n = thrust_n_;
@@ -292,7 +296,7 @@ Eigen::Vector3d QuadrotorVehicle::DragForce(const Eigen::Vector3d& v_air_w) cons
   const Eigen::Matrix3d R = s_.q_w_body.toRotationMatrix();
   const Eigen::Vector3d v_b = R.transpose() * v_air_w;
   const Eigen::Vector3d f_b =
-      -p_.linear_drag.cwiseProduct(v_b) - v_b.norm() * p_.quadratic_drag.cwiseProduct(v_b);
+      -V3(p_.linear_drag).cwiseProduct(v_b) - v_b.norm() * V3(p_.quadratic_drag).cwiseProduct(v_b);
   return R * f_b;
 }
 
@@ -332,16 +336,20 @@ void QuadrotorVehicle::Substep(const VelocitySetpoint& sp, const VehicleEnvironm
     Eigen::Quaterniond qe = s_.q_w_body.conjugate() * att_sp_.q_w_body;
     if (qe.w() < 0.0) qe.coeffs() = -qe.coeffs();
     const Eigen::Vector3d e_att = 2.0 * qe.vec();
-    omega_sp = p_.attitude_p.cwiseProduct(e_att);
+    omega_sp = V3(p_.attitude_p).cwiseProduct(e_att);
     // Yaw-rate feed-forward about world z, in the body frame.
     omega_sp += R.transpose().col(2) * att_sp_.yaw_rate_ff_rad_s;
     for (int i = 0; i < 3; ++i)
       omega_sp[i] = std::clamp(omega_sp[i], -p_.max_rate_rad_s[i], p_.max_rate_rad_s[i]);
   }
-  // Body-rate loop: first order, angular acceleration limited by the rotors' torque.
-  Eigen::Vector3d alpha = (omega_sp - s_.omega_body_rad_s) / p_.rate_tau_s;
-  for (int i = 0; i < 3; ++i) alpha[i] = std::clamp(alpha[i], -max_alpha_[i], max_alpha_[i]);
-  if (sp.motors_off) alpha.setZero();
+  // Body-rate loop: the torque it asks for, (omega_sp - omega) / rate_tau in angular
+  // acceleration, limited by what the rotors can give, and reached through the motors' lag.
+  Eigen::Vector3d alpha_cmd = (omega_sp - s_.omega_body_rad_s) / p_.rate_tau_s;
+  for (int i = 0; i < 3; ++i)
+    alpha_cmd[i] = std::clamp(alpha_cmd[i], -max_alpha_[i], max_alpha_[i]);
+  if (sp.motors_off) alpha_cmd.setZero();
+  alpha_ += (alpha_cmd - alpha_) * (h / (p_.motor_tau_s + h));
+  const Eigen::Vector3d alpha = alpha_;
   // Motors: first-order thrust.
   thrust_n_ += (thrust_cmd - thrust_n_) * (h / (p_.motor_tau_s + h));
   thrust_n_ = std::clamp(thrust_n_, 0.0, p_.max_thrust_n());

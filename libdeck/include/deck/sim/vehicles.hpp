@@ -24,6 +24,7 @@
 /// \endcode
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -124,24 +125,25 @@ struct QuadrotorParams {
   double mass_kg = 2.4;  ///< > 0
   /// Principal moments of inertia (body x, y, z), kg m^2, > 0 (used for the torque limits
   /// and by the RotorPy cross-check).
-  Eigen::Vector3d inertia_kg_m2{0.06, 0.06, 0.11};
+  std::array<double, 3> inertia_kg_m2{0.06, 0.06, 0.11};
   double arm_length_m = 0.325;      ///< centre to rotor (X layout), m, > 0
   double rotor_radius_m = 0.17;     ///< for ground effect, m, > 0
   double thrust_to_weight = 2.0;    ///< maximum collective thrust / weight, > 1
   double yaw_moment_per_n = 0.016;  ///< rotor drag torque per newton of thrust, m, > 0
-  double motor_tau_s = 0.03;        ///< first-order thrust response, s, > 0
+  double motor_tau_s = 0.03;        ///< first-order rotor response (thrust and torques), s, > 0
   /// Attitude loop (PX4 MC_ROLL_P, MC_PITCH_P, MC_YAW_P): rate set-point per rad of error, 1/s.
-  Eigen::Vector3d attitude_p{6.5, 6.5, 2.8};
+  std::array<double, 3> attitude_p{6.5, 6.5, 2.8};
   /// Body-rate limits (MC_ROLLRATE_MAX, MC_PITCHRATE_MAX, MC_YAWRATE_MAX), rad/s, > 0.
-  Eigen::Vector3d max_rate_rad_s{3.84, 3.84, 3.49};
-  /// Closed body-rate loop (PX4 rate PID + mixer), first order, s, > 0; the angular
-  /// acceleration is further limited by the torque the rotors can make.
+  std::array<double, 3> max_rate_rad_s{3.84, 3.84, 3.49};
+  /// Body-rate loop (PX4 rate PID): it asks for the angular acceleration
+  /// (omega_sp - omega) / rate_tau_s, limited by the torque the rotors can make and reached
+  /// through the motors' lag (motor_tau_s), s, > 0.
   double rate_tau_s = 0.04;
   /// Drag in the body frame on the air-relative velocity v_a (RotorPy's form):
   /// F = -linear .* v_a - |v_a| quadratic .* v_a. Linear: rotor (H-force) drag, N/(m/s);
   /// quadratic: parasitic drag, N/(m/s)^2; both >= 0.
-  Eigen::Vector3d linear_drag{0.25, 0.25, 0.35};
-  Eigen::Vector3d quadratic_drag{0.042, 0.042, 0.08};
+  std::array<double, 3> linear_drag{0.25, 0.25, 0.35};
+  std::array<double, 3> quadratic_drag{0.042, 0.042, 0.08};
   /// Cheeseman-Bennett ground effect T / (1 - (R / 4z)^2) with z the rotor height above the
   /// surface below (z >= rotor_radius_m / 2 for the formula).
   bool ground_effect = true;
@@ -180,6 +182,7 @@ class QuadrotorVehicle final : public VehicleModel {
   VehicleState s_;
   AttitudeSetpoint att_sp_;
   double thrust_n_ = 0.0;
+  Eigen::Vector3d alpha_ = Eigen::Vector3d::Zero();  // angular acceleration (motor lag)
 };
 
 // ------------------------------------------------------------------------- choice -------
