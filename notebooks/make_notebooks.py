@@ -155,8 +155,10 @@ nb([
 
 `deck.sim` runs the closed loop of the C++ library on rendered frames: a UAV hovers over a
 straight road, the truck with the deck passes under it, the lasers trigger the mission, and
-tracker -> IBVS + gimbal law -> mission drive a velocity-controlled quadrotor until touchdown.
-A run depends only on (params, seed). World frame: x along the road, y to the right, z down (m).""",
+tracker -> IBVS + gimbal law -> mission drive the UAV until touchdown: by default a rigid-body
+quadrotor whose PX4-like inner loops follow the velocity set-point (it tilts to accelerate;
+the camera on its pitch-only gimbal rolls with it). A run depends only on (params, seed).
+World frame: x along the road, y to the right, z down (m).""",
 """import numpy as np
 import matplotlib.pyplot as plt
 import deck
@@ -168,6 +170,8 @@ print(result.outcome, "|", result.detail, "| trigger:", result.trigger)
 print(f"time to land {result.time_to_land_s:.2f} s, touchdown error {result.touchdown_error_m:.3f} m, "
       f"v_rel {result.v_rel_horizontal_m_s:.2f} m/s horizontal, {result.v_rel_vertical_m_s:.2f} m/s vertical, "
       f"detection rate {result.detection_rate:.2f}")
+print(f"vehicle {result.vehicle}, tilt at contact {np.degrees(result.contact_tilt_rad):.1f} deg, "
+      f"max roll in flight {np.degrees(np.abs(trace.roll_rad).max()):.1f} deg")
 print(trace)""",
 """md:## Trajectories (top view), position error and altitude
 The error is the horizontal distance between the UAV's body origin and the deck centre (true

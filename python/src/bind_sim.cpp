@@ -318,13 +318,6 @@ void BindVehicles(py::module_& m) {
       .def("drag_force", &QuadrotorVehicle::DragForce, py::arg("v_air_w_m_s"))
       .def("ground_effect_factor", &QuadrotorVehicle::GroundEffectFactor,
            py::arg("height_above_surface_m"));
-  m.def(
-      "make_vehicle",
-      [](const ScenarioParams& p) {
-        RequireRunArgs(p);
-        return MakeVehicle(p);
-      },
-      py::arg("params"), "The vehicle model ScenarioParams.vehicle names, with its parameters.");
 }
 
 }  // namespace
@@ -760,6 +753,13 @@ void BindSim(py::module_& m) {
         return Summarize(results);
       },
       py::arg("results"), "MonteCarloSummary of a list of RunResult.");
+  m.def(
+      "make_vehicle",
+      [](const ScenarioParams& p) {
+        RequireRunArgs(p);
+        return MakeVehicle(p);
+      },
+      py::arg("params"), "The vehicle model ScenarioParams.vehicle names, with its parameters.");
 }
 
 }  // namespace deck::py_bind

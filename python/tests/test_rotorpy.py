@@ -87,3 +87,12 @@ def test_closed_loop_with_rotorpy_as_the_vehicle(seed):
     assert theirs.on_deck(), theirs.detail
     assert theirs.v_rel_vertical_m_s == pytest.approx(mine.v_rel_vertical_m_s, abs=0.3)
     assert theirs.touchdown_error_m < 0.5
+
+
+def test_cli_usage_errors(capsys):
+    from deck import cli
+    from deck.cli._common import Exit
+
+    assert cli.main(["rotorpy"]) == Exit.USAGE
+    assert cli.main(["rotorpy", "closed-loop", "--seeds", "5", "1"]) == Exit.USAGE
+    assert "FIRST <= LAST" in capsys.readouterr().err

@@ -382,6 +382,31 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
     return true;
   };
 
+  // A pipeline output issued at t_out: commands queued, status recorded.
+  auto apply = [&](const PipelineOutput& out, double t_out) {
+    if (out.status.trigger != TriggerSource::kNone && res.t_trigger_s < 0) {
+      res.t_trigger_s = out.status.t_trigger_s;
+      res.trigger = out.status.trigger;
+    }
+    if (out.setpoint_valid) cmd_queue.push_back({t_out + latency, out.setpoint});
+    if (out.gimbal.valid) gimbal_queue.emplace_back(t_out, out.gimbal.angles_rad.pitch_rad);
+    state = out.status.state;
+  };
+  // True when the output ends the run (abort); marks the mission's end (kDone).
+  auto ended = [&](const PipelineOutput& out, double t_out) {
+    if (state == MissionState::kAbort) {
+      res.outcome = Outcome::kAborted;
+      res.abort_reason = out.status.abort_reason;
+      res.detail = ToString(out.status.abort_reason);
+      res.final_state = state;
+      res.t_end_s = t_out;
+      return true;
+    }
+    if (state == MissionState::kDone && t_done < 0) t_done = t_out;
+    res.final_state = state;
+    return false;
+  };
+
   for (long step = 0; step <= max_steps; ++step) {
     const double t = step * dt;
     const VehicleState& x = uav->state();
@@ -545,14 +570,8 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
         if (pf.visible) ++res.frames_detected;
         if (res.t_first_detection_s < 0) res.t_first_detection_s = pf.t_exposure_s;
       }
-      if (out.status.trigger != TriggerSource::kNone && res.t_trigger_s < 0) {
-        res.t_trigger_s = out.status.t_trigger_s;
-        res.trigger = out.status.trigger;
-      }
-      cmd_queue.push_back({t_out + latency, out.setpoint});
-      if (out.gimbal.valid) gimbal_queue.emplace_back(t_out, out.gimbal.angles_rad.pitch_rad);
+      apply(out, t_out);
       busy_until = t_out;
-      state = out.status.state;
       if (obs && obs->on_frame) {
         FrameRecord fr;
         fr.t_s = pf.t_exposure_s;
@@ -571,16 +590,14 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
         fr.gimbal_joints = pf.joints;
         obs->on_frame(fr);
       }
-      if (state == MissionState::kAbort) {
-        res.outcome = Outcome::kAborted;
-        res.abort_reason = out.status.abort_reason;
-        res.detail = ToString(out.status.abort_reason);
-        res.final_state = state;
-        res.t_end_s = t_out;
-        break;
+      if (ended(out, t_out)) break;
+    }
+    if (res.outcome != Outcome::kAborted && t_done < 0.0) {
+      PipelineOutput po;
+      if (pipeline->Poll(t, &po)) {
+        apply(po, t);
+        ended(po, t);
       }
-      if (state == MissionState::kDone && t_done < 0) t_done = t_out;
-      res.final_state = state;
     }
     if (res.outcome == Outcome::kAborted) break;
 

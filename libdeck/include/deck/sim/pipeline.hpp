@@ -125,8 +125,9 @@ struct PipelineStatus {
 };
 
 struct PipelineOutput {
-  VelocitySetpoint setpoint;  ///< to the autopilot (control frame), after the command latency
-  GimbalSetpoint gimbal;      ///< to the gimbal, at t_decision_s
+  VelocitySetpoint setpoint;   ///< to the autopilot (control frame), after the command latency
+  bool setpoint_valid = true;  ///< false: the autopilot keeps the previous set-point
+  GimbalSetpoint gimbal;       ///< to the gimbal, at t_decision_s
   PipelineStatus status;
   // --- optional, for videos and traces (a pipeline may leave them default) ---
   TrackedDeck track;
@@ -145,6 +146,15 @@ class OnboardPipeline {
   /// Every frame that reaches the onboard computer while it is not busy (frames arriving
   /// before the previous call's t_decision_s are dropped by the simulator).
   virtual PipelineOutput OnFrame(const CameraFrame& frame, const OnboardInput& in) = 0;
+  /// Called every physics step (after the frames of that step) with the simulator's time:
+  /// a pipeline whose outputs arrive asynchronously (e.g. from another process over
+  /// MAVLink) returns true and fills *out; the simulator applies it as a frame's output
+  /// issued at t_s. Default: nothing.
+  virtual bool Poll(double t_s, PipelineOutput* out) {
+    (void)t_s;
+    (void)out;
+    return false;
+  }
   virtual std::string_view name() const = 0;
 };
 
