@@ -19,6 +19,8 @@ deck_add_library(detector
     src/ellipses/ellipse_detector.cpp
     src/verify/deck_pattern.cpp
     src/internal/ring_refine.cpp
+    src/internal/edge_refit.cpp
+    src/internal/image_reduce.cpp
     src/detector/detector.cpp
   PUBLIC_DEPS deck::core
   PRIVATE_DEPS Eigen3::Eigen
@@ -30,6 +32,7 @@ deck_add_library(io
     src/io/dataset.cpp
     src/io/image_io.cpp
     src/io/natural_sort.cpp
+    src/io/resize.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core
@@ -110,3 +113,26 @@ deck_add_library(sim
     Eigen3::Eigen
   PRIVATE_DEPS deck::detector opencv_imgproc opencv_imgcodecs Threads::Threads
 )
+
+# --- flight: the MAVLink companion core and the autopilot emulator (owned by the flight module)
+# MAVLink packing is mavgen's C, generated at build time (cmake/DeckMavlink.cmake); the generated
+# headers are private to these targets. deck::flight runs the paper controller (deck::track,
+# deck::servo, deck::mission); deck::autopilot_emulator flies a deck::sim::VehicleModel.
+if(DECK_WITH_MAVLINK)
+  deck_add_library(flight
+    SOURCES
+      src/flight/timesync.cpp
+      src/flight/paper_controller.cpp
+      src/flight/target_geometry.cpp
+      src/flight/companion.cpp
+      src/flight/transport.cpp
+    PUBLIC_DEPS deck::track deck::servo deck::mission deck::core
+  )
+  deck_mavlink_generate(deck_flight)
+  deck_add_library(autopilot_emulator
+    SOURCES
+      src/sim/autopilot_emulator.cpp
+    PUBLIC_DEPS deck::flight Eigen3::Eigen
+  )
+  deck_mavlink_generate(deck_autopilot_emulator)
+endif()

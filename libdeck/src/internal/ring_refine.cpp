@@ -53,13 +53,13 @@ double StrongestStep(const ImageView& im, double x0, double y0, double x1, doubl
 
 namespace {
 bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                    RingRefineBuffers* buf);
+                    RingRefineBuffers* buf, double ray_scale);
 }  // namespace
 
 bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                RingRefineBuffers* buf) noexcept {
+                RingRefineBuffers* buf, double ray_scale) noexcept {
   try {
-    return RingRefineImpl(im, e_io, r_min, r_max, buf);
+    return RingRefineImpl(im, e_io, r_min, r_max, buf, std::max(1e-3, ray_scale));
   } catch (...) {  // std::bad_alloc only: keep the ellipse as it is
     return false;
   }
@@ -67,13 +67,13 @@ bool RingRefine(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
 
 namespace {
 bool RingRefineImpl(const ImageView& im, Ellipse* e_io, double r_min, double r_max,
-                    RingRefineBuffers* buf) {
+                    RingRefineBuffers* buf, double ray_scale) {
   const Ellipse e = *e_io;
   buf->outer.clear();
   buf->inner.clear();
   buf->inner_r.clear();
   const double per = kPi * (3 * (e.a + e.b) - std::sqrt((3 * e.a + e.b) * (e.a + 3 * e.b)));
-  const int n = std::max(48, std::min(1024, static_cast<int>(per / 2.0)));
+  const int n = std::max(48, std::min(1024, static_cast<int>(per / (2.0 * ray_scale))));
   const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);
   for (int k = 0; k < n; ++k) {
     const double t = 2 * kPi * k / n;
