@@ -241,3 +241,21 @@ TEST(TruckPass, PipelineIsReplaceable) {
 }
 
 }  // namespace
+
+// A run that can no longer land (still hovering, the truck gone) ends early as a time-out.
+namespace {
+TEST(TruckPass, EndsOnceTheTruckHasPassed) {
+  ScenarioParams p = ScenarioParams::Default();
+  ProbePipeline::Seen seen;
+  deck::sim::RunPlugins plugins;
+  plugins.pipeline = [&seen](const deck::sim::PipelineSetup&) {
+    return std::make_unique<ProbePipeline>(&seen);
+  };
+  const RunResult r = deck::sim::RunTruckPass(p, 3, nullptr, &plugins);
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_EQ(r.detail, "truck passed");
+  // Front 1.5 s away at 4.2 m/s, then 3 m of truck and 15 m: about 6 s, not max_time_s.
+  EXPECT_GT(r.t_end_s, 4.0);
+  EXPECT_LT(r.t_end_s, 8.0);
+}
+}  // namespace

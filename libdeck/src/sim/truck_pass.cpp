@@ -150,6 +150,7 @@ ScenarioParams& ScenarioParams::DisableNewEffects() {
   uav.gear_check = false;
   wind = WindParams{};
   truck.events.enabled = false;
+  end_when_truck_passed = false;
   return *this;
 }
 
@@ -693,8 +694,14 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
     }
     prev_legs_z = legs_z;
     if (t_done >= 0 && t > t_done + 3.0) break;  // motors off but nothing below: keep falling
+    if (P.end_when_truck_passed && state == MissionState::kHover &&
+        truck.s_front_m() - L - road.ArcLength(x2.p_w_m[0], x2.p_w_m[1]) > 15.0) {
+      res.detail = "truck passed";
+      res.t_end_s = t + dt;
+      break;
+    }
   }
-  if (res.outcome == Outcome::kTimeout) {
+  if (res.outcome == Outcome::kTimeout && res.detail.empty()) {
     res.detail = "no contact";
     res.t_end_s = steps_done * dt;
   }

@@ -114,6 +114,10 @@ struct ScenarioParams {
   /// Randomise start offsets, speeds, delays, light, glare and noise from the seed. When
   /// false every range collapses to its nominal value (noise streams still use the seed).
   bool randomize = true;
+  /// End the run as a time-out ("truck passed") once the pipeline is still hovering and the
+  /// truck's rear is 15 m past the UAV along the road: nothing can trigger a landing any
+  /// more, and hovering on to max_time_s would cost about 7 s of CPU (C++ only for now).
+  bool end_when_truck_passed = true;
 
   /// The defaults: the paper's set-up with the sim's tuned pipeline (see docs/sim.md).
   static ScenarioParams Default();
@@ -122,7 +126,8 @@ struct ScenarioParams {
   static ScenarioParams ForSpeed(double speed_kmh);
   /// Switches off every effect added after the first simulator: kinematic vehicle, no camera
   /// latency or frame drops, gimbal without lag, no IMU attitude noise, no "hard" outcome,
-  /// no wind, no truck events. Results are then bit-identical to the first simulator's.
+  /// no wind, no truck events, no early end once the truck has passed. Results are then
+  /// bit-identical to the first simulator's.
   ScenarioParams& DisableNewEffects();
   bool IsValid(std::string* why) const;
 };
