@@ -22,6 +22,18 @@ else()
 endif()
 set(DECK_MAVGEN_PYTHON "${_deck_default_mavgen_python}" CACHE FILEPATH
     "Python interpreter with pymavlink, used to generate the MAVLink C headers")
+# A build folder configured before scripts/setup.sh made .venv-build caches a Python without
+# pymavlink: move it to the build venv then, instead of failing on a stale cache entry.
+if(DECK_MAVGEN_PYTHON AND NOT DECK_MAVGEN_PYTHON STREQUAL "${PROJECT_SOURCE_DIR}/.venv-build/bin/python"
+   AND EXISTS "${PROJECT_SOURCE_DIR}/.venv-build/bin/python")
+  execute_process(COMMAND "${DECK_MAVGEN_PYTHON}" -c "import pymavlink"
+                  RESULT_VARIABLE _deck_rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _deck_rc EQUAL 0)
+    message(STATUS "deck: ${DECK_MAVGEN_PYTHON} has no pymavlink; using .venv-build instead")
+    set(DECK_MAVGEN_PYTHON "${PROJECT_SOURCE_DIR}/.venv-build/bin/python" CACHE FILEPATH
+        "Python interpreter with pymavlink, used to generate the MAVLink C headers" FORCE)
+  endif()
+endif()
 # common.xml (with standard.xml and minimal.xml, which it includes): every message deck sends or
 # reads is there, and both PX4 and ArduPilot accept them. Sources include <common/mavlink.h>.
 set(DECK_MAVLINK_DIALECT "common")
