@@ -1,5 +1,5 @@
-// DeckDetector on drawn decks under homographies (incl. border-cut), ROI, and frames without
-// a deck (blank, noise, plain ring).
+// DeckDetector on drawn decks under homographies (incl. border-cut and occluded), ROI, and
+// frames without a deck (blank, noise, plain ring).
 #include "deck/detector.hpp"
 
 #include <gtest/gtest.h>
@@ -57,6 +57,29 @@ TEST(DeckDetector, FindsBorderCutDeck) {
     ExpectMatches(d, t, "border-cut deck");
     EXPECT_TRUE(d.border_cut);
   }
+}
+
+TEST(DeckDetector, FindsDeckWithASectorHiddenByALegOrAPole) {
+  // About a third of the ring's outline under a dark leg (to the centre) or a grey pole
+  // (across): the verifier judges around the hidden sector, and the reported support is that of
+  // the part not hidden.
+  DeckDetector det;
+  const auto H = test::MakeHomography(300, 180, 90, 0.8, 0.4, 0.1);
+  const Ellipse truth = test::OuterEllipse(H);
+  cv::Mat leg = test::RenderDeck(test::DeckDrawing(), H);
+  cv::line(leg, cv::Point(330, 190), cv::Point(700, 310), cv::Scalar(25), 100, cv::LINE_8);
+  const DeckDetection dl = det.Detect(test::View(leg));
+  ExpectMatches(dl, truth, "leg");
+  EXPECT_GT(dl.verification.occluded_rays, 0);
+  EXPECT_GE(dl.support, det.params().min_support);
+  DeckDetectorParams strict;
+  strict.verify.max_occluded_fraction = 0.0;  // every visible ray judged: the leg deck is lost
+  EXPECT_FALSE(DeckDetector(strict).Detect(test::View(leg)).found);
+  cv::Mat pole = test::RenderDeck(test::DeckDrawing(), H);
+  cv::line(pole, cv::Point(150, -40), cv::Point(470, 400), cv::Scalar(100), 45, cv::LINE_8);
+  const DeckDetection dp = det.Detect(test::View(pole));
+  ExpectMatches(dp, truth, "pole");
+  EXPECT_GT(dp.verification.occluded_rays, 0);
 }
 
 TEST(DeckDetector, RoiDetectionReportsFullImageCoordinates) {
