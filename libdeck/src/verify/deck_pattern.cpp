@@ -178,6 +178,8 @@ bool VerifyParams::IsValid(std::string* why) const {
     return fail("VerifyParams.min_cross_score must be in [0, 1]");
   if (!(max_occluded_fraction >= 0 && max_occluded_fraction < 1))
     return fail("VerifyParams.max_occluded_fraction must be in [0, 1)");
+  if (!(min_cross_score_hidden >= 0 && min_cross_score_hidden <= 1))
+    return fail("VerifyParams.min_cross_score_hidden must be in [0, 1]");
   if (!(min_ring_fraction_hidden > 0 && min_ring_fraction_hidden <= 1))
     return fail("VerifyParams.min_ring_fraction_hidden must be in (0, 1]");
   if (!(min_occlusion_contrast >= 0 && min_occlusion_contrast <= 1))
@@ -477,8 +479,9 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
   out.cross_angle_rad = 2 * kPi * j1 / na;
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
   out.confidence = 0.5 * (out.ring_score + out.cross_score);
-  out.accepted = out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
-                 out.cross_score >= params_.min_cross_score;
+  out.accepted =
+      out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
+      out.cross_score >= (hidden > 0 ? params_.min_cross_score_hidden : params_.min_cross_score);
   return out;
 }
 

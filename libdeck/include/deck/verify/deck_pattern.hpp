@@ -88,6 +88,10 @@ struct VerifyParams {
   /// Smallest ring fraction (of the rays judged) when some rays were left out as hidden: the
   /// rest of an occluded deck's ring is clean, a texture's is not. (0, 1].
   double min_ring_fraction_hidden = 0.85;
+  /// Smallest cross score when some rays were left out as hidden: the occluder usually lies
+  /// over part of the cross too, and the arms left in view are judged against a stricter ring
+  /// (min_ring_fraction_hidden). [0, 1].
+  double min_cross_score_hidden = 0.35;
   /// Hidden sectors are only left out when the passing rays' median ring contrast is at least
   /// this fraction of the deck's white level W (a black ring on white paint, not a faint
   /// texture; a thin ring blurred at a small scale keeps about a third of W), [0, 1].
