@@ -37,7 +37,7 @@ endfunction()
 
 deck_fuzzer(detector LIBS deck::detector)
 deck_fuzzer(annotations LIBS deck::io)
-deck_fuzzer(image LIBS deck::io opencv_imgcodecs)
+deck_fuzzer(image LIBS deck::io)
 deck_fuzzer(video LIBS deck::io)
 
 # Writes the binary seeds of fuzz/corpus (run by hand; the seeds are committed).

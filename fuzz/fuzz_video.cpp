@@ -1,6 +1,8 @@
 // libFuzzer target: deck::VideoReader on arbitrary file contents. The bytes are written to a
-// temporary .avi file (OpenCV opens videos by path only), opened and read to the end (at most
-// 16 frames). Every frame delivered must be 8-bit grayscale; an early end must not crash.
+// temporary .avi file (VideoReader opens videos by path), opened and read to the end (at most
+// 16 frames). Every frame delivered must be 8-bit grayscale of the size the stream declares;
+// a stop must say why, naming the file. VideoReader decodes with FFmpeg directly (deck's code,
+// instrumented here; FFmpeg itself is not).
 #include <unistd.h>
 
 #include <cstddef>
@@ -19,16 +21,6 @@ std::string TempPath() {
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  // With cv::CAP_ANY, a file FFmpeg rejects is offered to the GStreamer and gPhoto2 backends.
-  // gPhoto2 probes USB cameras and leaks libusb device lists on every open, and GStreamer's
-  // plugin scan takes about a second per input: both would drown the run in findings that
-  // are not deck's. Fuzz the FFmpeg path (and OpenCV's own MJPEG reader), which reads AVIs.
-  setenv("OPENCV_VIDEOIO_PRIORITY_GSTREAMER", "0", 1);
-  setenv("OPENCV_VIDEOIO_PRIORITY_GPHOTO2", "0", 1);
-  return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = TempPath();
   std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -38,9 +30,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   deck::VideoReader reader;
   if (reader.Open(path).ok()) {
     cv::Mat gray;
-    for (int i = 0; i < 16 && reader.Next(&gray); ++i) {
+    deck::DecodeReport report;
+    for (int i = 0; i < 16 && reader.Next(&gray, &report); ++i) {
       if (gray.type() != CV_8UC1 || gray.empty()) std::abort();
+      if (gray.cols != reader.width() || gray.rows != reader.height()) std::abort();
+      if (report.error != deck::FrameError::kNone && report.error != deck::FrameError::kCorrupt)
+        std::abort();
     }
+    if (!reader.error().empty() && reader.error().find(path) == std::string::npos) std::abort();
+    for (const std::string& w : reader.warnings())
+      if (w.find(path) == std::string::npos) std::abort();
+    (void)reader.frame_time_s();
     (void)reader.announced_frames();
     (void)reader.fps();
   }

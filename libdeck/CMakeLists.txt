@@ -25,16 +25,25 @@ deck_add_library(detector
 )
 
 # --- io + eval: dataset readers, image/video loading, matching rule, metrics ---------------
+# JPEG through libjpeg(-turbo) with deck's error manager (decoder warnings named and counted),
+# video through FFmpeg directly (see libdeck/src/io/video_reader.cpp for why not cv::VideoCapture).
+find_package(JPEG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 deck_add_library(io
   SOURCES
     src/io/dataset.cpp
     src/io/image_io.cpp
+    src/io/jpeg_decoder.cpp
+    src/io/video_reader.cpp
     src/io/natural_sort.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs JPEG::JPEG PkgConfig::DECK_FFMPEG
 )
+set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES
+  "find_dependency(JPEG)\nfind_dependency(PkgConfig)\npkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)")
 
 # --- synth: deck pattern rendering and synthesized annotated sequences ----------------------
 # (section owned by the synth module)

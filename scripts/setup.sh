@@ -10,6 +10,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config python3 python3-venv python3-dev
   libopencv-dev libvisp-dev libceres-dev libeigen3-dev libapriltag-dev libbenchmark-dev
   libgtest-dev pybind11-dev libcli11-dev nlohmann-json3-dev clang-format
+  libjpeg-dev libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   clang libclang-rt-14-dev libomp-14-dev
 )
 missing=()

@@ -22,6 +22,8 @@ target_compile_definitions(deck_test_support PRIVATE
 deck_test(ellipse LIBS deck::core)
 deck_test(natural_sort LIBS deck::io)
 deck_test(dataset LIBS deck::io)
+deck_test(image_io LIBS deck::io deck::synth opencv_imgcodecs opencv_imgproc opencv_videoio LABELS data)
+target_include_directories(image_io_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
 deck_test(matching LIBS deck::io)
 deck_test(metrics LIBS deck::io)
 deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)

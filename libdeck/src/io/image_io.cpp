@@ -7,7 +7,8 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+
+#include "io/jpeg_decoder.hpp"
 
 namespace deck {
 
@@ -41,27 +42,94 @@ Status ToGray(const cv::Mat& image, const std::string& what, cv::Mat* gray) {
   }
 }
 
-Status LoadGray(const std::string& path, cv::Mat* gray) {
+const char* ToString(FrameError e) {
+  switch (e) {
+    case FrameError::kNone:
+      return "";
+    case FrameError::kUnreadable:
+      return "unreadable";
+    case FrameError::kUnsupported:
+      return "unsupported";
+    case FrameError::kTruncated:
+      return "truncated";
+    case FrameError::kCorrupt:
+      return "corrupt";
+  }
+  return "?";
+}
+
+namespace {
+
+Status Fail(DecodeReport* report, FrameError e, const std::string& message) {
+  if (report) {
+    report->error = e;
+    report->message = message;
+  }
+  return Status::Error(message);
+}
+
+std::string Warnings(int n) { return std::to_string(n) + (n == 1 ? " warning" : " warnings"); }
+
+}  // namespace
+
+Status DecodeGray(const std::uint8_t* data, std::size_t size, const std::string& what,
+                  cv::Mat* gray, DecodeReport* report) {
+  if (report) *report = DecodeReport();
+  if (size == 0) return Fail(report, FrameError::kUnreadable, what + ": empty file (0 bytes)");
+  cv::Mat decoded;
+  if (io_internal::LooksLikeJpeg(data, size)) {
+    const io_internal::JpegResult j = io_internal::DecodeJpeg(data, size, kMaxImageSide, &decoded);
+    if (j.kind == io_internal::JpegResult::kError) {
+      if (j.message.rfind("image is ", 0) == 0)
+        return Fail(report, FrameError::kUnsupported, what + ": " + j.message);
+      return Fail(report, FrameError::kUnreadable,
+                  what + ": not a readable image (libjpeg: " + j.message + ")");
+    }
+    if (j.kind == io_internal::JpegResult::kOk && j.warnings > 0 && report) {
+      report->warnings = j.warnings;
+      report->error = j.truncated ? FrameError::kTruncated : FrameError::kCorrupt;
+      report->message = what + ": " + j.message + " (libjpeg, " + Warnings(j.warnings) + ")" +
+                        (j.truncated ? "; the missing rows are filled with grey" : "");
+    }
+  }
+  if (decoded.empty()) {  // not a JPEG, or one libjpeg leaves to OpenCV (CMYK)
+    try {
+      const cv::Mat bytes(1, static_cast<int>(size), CV_8UC1, const_cast<std::uint8_t*>(data));
+      decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      return Fail(report, FrameError::kUnreadable,
+                  what + ": not a readable image (" + e.what() + ")");
+    }
+    if (decoded.empty())
+      return Fail(report, FrameError::kUnreadable,
+                  what + ": not a readable image (truncated or not an image)");
+  }
+  if (decoded.type() == CV_8UC1 && decoded.cols <= kMaxImageSide && decoded.rows <= kMaxImageSide) {
+    *gray = decoded;  // already grey: no copy
+    return Status::Ok();
+  }
+  const Status s = ToGray(decoded, what, gray);
+  if (!s.ok()) return Fail(report, FrameError::kUnsupported, s.message());
+  return Status::Ok();
+}
+
+Status LoadGray(const std::string& path, cv::Mat* gray, DecodeReport* report) {
+  if (report) *report = DecodeReport();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Status::Error(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) return Status::Error(path + ": is a folder");
+  if (!std::filesystem::exists(path, ec))
+    return Fail(report, FrameError::kUnreadable, path + ": no such file");
+  if (std::filesystem::is_directory(path, ec))
+    return Fail(report, FrameError::kUnreadable, path + ": is a folder");
   const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return Status::Error(path + ": cannot read (" + ec.message() + ")");
-  if (size == 0) return Status::Error(path + ": empty file (0 bytes)");
+  if (ec)
+    return Fail(report, FrameError::kUnreadable, path + ": cannot read (" + ec.message() + ")");
+  if (size == 0) return Fail(report, FrameError::kUnreadable, path + ": empty file (0 bytes)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot open for reading");
+  if (!in) return Fail(report, FrameError::kUnreadable, path + ": cannot open for reading");
   std::vector<uchar> bytes(static_cast<size_t>(size));
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-  if (!in) return Status::Error(path + ": read failed");
-  cv::Mat decoded;
-  try {
-    decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": not a readable image (" + e.what() + ")");
-  }
-  if (decoded.empty())
-    return Status::Error(path + ": not a readable image (truncated or not an image)");
-  return ToGray(decoded, path, gray);
+  if (!in) return Fail(report, FrameError::kUnreadable, path + ": read failed");
+  return DecodeGray(bytes.data(), bytes.size(), path, gray, report);
 }
 
 ImageView ViewOf(const cv::Mat& gray) {
@@ -76,64 +144,6 @@ bool LooksLikeVideo(const std::string& path) {
   for (const char* v : {".avi", ".mp4", ".mkv", ".mov", ".webm", ".m4v", ".mpg", ".mpeg"})
     if (ext == v) return true;
   return false;
-}
-
-struct VideoReader::Impl {
-  cv::VideoCapture cap;
-  cv::Mat frame;
-  std::string path;
-};
-
-VideoReader::VideoReader() : impl_(new Impl) {}
-VideoReader::~VideoReader() = default;
-
-Status VideoReader::Open(const std::string& path) {
-  impl_->path = path;
-  index_ = -1;
-  error_.clear();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Status::Error(path + ": no such file");
-  try {
-    if (!impl_->cap.open(path, cv::CAP_FFMPEG))
-      return Status::Error(path + ": cannot open as video (unknown format or codec)");
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": cannot open as video (" + e.what() + ")");
-  }
-  return Status::Ok();
-}
-
-bool VideoReader::Next(cv::Mat* gray) {
-  if (!impl_->cap.isOpened()) return false;
-  try {
-    if (!impl_->cap.read(impl_->frame) || impl_->frame.empty()) {
-      const int announced = announced_frames();
-      if (announced > 0 && index_ + 1 < announced)
-        error_ = impl_->path + ": video ended early at frame " + std::to_string(index_ + 1) +
-                 " of " + std::to_string(announced) + " announced";
-      return false;
-    }
-  } catch (const cv::Exception& e) {
-    error_ = impl_->path + ": frame " + std::to_string(index_ + 1) + " failed to decode (" +
-             e.what() + ")";
-    return false;
-  }
-  ++index_;
-  const Status s = ToGray(impl_->frame, impl_->path + " frame " + std::to_string(index_), gray);
-  if (!s.ok()) {
-    error_ = s.message();
-    return false;
-  }
-  return true;
-}
-
-int VideoReader::announced_frames() const {
-  if (!impl_->cap.isOpened()) return 0;
-  // Containers can announce anything (a forged header gives -9e18): keep plausible counts only.
-  const double n = impl_->cap.get(cv::CAP_PROP_FRAME_COUNT);
-  return std::isfinite(n) && n >= 0 && n <= 1e9 ? static_cast<int>(n) : 0;
-}
-double VideoReader::fps() const {
-  return impl_->cap.isOpened() ? impl_->cap.get(cv::CAP_PROP_FPS) : 0.0;
 }
 
 }  // namespace deck
