@@ -37,6 +37,7 @@ deck_add_library(io
     src/io/jpeg_decoder.cpp
     src/io/video_reader.cpp
     src/io/natural_sort.cpp
+    src/io/results.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core

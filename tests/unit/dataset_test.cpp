@@ -130,6 +130,47 @@ TEST_F(DatasetFolder, SequenceWithAnnotationsInNaturalOrder) {
   EXPECT_TRUE(missing);
 }
 
+// Each sequence carries its own problems, as the dataset does (the Python load_sequence and
+// load_dataset return the same kind of result).
+TEST_F(DatasetFolder, SequenceKeepsItsOwnProblems) {
+  const fs::path seq = root_ / "seqB";
+  Image(seq / "a.jpg");
+  Image(seq / "b.jpg");
+  Text(seq / kAnnotationFile, std::string(kHeader) + "a.jpg\t0\t0\t0\t0\t0\t0\nbad row\n");
+  Sequence s;
+  std::vector<Problem> all;
+  ASSERT_TRUE(LoadSequence(seq.string(), &s, &all).ok());
+  ASSERT_EQ(s.problems.size(), 2u);  // the bad row, and b.jpg without a row
+  EXPECT_EQ(all.size(), 2u);
+  EXPECT_TRUE(HasProblem(s.problems, 3, "expected 7 columns"));
+  ASSERT_TRUE(LoadSequence(seq.string(), &s, nullptr).ok());
+  EXPECT_EQ(s.problems.size(), 2u);
+}
+
+// Issue #12: `run` on a folder with a ground_truth.txt dropped the frames it does not list and
+// warned about every listed frame that is missing. Without annotations every image is a frame.
+TEST_F(DatasetFolder, IgnoringAnnotationsGivesEveryImageAndNoProblem) {
+  const fs::path seq = root_ / "seqC";
+  for (const char* n : {"f1.jpg", "f2.jpg", "f3.jpg"}) Image(seq / n);
+  Text(seq / kAnnotationFile,
+       std::string(kHeader) + "f2.jpg\t0\t0\t0\t0\t0\t0\n" + "gone.jpg\t0\t0\t0\t0\t0\t0\n");
+  Dataset with, without;
+  ASSERT_TRUE(LoadDataset({seq.string()}, &with).ok());
+  EXPECT_EQ(with.sequences[0].frames.size(), 1u);
+  EXPECT_EQ(with.problems.size(), 3u);
+  LoadOptions o;
+  o.annotations = false;
+  ASSERT_TRUE(LoadDataset({seq.string()}, &without, o).ok());
+  ASSERT_EQ(without.sequences.size(), 1u);
+  EXPECT_FALSE(without.sequences[0].annotated);
+  EXPECT_EQ(without.sequences[0].frames.size(), 3u);
+  EXPECT_TRUE(without.problems.empty());
+  for (const FrameEntry& f : without.sequences[0].frames) EXPECT_EQ(f.truth, Truth::kNone);
+  // A folder holding only a ground_truth.txt is not a sequence without annotations.
+  Text(root_ / "only_gt" / kAnnotationFile, kHeader);
+  EXPECT_FALSE(LoadDataset({(root_ / "only_gt").string()}, &without, o).ok());
+}
+
 TEST_F(DatasetFolder, FolderOfSequencesAndPlainFolders) {
   Image(root_ / "s10" / "a.png");
   Image(root_ / "s2" / "b.png");

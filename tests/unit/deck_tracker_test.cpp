@@ -86,6 +86,62 @@ TEST(DeckTrackerParams, DefaultsValidAndBadFieldNamed) {
   EXPECT_NE(why.find("roi_scale"), std::string::npos);
 }
 
+// Issue #12: repeated, decreasing and NaN stamps were taken silently; a NaN at acquisition left
+// the filter's clock NaN, so it never predicted again. Such frames are now not processed: the
+// track is unchanged, the output repeats it with the reason, and nothing is thrown.
+TEST(DeckTracker, FramesWithRepeatedDecreasingOrNonFiniteStampsAreNotProcessed) {
+  ScriptedSource src, ref_src;
+  for (int k = 0; k < 8; ++k) {
+    src.script.push_back(Det(200 + 6 * k, 150));
+    ref_src.script.push_back(Det(200 + 6 * k, 150));
+  }
+  DeckTracker tracker(ScriptParams(), &src), reference(ScriptParams(), &ref_src);
+  Blank img;
+  // A NaN stamp before the first frame: refused, nothing acquired.
+  TrackedDeck t = tracker.Track(img.view(), std::nan(""));
+  EXPECT_EQ(t.input, FrameInput::kTimeNotFinite);
+  EXPECT_EQ(t.status, TrackStatus::kLost);
+  EXPECT_EQ(src.full_calls, 0) << "a refused frame must not be searched";
+  EXPECT_TRUE(std::isnan(tracker.last_time_s()));
+  for (int k = 0; k < 4; ++k) {
+    src.frame = ref_src.frame = k;
+    t = tracker.Track(img.view(), k * kDt);
+    const TrackedDeck r = reference.Track(img.view(), k * kDt);
+    EXPECT_EQ(t.input, FrameInput::kAccepted);
+    EXPECT_EQ(t.ellipse.cx, r.ellipse.cx) << k;
+    EXPECT_EQ(t.covariance, r.covariance) << k;
+  }
+  EXPECT_EQ(tracker.last_time_s(), 3 * kDt);
+  const TrackedDeck before = t;
+  const int calls = src.full_calls + src.roi_calls;
+  for (const double bad : {3 * kDt, 2 * kDt, -1.0, HUGE_VAL, -HUGE_VAL, std::nan("")}) {
+    t = tracker.Track(img.view(), bad);
+    EXPECT_EQ(t.input,
+              std::isfinite(bad) ? FrameInput::kTimeNotIncreasing : FrameInput::kTimeNotFinite)
+        << bad;
+    EXPECT_EQ(t.status, before.status);
+    EXPECT_EQ(t.ellipse.cx, before.ellipse.cx);
+    EXPECT_EQ(t.covariance, before.covariance);
+    EXPECT_FALSE(t.detection.found);
+    EXPECT_FALSE(t.roi_searched || t.full_frame_searched);
+  }
+  EXPECT_EQ(src.full_calls + src.roi_calls, calls);
+  EXPECT_EQ(tracker.counters().rejected, 7);  // with the NaN before the first frame
+  EXPECT_EQ(tracker.counters().frames, 4);
+  EXPECT_STREQ(ToString(FrameInput::kTimeNotIncreasing), "time not increasing");
+  // The track goes on as if the refused frames had not come.
+  for (int k = 4; k < 8; ++k) {
+    src.frame = ref_src.frame = k;
+    t = tracker.Track(img.view(), k * kDt);
+    const TrackedDeck r = reference.Track(img.view(), k * kDt);
+    EXPECT_EQ(t.ellipse.cx, r.ellipse.cx) << k;
+    EXPECT_EQ(t.covariance, r.covariance) << k;
+  }
+  tracker.Reset();
+  EXPECT_TRUE(std::isnan(tracker.last_time_s()));
+  EXPECT_EQ(tracker.Track(img.view(), 0.0).input, FrameInput::kAccepted);
+}
+
 TEST(DeckTracker, AcquiresThenSearchesRoiFirst) {
   ScriptedSource src;
   for (int k = 0; k < 10; ++k) src.script.push_back(Det(200 + 3 * k, 150 + 1 * k));

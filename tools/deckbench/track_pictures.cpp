@@ -58,13 +58,6 @@ void DrawEllipseOutline(cv::Mat* bgr, const deck::Ellipse& e, const cv::Scalar& 
   }
 }
 
-// Text with a dark outline, readable on any background.
-void OutlinedText(cv::Mat* bgr, const std::string& text, cv::Point at, double scale,
-                  const cv::Scalar& color) {
-  cv::putText(*bgr, text, at, kFont, scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(*bgr, text, at, kFont, scale, color, 1, cv::LINE_AA);
-}
-
 void DrawCloseRange(cv::Mat* bgr, const deck::CloseRangeEstimate& c) {
   if (c.cross_found) {
     const cv::Point o(cvRound(c.cross_x_px), cvRound(c.cross_y_px));
@@ -121,10 +114,9 @@ cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
     cv::rectangle(*bgr, cv::Rect(t.roi.x, t.roi.y, t.roi.width, t.roi.height), kRoiColor, 1,
                   cv::LINE_AA);
   if (t.status != deck::TrackStatus::kLost)
-    // 1 px when detected (the 2 px truth shows around it), 2 px dashed when predicted.
-    DrawEllipseOutline(bgr, t.ellipse, status_color,
-                       t.status == deck::TrackStatus::kPredicted ? 2 : 1,
-                       t.status == deck::TrackStatus::kPredicted);
+    // 2 px, solid when detected, dashed when predicted; the truth (drawn by the caller as dots)
+    // shows through both.
+    DrawEllipseOutline(bgr, t.ellipse, status_color, 2, t.status == deck::TrackStatus::kPredicted);
   if (t.close_range_ran) DrawCloseRange(bgr, t.close_range);
   if (t.center_valid && std::abs(t.center_x_px) < 1e5 && std::abs(t.center_y_px) < 1e5) {
     const cv::Point c(cvRound(t.center_x_px), cvRound(t.center_y_px));

@@ -20,7 +20,8 @@ cv::Scalar TrackStatusColor(deck::TrackStatus s);
 /// "no search".
 std::string SearchLabel(const deck::TrackedDeck& t);
 
-/// The tracker's result drawn on a copy of a BGR frame (the truth already drawn by the caller),
+/// The tracker's result drawn on a copy of a BGR frame (the truth already drawn by the caller,
+/// as dots: `DrawDottedEllipse`, so that it never hides the track),
 /// with a legend band added below it so that nothing in the frame is hidden: the ROI searched (cyan
 /// rectangle), the tracked ellipse in its status colour (dashed when predicted), the deck-centre
 /// marker (white diamond) labelled with its source, the close-range cross arms and AprilTag when

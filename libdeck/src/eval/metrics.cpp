@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace deck {
 
@@ -41,6 +42,19 @@ const char* ToString(OutcomeKind k) {
   return "?";
 }
 
+std::string ExplainOutcome(const FrameOutcome& o) {
+  switch (Classify(o)) {
+    case OutcomeKind::kFN:
+      return "not found";
+    case OutcomeKind::kFP:
+      return "a deck reported on a frame without one";
+    case OutcomeKind::kFPandFN:
+      return ExplainMismatch(o.match);
+    default:
+      return "";
+  }
+}
+
 namespace {
 double Quantile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0.0;
@@ -50,12 +64,23 @@ double Quantile(const std::vector<double>& sorted, double q) {
   const double f = pos - static_cast<double>(lo);
   return sorted[lo] * (1.0 - f) + sorted[hi] * f;
 }
-double Median(std::vector<double> v) {
+OptionalRatio Median(std::vector<double> v) {
+  if (v.empty()) return std::nullopt;
   std::sort(v.begin(), v.end());
   return Quantile(v, 0.5);
 }
-double Ratio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; }
+OptionalRatio Ratio(int num, int den) {
+  if (den <= 0) return std::nullopt;
+  return static_cast<double>(num) / den;
+}
 }  // namespace
+
+std::string FormatRatio(const OptionalRatio& v, int digits) {
+  if (!v) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, *v);
+  return buf;
+}
 
 LatencySummary SummarizeLatency(std::vector<double> s) {
   LatencySummary l;
@@ -65,6 +90,7 @@ LatencySummary SummarizeLatency(std::vector<double> s) {
   l.p95 = Quantile(s, 0.95);
   l.p99 = Quantile(s, 0.99);
   l.max = s.back();
+  l.samples = static_cast<int>(s.size());
   return l;
 }
 
@@ -121,10 +147,10 @@ Metrics MetricsAccumulator::Compute() const {
     }
   }
   m.frames = m.positives + m.negatives;
-  // With nothing to detect and nothing detected there is nothing wrong: 1, not 0.
-  m.precision = (m.tp + m.fp) > 0 ? Ratio(m.tp, m.tp + m.fp) : 1.0;
-  m.recall = (m.tp + m.fn) > 0 ? Ratio(m.tp, m.tp + m.fn) : 1.0;
-  m.f1 = (m.precision + m.recall) > 0 ? 2 * m.precision * m.recall / (m.precision + m.recall) : 0;
+  // Nothing to score is "no value", never a perfect 1 (see the header).
+  m.precision = Ratio(m.tp, m.tp + m.fp);
+  m.recall = Ratio(m.tp, m.tp + m.fn);
+  m.f1 = Ratio(2 * m.tp, 2 * m.tp + m.fp + m.fn);
   m.fp_rate_no_target = Ratio(fp_negatives, m.negatives);
   m.recall_border_cut = Ratio(m.tp_border_cut, m.frames_border_cut);
   m.center_error_px_median = Median(center_err);

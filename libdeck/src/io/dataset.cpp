@@ -160,7 +160,8 @@ Status ListImages(const std::string& dir, std::vector<std::string>* names) {
 
 }  // namespace
 
-Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>* problems) {
+Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>* problems,
+                    const LoadOptions& options) {
   *out = Sequence();
   fs::path p(dir);
   out->dir = dir;
@@ -172,7 +173,7 @@ Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>*
   if (!s.ok()) return s;
   const std::string gt = (p / kAnnotationFile).string();
   std::error_code ec;
-  if (!fs::exists(gt, ec)) {
+  if (!options.annotations || !fs::exists(gt, ec)) {
     out->annotated = false;
     for (const auto& n : images) {
       FrameEntry e;
@@ -184,19 +185,22 @@ Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>*
   }
   out->annotated = true;
   std::vector<FrameEntry> rows;
-  s = ReadAnnotations(gt, &rows, problems);
+  std::vector<Problem>& found = out->problems;
+  s = ReadAnnotations(gt, &rows, &found);
+  if (problems) problems->insert(problems->end(), found.begin(), found.end());
   if (!s.ok()) return s;
+  const size_t first_new = found.size();
   std::unordered_set<std::string> on_disk(images.begin(), images.end());
   std::unordered_map<std::string, size_t> by_name;
   for (size_t i = 0; i < rows.size(); ++i) by_name[rows[i].name] = i;
   for (const FrameEntry& r : rows)
     if (!on_disk.count(r.name))
-      problems->push_back(
+      found.push_back(
           {gt, r.line, "image " + r.name + " is listed but not found in " + dir + "; row skipped"});
   for (const auto& n : images) {
     auto it = by_name.find(n);
     if (it == by_name.end()) {
-      problems->push_back(
+      found.push_back(
           {(p / n).string(), 0, "image has no row in " + gt + "; left out of the evaluation"});
       continue;
     }
@@ -204,10 +208,12 @@ Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>*
     e.path = (p / n).string();
     out->frames.push_back(e);
   }
+  if (problems) problems->insert(problems->end(), found.begin() + first_new, found.end());
   return Status::Ok();
 }
 
-Status LoadDataset(const std::vector<std::string>& paths, Dataset* out) {
+Status LoadDataset(const std::vector<std::string>& paths, Dataset* out,
+                   const LoadOptions& options) {
   *out = Dataset();
   if (paths.empty()) return Status::Error("no input path given");
   for (const std::string& path : paths) {
@@ -217,10 +223,11 @@ Status LoadDataset(const std::vector<std::string>& paths, Dataset* out) {
     std::vector<std::string> images;
     Status s = ListImages(path, &images);
     if (!s.ok()) return s;
-    const bool is_sequence = !images.empty() || fs::exists(fs::path(path) / kAnnotationFile, ec);
+    const bool is_sequence = !images.empty() || (options.annotations &&
+                                                 fs::exists(fs::path(path) / kAnnotationFile, ec));
     if (is_sequence) {
       Sequence seq;
-      s = LoadSequence(path, &seq, &out->problems);
+      s = LoadSequence(path, &seq, &out->problems, options);
       if (!s.ok()) return s;
       out->sequences.push_back(std::move(seq));
       continue;
@@ -245,7 +252,7 @@ Status LoadDataset(const std::vector<std::string>& paths, Dataset* out) {
       }
       if (sub_images.empty()) continue;
       Sequence seq;
-      s = LoadSequence(d, &seq, &out->problems);
+      s = LoadSequence(d, &seq, &out->problems, options);
       if (!s.ok()) {
         out->problems.push_back({d, 0, s.message() + "; sequence skipped"});
         continue;

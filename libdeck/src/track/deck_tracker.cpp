@@ -43,6 +43,18 @@ class DetectorSource final : public DeckDetectionSource {
 
 }  // namespace
 
+const char* ToString(FrameInput f) {
+  switch (f) {
+    case FrameInput::kAccepted:
+      return "accepted";
+    case FrameInput::kTimeNotFinite:
+      return "time not finite";
+    case FrameInput::kTimeNotIncreasing:
+      return "time not increasing";
+  }
+  return "?";
+}
+
 const char* ToString(TrackStatus s) {
   switch (s) {
     case TrackStatus::kDetected:
@@ -123,6 +135,8 @@ struct DeckTracker::Impl {
   int close_range_run = 0;  // frames carried by close-range centres since the last ring
   int blind = 0;            // consecutive frames with neither a ring nor a close-range centre
   TrackerCounters counters;
+  double last_t_s = NAN;  // time of the last accepted frame
+  TrackedDeck last_out;   // its output, repeated for a frame that is not processed
 
   explicit Impl(const DeckTrackerParams& params)
       : p(params),
@@ -197,7 +211,11 @@ void DeckTracker::Reset() noexcept {
   impl_->tracking = false;
   impl_->age = impl_->missed = impl_->outliers = impl_->close_range_run = impl_->blind = 0;
   impl_->counters = TrackerCounters();
+  impl_->last_t_s = NAN;
+  impl_->last_out = TrackedDeck();
 }
+
+double DeckTracker::last_time_s() const noexcept { return impl_->last_t_s; }
 
 const TrackerCounters& DeckTracker::counters() const noexcept { return impl_->counters; }
 const DeckTrackerParams& DeckTracker::params() const noexcept { return impl_->p; }
@@ -205,6 +223,21 @@ const DeckTrackerParams& DeckTracker::params() const noexcept { return impl_->p;
 TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
+  const bool finite_time = std::isfinite(t_s);
+  if (!finite_time || (std::isfinite(m.last_t_s) && !(t_s > m.last_t_s))) {
+    // Not processed: the track as it stands, no detection, the reason.
+    TrackedDeck out = m.last_out;
+    out.input = finite_time ? FrameInput::kTimeNotIncreasing : FrameInput::kTimeNotFinite;
+    out.detection = DeckDetection();
+    out.innovation_mahalanobis_sq = 0.0;
+    out.roi_searched = out.full_frame_searched = out.reacquired = false;
+    out.close_range_updated = out.refined = out.fast_path = out.close_range_ran = false;
+    ++m.counters.rejected;
+    out.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+  m.last_t_s = t_s;
   TrackedDeck out;
   ++m.counters.frames;
   const bool valid_image = !image.empty();
@@ -441,6 +474,7 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
   }
   out.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  m.last_out = out;
   return out;
 }
 

@@ -13,6 +13,8 @@
 /// \endcode
 #pragma once
 
+#include <string>
+
 #include "deck/core/ellipse.hpp"
 
 namespace deck {
@@ -30,7 +32,13 @@ struct MatchResult {
   double height_error_pct = 0.0;  ///< |h - H| / H * 100
   /// Mean of the two relative axis errors, % (the "axis error" of the reports).
   double axis_error_pct = 0.0;
+  double center_tolerance_px = 0.0;  ///< the rule's centre tolerance for this truth, px
+  double axis_tolerance_pct = 0.0;   ///< the rule's width and height tolerance, %
 };
+
+/// Why a detection does not match, in words: "centre off by 14.2 px (allowed 5.1)" and/or
+/// "width off by 23% (allowed 10%)", "height off by ..."; empty when it matches.
+std::string ExplainMismatch(const MatchResult& m);
 
 MatchResult MatchEllipses(const AnnotatedEllipse& detection, const AnnotatedEllipse& truth,
                           const MatchRule& rule = MatchRule());

@@ -8,7 +8,12 @@
 /// - never-annotated frame: counted apart (`frames_unannotated`, `detected_unannotated`);
 /// - border-cut: a positive frame whose truth ellipse is not wholly inside the image;
 ///   `recall_border_cut` is the TP share of those frames.
-/// Precision (recall) is 1 when there is no detection (no positive) to score.
+///
+/// A ratio whose denominator is zero has no value (`std::nullopt`; `null` in JSON, "n/a" in
+/// tables, `None` in Python), never a made-up 0 or 1: precision without detections, recall
+/// without positive frames, F1 without TP, FP and FN (nothing scored, or only negatives all
+/// correct), the false-positive rate without negatives, border-cut recall without border-cut
+/// frames, and the error medians without a TP. `f1 >= x` is false when there is no F1.
 ///
 /// \code
 ///   deck::MetricsAccumulator acc;
@@ -17,6 +22,8 @@
 /// \endcode
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "deck/core/ellipse.hpp"
@@ -39,22 +46,31 @@ struct FrameOutcome {
 enum class OutcomeKind { kTP, kFN, kFPandFN, kFP, kTN, kUnannotated, kUnscored };
 OutcomeKind Classify(const FrameOutcome& o);
 const char* ToString(OutcomeKind k);
+/// Why a frame was scored wrong, in words: "not found" (FN), "a deck reported on a frame
+/// without one" (FP), the mismatch (FP+FN, see `ExplainMismatch`); empty otherwise.
+std::string ExplainOutcome(const FrameOutcome& o);
 
 struct LatencySummary {
   double median = 0, p95 = 0, p99 = 0, max = 0;  ///< ms
+  int samples = 0;                               ///< frames timed (0: the figures are n/a)
 };
 /// Percentiles by linear interpolation between order statistics; zeros for no samples.
 LatencySummary SummarizeLatency(std::vector<double> samples_ms);
+
+/// A figure that may have no value (see the file comment).
+using OptionalRatio = std::optional<double>;
+/// "n/a" without a value, else the value with `digits` decimals.
+std::string FormatRatio(const OptionalRatio& v, int digits = 3);
 
 struct Metrics {
   int frames = 0;  ///< scored frames: positives + negatives
   int tp = 0, fp = 0, fn = 0, tn = 0;
   int positives = 0, negatives = 0;
-  double precision = 0, recall = 0, f1 = 0;
-  double fp_rate_no_target = 0;                                  ///< FP on negatives / negatives
-  double center_error_px_median = 0, axis_error_pct_median = 0;  ///< over TPs
+  OptionalRatio precision, recall, f1;  ///< tp/(tp+fp), tp/(tp+fn), 2tp/(2tp+fp+fn)
+  OptionalRatio fp_rate_no_target;      ///< FP on negatives / negatives
+  OptionalRatio center_error_px_median, axis_error_pct_median;  ///< over TPs
   int frames_border_cut = 0, tp_border_cut = 0;
-  double recall_border_cut = 0;
+  OptionalRatio recall_border_cut;  ///< tp_border_cut / frames_border_cut
   int frames_unannotated = 0, detected_unannotated = 0;
   int frames_failed = 0;  ///< frames that could not be read
   LatencySummary latency_ms;

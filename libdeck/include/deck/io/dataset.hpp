@@ -45,19 +45,20 @@ struct FrameEntry {
   int line = 0;              ///< 1-based line in ground_truth.txt, 0 when not annotated
 };
 
-struct Sequence {
-  std::string name;  ///< folder name
-  std::string dir;   ///< folder path
-  bool annotated = false;
-  std::vector<FrameEntry> frames;  ///< in natural order of names
-};
-
 /// A problem found while reading, with the file and (when it applies) the 1-based line.
 struct Problem {
   std::string file;
   int line = 0;
   std::string message;
   std::string ToString() const;
+};
+
+struct Sequence {
+  std::string name;  ///< folder name
+  std::string dir;   ///< folder path
+  bool annotated = false;
+  std::vector<FrameEntry> frames;  ///< in natural order of names
+  std::vector<Problem> problems;   ///< problems met reading this folder and its annotations
 };
 
 struct Dataset {
@@ -79,11 +80,23 @@ std::vector<FrameEntry> ParseAnnotations(const std::string& text, const std::str
 Status ReadAnnotations(const std::string& path, std::vector<FrameEntry>* rows,
                        std::vector<Problem>* problems);
 
-/// Loads one sequence folder (images, and annotations when ground_truth.txt is present).
-Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>* problems);
+/// How folders are read.
+struct LoadOptions {
+  /// Read ground_truth.txt when present: frames are the annotated images (what `eval`
+  /// scores). Off: every image of a folder is a frame, in natural order, and annotation files
+  /// are not read at all (what `run` processes).
+  bool annotations = true;
+};
+
+/// Loads one sequence folder (images, and annotations when ground_truth.txt is present and
+/// `options.annotations`). Problems go to `out->problems` and, when given, to `*problems`.
+Status LoadSequence(const std::string& dir, Sequence* out, std::vector<Problem>* problems,
+                    const LoadOptions& options = LoadOptions());
 /// Loads each path as a sequence or a folder of sequences. Fails when a path does not exist,
-/// cannot be read, or holds no images at all.
-Status LoadDataset(const std::vector<std::string>& paths, Dataset* out);
+/// cannot be read, or holds no images at all. `out->problems` holds every problem (those of
+/// each sequence too).
+Status LoadDataset(const std::vector<std::string>& paths, Dataset* out,
+                   const LoadOptions& options = LoadOptions());
 
 /// The dataset location setting: $DECK_DATASET_DIR when set, else `fallback`.
 std::string DatasetDirFromEnv(const std::string& fallback);

@@ -20,6 +20,13 @@
 ///   }
 /// \endcode
 ///
+/// Frame times must increase: a frame whose `t_s` is NaN, infinite, or not after the last
+/// accepted frame's (a repeated or out-of-order stamp) is not processed. The track is left
+/// as it was, and the output repeats the last accepted frame's state (status, ellipse,
+/// covariance, centre) with `input` saying why and no detection; `counters().rejected` counts
+/// such frames. No exception, no change of state: the caller decides (the Python binding
+/// raises ValueError).
+///
 /// `Track` is noexcept, deterministic (the same frames give the same output; only the
 /// `*_ms` timings vary), and allocates nothing per frame once warm, apart from what the
 /// detector and (when enabled) the Ceres refiner do internally. One tracker per thread.
@@ -130,6 +137,14 @@ struct DeckTrackerParams {
   bool IsValid(std::string* why) const;
 };
 
+/// Whether `Track` processed the frame (see the file comment).
+enum class FrameInput {
+  kAccepted,           ///< processed
+  kTimeNotFinite,      ///< t_s is NaN or infinite: not processed
+  kTimeNotIncreasing,  ///< t_s is not after the last accepted frame's: not processed
+};
+const char* ToString(FrameInput f);
+
 enum class TrackStatus {
   kDetected,   ///< a gated detection updated the track this frame
   kPredicted,  ///< no accepted detection: the ellipse is the prediction (coasting)
@@ -139,6 +154,8 @@ const char* ToString(TrackStatus s);
 
 /// Per-frame result.
 struct TrackedDeck {
+  /// kAccepted, or why this frame was not processed (then the rest repeats the last state).
+  FrameInput input = FrameInput::kAccepted;
   TrackStatus status = TrackStatus::kLost;
   /// Estimated outer ring ellipse, canonical; valid unless status == kLost.
   Ellipse ellipse;
@@ -181,6 +198,7 @@ struct TrackerCounters {
   int acquisitions = 0;         ///< track starts (first and re-acquisitions)
   int close_range_runs = 0;     ///< frames on which the close-range estimator ran
   int close_range_updates = 0;  ///< frames whose close-range centre updated the filter
+  int rejected = 0;  ///< frames not processed for their time stamp (not counted in `frames`)
 };
 
 class DeckTracker {
@@ -195,10 +213,13 @@ class DeckTracker {
   DeckTracker(const DeckTracker&) = delete;
   DeckTracker& operator=(const DeckTracker&) = delete;
 
-  /// Processes the next frame, taken at t_s (seconds, increasing).
+  /// Processes the next frame, taken at t_s (seconds, strictly increasing; see the file
+  /// comment for a stamp that is not).
   TrackedDeck Track(const ImageView& image, double t_s) noexcept;
-  /// Forgets the track and the counters.
+  /// Forgets the track, the counters and the last time stamp.
   void Reset() noexcept;
+  /// Time of the last accepted frame, s (NaN before the first one).
+  double last_time_s() const noexcept;
 
   const TrackerCounters& counters() const noexcept;
   const DeckTrackerParams& params() const noexcept;
