@@ -10,6 +10,12 @@ if(TARGET deckbench)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/deckbench_cli.sh $<TARGET_FILE:deckbench>
                    ${CMAKE_CURRENT_BINARY_DIR}/e2e/cli)
   set_tests_properties(deckbench_cli PROPERTIES LABELS "e2e")
+  # What a new user trips over (issue #12): n/a instead of 1.000, no lost outputs, bad input
+  # named, --track/--jobs/help.
+  add_test(NAME deckbench_new_user
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/deckbench_new_user.sh $<TARGET_FILE:deckbench>
+                   ${CMAKE_CURRENT_BINARY_DIR}/e2e/new_user)
+  set_tests_properties(deckbench_new_user PROPERTIES LABELS "e2e")
 endif()
 add_test(NAME install_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/install_consumer.sh ${PROJECT_BINARY_DIR}

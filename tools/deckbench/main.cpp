@@ -15,8 +15,9 @@ void AddHelpCommand(CLI::App& app, int* exit_code) {
       app.add_subcommand("help", "Show the help of deckbench, or of a command: deckbench help CMD");
   cmd->add_option("command", *topic, "the command (eval, run, synth, sim)");
   cmd->callback([&app, topic, exit_code]() {
+    // (App::help() would show the help command's own help: it is the one parsed.)
     if (topic->empty()) {
-      std::cout << app.help();
+      std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
       return;
     }
     for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {

@@ -67,8 +67,9 @@ void LogCallback(void* avcl, int level, const char* fmt, va_list vl) {
     sink->pending.clear();
     return;
   }
-  const char* who = cls != nullptr && cls->item_name != nullptr ? cls->item_name(avcl) : "ffmpeg";
-  const std::string msg = sink->path + ": FFmpeg " + who + ": " + sink->pending;
+  const char* who = cls != nullptr && cls->item_name != nullptr ? cls->item_name(avcl) : nullptr;
+  const std::string msg =
+      sink->path + ": FFmpeg " + (who != nullptr ? std::string(who) + ": " : "") + sink->pending;
   sink->pending.clear();
   if (from_codec) ++sink->codec_count;
   if (sink->count++ == 0) sink->first = msg;
