@@ -33,10 +33,12 @@ for p in dataset.problems:
 print(len(dataset.sequences), "sequences,", sum(len(s) for s in dataset.sequences), "frames")""",
 """detector = deck.DeckDetector(deck.DeckDetectorParams())   # MBZIRC defaults
 results = deck.datasets.evaluate(dataset.sequences, detector, step=step)
+def fmt(v):  # a ratio without a denominator is None (n/a), never 0 or 1
+    return "   n/a" if v is None else f"{v:6.3f}"
 print(f"{'sequence':34s} {'frames':>6s} {'P':>6s} {'R':>6s} {'F1':>6s} {'p99 ms':>7s}")
 for r in results:
     m = r.metrics
-    print(f"{r.name:34s} {m.frames:6d} {m.precision:6.3f} {m.recall:6.3f} {m.f1:6.3f} {m.latency_ms.p99:7.2f}")
+    print(f"{r.name:34s} {m.frames:6d} {fmt(m.precision)} {fmt(m.recall)} {fmt(m.f1)} {m.latency_ms.p99:7.2f}")
 total = deck.MetricsAccumulator()
 for r in results:
     total.merge(r.accumulator)
@@ -78,7 +80,7 @@ for v, name in ((s.median, "median"), (s.p99, "p99")):
     a1.text(v, a1.get_ylim()[1] * 0.9, f" {name} {v:.2f} ms", fontsize=8)
 a1.set_xlabel("detect() latency, ms"); a1.set_ylabel("frames"); a1.set_title("Latency")
 names = [r.name for r in results]
-a2.barh(names, [r.metrics.f1 for r in results], color="tab:green")
+a2.barh(names, [r.metrics.f1 or 0.0 for r in results], color="tab:green")
 a2.set_xlim(0, 1); a2.set_xlabel("F1"); a2.set_title(f"Per-sequence F1 (overall {overall.f1:.3f})")
 a2.invert_yaxis()
 plt.tight_layout()

@@ -23,6 +23,11 @@ CLASS_RE = re.compile(r"^class (\w+)(?:\(.*\))?:\n((?:(?:    .*)?\n)*)", re.M)
 FIELDS_RE = re.compile(r"_fields: typing\.ClassVar\[tuple\] = \(([^)]*)\)")
 PROP_RE = re.compile(r"@property\n\s+def (\w+)\(self\) -> (.+?):\n")
 INIT = "def __init__(self, *args, **kwargs) -> None:"
+# The structs' __setattr__ only improves the TypeError message; in a stub it would tell type
+# checkers that any attribute may be set. It and the table it reads stay out of the stubs.
+SETATTR_RE = re.compile(r"^    def __setattr__\(self, arg0: str, arg1: typing\.Any\) -> None:\n        \.\.\.\n",
+                        re.M)
+FIELD_TYPES_RE = re.compile(r"^    _field_types: typing\.ClassVar\[dict\] = .*\n", re.M)
 
 
 def type_struct_inits(text: str) -> str:
@@ -51,6 +56,7 @@ def main() -> int:
             # stubgen takes the bound class `Sequence` for typing.Sequence.
             text = pyi.read_text().replace("self: typing.Sequence", "self")
             text = type_struct_inits(text.replace("typing.Sequence", "Sequence"))
+            text = FIELD_TYPES_RE.sub("", SETATTR_RE.sub("", text))
             (OUT / pyi.name).write_text(text)
             print(f"wrote {OUT / pyi.name}")
     return 0

@@ -23,8 +23,8 @@ Example::
 
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
 state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
-truck-pass simulation), :mod:`deck.datasets`
-(dataset location and evaluation helpers).
+truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation helpers),
+:mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's).
 """
 
 from ._deck import (  # noqa: F401
@@ -46,6 +46,7 @@ from ._deck import (  # noqa: F401
     DeckPattern,
     DeckVerification,
     DeckVerifier,
+    DecodeReport,
     DetectionStats,
     EdgeParams,
     EdgePolarity,
@@ -55,8 +56,12 @@ from ._deck import (  # noqa: F401
     EllipseFilterParams,
     EllipseRefiner,
     EllipseRefinerParams,
+    EVAL_COLUMNS,
+    EvalRecord,
     FitParams,
     FrameEntry,
+    FrameError,
+    FrameInput,
     FrameOutcome,
     GroupParams,
     LatencySummary,
@@ -70,6 +75,9 @@ from ._deck import (  # noqa: F401
     RectI,
     RefineSummary,
     RobustLoss,
+    RUN_COLUMNS,
+    RunRecord,
+    RunSummary,
     ScoredEllipse,
     Sequence,
     TrackStatus,
@@ -81,11 +89,19 @@ from ._deck import (  # noqa: F401
     VideoReader,
     __version__,
     classify,
+    csv_header,
+    csv_row,
     dataset_dir_from_env,
+    decode_gray,
+    explain_mismatch,
+    explain_outcome,
+    frame_error_name,
     from_annotation,
     imread,
     is_image_file,
+    json_fields,
     load_dataset,
+    load_gray,
     load_sequence,
     looks_like_video,
     match_ellipses,
@@ -97,6 +113,6 @@ from ._deck import (  # noqa: F401
     to_annotation,
     to_gray,
 )
-from . import datasets, mission, servo, sim, synth  # noqa: E402,F401
+from . import datasets, mission, results, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

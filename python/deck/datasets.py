@@ -2,7 +2,9 @@
 
 The real annotated frames live outside the repository, behind one environment variable:
 ``DECK_DATASET_DIR`` (default ``../shared/datasets/mbzirc`` relative to the repository
-root, the same rule as the C++ tests).
+root, the same rule as the C++ tests). An installed package has no repository around it:
+there the variable is the only setting, and :func:`default_dataset_dir` says so when it is
+not set rather than returning a folder that does not exist.
 """
 
 from __future__ import annotations
@@ -28,7 +30,9 @@ from ._deck import (
 )
 
 __all__ = [
+    "DatasetNotFoundError",
     "repo_root",
+    "find_dataset_dir",
     "default_dataset_dir",
     "FrameResult",
     "SequenceResult",
@@ -37,26 +41,64 @@ __all__ = [
 ]
 
 
-def repo_root() -> Path:
-    """The repository root when running from a checkout (the folder with pyproject.toml),
-    given by $DECK_REPO_ROOT or found from the current directory upwards; else the current
-    directory."""
+class DatasetNotFoundError(FileNotFoundError):
+    """No dataset folder is configured, or the configured one does not exist."""
+
+
+def _checkout(start: Path) -> Optional[Path]:
+    for p in (start, *start.parents):
+        if (p / "pyproject.toml").is_file() and (p / "libdeck").is_dir():
+            return p
+    return None
+
+
+def repo_root() -> Optional[Path]:
+    """The root of the deck checkout being used (the folder with pyproject.toml and libdeck/):
+    $DECK_REPO_ROOT when set, else found from the current directory upwards, else from this
+    package's own location when it is used in place (not installed into site-packages). None
+    for an installed package used outside a checkout."""
     env = os.environ.get("DECK_REPO_ROOT")
     if env:
         return Path(env)
-    here = Path.cwd().resolve()
-    for p in (here, *here.parents):
-        if (p / "pyproject.toml").is_file() and (p / "libdeck").is_dir():
-            return p
-    return here
+    here = Path(__file__).resolve().parent
+    in_place = not any(p.name in ("site-packages", "dist-packages") for p in here.parents)
+    return _checkout(Path.cwd().resolve()) or (_checkout(here) if in_place else None)
+
+
+def find_dataset_dir() -> Optional[Path]:
+    """The dataset folder when one is configured and exists, else None (see
+    :func:`default_dataset_dir` for the rule)."""
+    try:
+        return default_dataset_dir()
+    except DatasetNotFoundError:
+        return None
 
 
 def default_dataset_dir() -> Path:
-    """$DECK_DATASET_DIR when set, else ``<repo root>/../shared/datasets/mbzirc``."""
+    """The folder of the real annotated frames: $DECK_DATASET_DIR when set, else
+    ``<checkout>/../shared/datasets/mbzirc`` when running from a deck checkout. The folder
+    returned exists; otherwise :class:`DatasetNotFoundError` (a FileNotFoundError) says what
+    was tried and what to set."""
     env = os.environ.get("DECK_DATASET_DIR")
     if env:
-        return Path(env)
-    return (repo_root() / ".." / "shared" / "datasets" / "mbzirc").resolve()
+        p = Path(env)
+        if not p.is_dir():
+            raise DatasetNotFoundError(
+                f"DECK_DATASET_DIR is set to {env}, which is not a folder; set it to the "
+                "folder of annotated sequences (e.g. the MBZIRC frames, see datasets/README.md)")
+        return p
+    root = repo_root()
+    if root is None:
+        raise DatasetNotFoundError(
+            "no dataset is configured: set DECK_DATASET_DIR to the folder of annotated "
+            "sequences (an installed deck package has no repository default; see "
+            "datasets/README.md)")
+    p = (root / ".." / "shared" / "datasets" / "mbzirc").resolve()
+    if not p.is_dir():
+        raise DatasetNotFoundError(
+            f"no dataset at the checkout's default {p}; set DECK_DATASET_DIR to the folder "
+            "of annotated sequences")
+    return p
 
 
 @dataclass

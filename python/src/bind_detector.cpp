@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -51,7 +52,10 @@ struct PyEllipseDetector {
   std::mutex mu;
 };
 
-py::object DetectionOrNone(const DeckDetection& d) { return d.found ? py::cast(d) : py::none(); }
+// Typed so that the signature (help, stubs) reads `-> DeckDetection | None`.
+std::optional<DeckDetection> DetectionOrNone(const DeckDetection& d) {
+  return d.found ? std::optional<DeckDetection>(d) : std::nullopt;
+}
 
 }  // namespace
 
@@ -277,7 +281,7 @@ void BindDetector(py::module_& m) {
           "detect_with_stats",
           [](PyDeckDetector& d, const py::handle& image, const std::optional<RectI>& roi) {
             auto r = d.Run(image, roi);
-            return py::make_tuple(DetectionOrNone(r.first), r.second);
+            return std::make_tuple(DetectionOrNone(r.first), r.second);
           },
           py::arg("image"), py::arg("roi") = py::none(), "(detection or None, DetectionStats).")
       .def("__repr__", [](PyDeckDetector&) { return std::string("DeckDetector(...)"); });

@@ -28,8 +28,15 @@ void BindEval(py::module_& m) {
           .field("height_error_pct", &MatchResult::height_error_pct, "|h - H| / H * 100")
           .field("axis_error_pct", &MatchResult::axis_error_pct,
                  "mean of the two relative axis errors, %")
+          .field("center_tolerance_px", &MatchResult::center_tolerance_px,
+                 "the rule's centre tolerance for this truth, px")
+          .field("axis_tolerance_pct", &MatchResult::axis_tolerance_pct,
+                 "the rule's width and height tolerance, %")
           .done();
   (void)match;
+  m.def("explain_mismatch", &ExplainMismatch, py::arg("match"),
+        "Why a detection does not match, in words (centre off by N px, width/height off by N%); "
+        "empty when it matches.");
   m.def("match_ellipses", &MatchEllipses, py::arg("detection"), py::arg("truth"),
         py::arg_v("rule", MatchRule(), "MatchRule()"),
         "The authors' rule between two AnnotatedEllipse: centre within 0.1 min(W, H), width "
@@ -55,13 +62,18 @@ void BindEval(py::module_& m) {
       .value("UNANNOTATED", OutcomeKind::kUnannotated)
       .value("UNSCORED", OutcomeKind::kUnscored);
   m.def("classify", &Classify, py::arg("outcome"), "OutcomeKind of a FrameOutcome.");
+  m.def("explain_outcome", &ExplainOutcome, py::arg("outcome"),
+        "Why a frame was scored wrong, in words ('not found', the mismatch, ...); empty when "
+        "it was right.");
 
-  auto lat = StructBinder<LatencySummary>(m, "LatencySummary", "Latency percentiles, ms.")
-                 .field("median", &LatencySummary::median, "")
-                 .field("p95", &LatencySummary::p95, "")
-                 .field("p99", &LatencySummary::p99, "")
-                 .field("max", &LatencySummary::max, "")
-                 .done();
+  auto lat =
+      StructBinder<LatencySummary>(m, "LatencySummary", "Latency percentiles, ms.")
+          .field("median", &LatencySummary::median, "")
+          .field("p95", &LatencySummary::p95, "")
+          .field("p99", &LatencySummary::p99, "")
+          .field("max", &LatencySummary::max, "")
+          .field("samples", &LatencySummary::samples, "frames timed (0: the figures are n/a)")
+          .done();
   (void)lat;
   m.def(
       "summarize_latency",
@@ -73,7 +85,11 @@ void BindEval(py::module_& m) {
       "Median, p95, p99, max by linear interpolation between order statistics.");
 
   auto metrics =
-      StructBinder<Metrics>(m, "Metrics", "Detection metrics over frames.")
+      StructBinder<Metrics>(m, "Metrics",
+                            "Detection metrics over frames. A ratio whose denominator is zero "
+                            "(precision without detections, recall without positives, F1 "
+                            "without TP/FP/FN, border-cut recall without border-cut frames, "
+                            "the medians without a TP) is None, never 0 or 1.")
           .field("frames", &Metrics::frames, "scored frames: positives + negatives")
           .field("tp", &Metrics::tp, "")
           .field("fp", &Metrics::fp, "")
@@ -81,15 +97,16 @@ void BindEval(py::module_& m) {
           .field("tn", &Metrics::tn, "")
           .field("positives", &Metrics::positives, "")
           .field("negatives", &Metrics::negatives, "")
-          .field("precision", &Metrics::precision, "")
-          .field("recall", &Metrics::recall, "")
-          .field("f1", &Metrics::f1, "")
+          .field("precision", &Metrics::precision, "tp / (tp + fp), or None")
+          .field("recall", &Metrics::recall, "tp / (tp + fn), or None")
+          .field("f1", &Metrics::f1, "2 tp / (2 tp + fp + fn), or None")
           .field("fp_rate_no_target", &Metrics::fp_rate_no_target, "FP on negatives / negatives")
           .field("center_error_px_median", &Metrics::center_error_px_median, "over TPs")
           .field("axis_error_pct_median", &Metrics::axis_error_pct_median, "over TPs")
           .field("frames_border_cut", &Metrics::frames_border_cut, "")
           .field("tp_border_cut", &Metrics::tp_border_cut, "")
-          .field("recall_border_cut", &Metrics::recall_border_cut, "")
+          .field("recall_border_cut", &Metrics::recall_border_cut,
+                 "tp_border_cut / frames_border_cut, or None")
           .field("frames_unannotated", &Metrics::frames_unannotated, "")
           .field("detected_unannotated", &Metrics::detected_unannotated, "")
           .field("frames_failed", &Metrics::frames_failed, "frames that could not be read")

@@ -77,6 +77,12 @@ void BindTrack(py::module_& m) {
           .done();
   AddValidity(tp);
 
+  py::enum_<FrameInput>(m, "FrameInput", "Whether DeckTracker processed a frame.")
+      .value("ACCEPTED", FrameInput::kAccepted, "processed")
+      .value("TIME_NOT_FINITE", FrameInput::kTimeNotFinite, "t_s is NaN or infinite")
+      .value("TIME_NOT_INCREASING", FrameInput::kTimeNotIncreasing,
+             "t_s is not after the last accepted frame's");
+
   py::enum_<TrackStatus>(m, "TrackStatus")
       .value("DETECTED", TrackStatus::kDetected, "a gated detection updated the track")
       .value("PREDICTED", TrackStatus::kPredicted, "coasting on the prediction")
@@ -126,6 +132,7 @@ void BindTrack(py::module_& m) {
   using T = TrackedDeck;
   auto td =
       StructBinder<T>(m, "TrackedDeck", "Per-frame tracker output.")
+          .field("input", &T::input, "FrameInput: ACCEPTED, or why the frame was not processed")
           .field("status", &T::status, "TrackStatus")
           .field("ellipse", &T::ellipse, "outer ring ellipse, canonical (unless LOST)")
           .field("covariance", &T::covariance,
@@ -174,6 +181,8 @@ void BindTrack(py::module_& m) {
                 .field("acquisitions", &TrackerCounters::acquisitions, "")
                 .field("close_range_runs", &TrackerCounters::close_range_runs, "")
                 .field("close_range_updates", &TrackerCounters::close_range_updates, "")
+                .field("rejected", &TrackerCounters::rejected,
+                       "frames not processed for their time stamp (C++ callers)")
                 .done();
   (void)tc;
 
@@ -189,12 +198,38 @@ void BindTrack(py::module_& m) {
           "track",
           [](PyTracker& t, const py::handle& image, double t_s) {
             GrayInput in(image, "image");
-            py::gil_scoped_release release;
-            std::lock_guard<std::mutex> lock(t.mu);
-            return t.tracker.Track(in.view(), t_s);
+            TrackedDeck out;
+            double last = 0.0;
+            {
+              py::gil_scoped_release release;
+              std::lock_guard<std::mutex> lock(t.mu);
+              last = t.tracker.last_time_s();
+              out = t.tracker.Track(in.view(), t_s);
+            }
+            // The C++ tracker leaves such a frame unprocessed and says why (no exception on the
+            // per-frame path); here the caller gets an error it cannot overlook.
+            if (out.input == FrameInput::kTimeNotFinite)
+              throw py::value_error(
+                  "DeckTracker.track: t_s must be a finite time in seconds, got " +
+                  py::repr(py::float_(t_s)).cast<std::string>() + "; the frame was not processed");
+            if (out.input == FrameInput::kTimeNotIncreasing)
+              throw py::value_error(
+                  "DeckTracker.track: t_s=" + py::repr(py::float_(t_s)).cast<std::string>() +
+                  " is not after the previous frame's t_s=" +
+                  py::repr(py::float_(last)).cast<std::string>() +
+                  " (times must increase; a repeated or out-of-order frame is not processed, "
+                  "call reset() to start again)");
+            return out;
           },
-          py::arg("image"), py::arg("t_s"), "Next frame, taken at t_s (seconds, increasing).")
-      .def("reset", [](PyTracker& t) { t.tracker.Reset(); })
+          py::arg("image"), py::arg("t_s"),
+          "Next frame, taken at t_s (seconds, strictly increasing). Raises ValueError for a "
+          "NaN/infinite t_s or one not after the previous frame's; the track is then unchanged.")
+      .def(
+          "reset", [](PyTracker& t) { t.tracker.Reset(); },
+          "Forgets the track, the counters and the last time stamp.")
+      .def_property_readonly(
+          "last_time_s", [](PyTracker& t) { return t.tracker.last_time_s(); },
+          "time of the last accepted frame, s (nan before the first)")
       .def_property_readonly("counters", [](PyTracker& t) { return t.tracker.counters(); })
       .def_property_readonly("params", [](PyTracker& t) { return t.tracker.params(); });
 }

@@ -6,9 +6,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,6 +28,7 @@ void BindCore(py::module_& m);
 void BindDetector(py::module_& m);
 void BindIo(py::module_& m);
 void BindEval(py::module_& m);
+void BindResults(py::module_& m);
 void BindRefine(py::module_& m);
 void BindTrack(py::module_& m);
 void BindServo(py::module_& m);
@@ -32,9 +36,50 @@ void BindMission(py::module_& m);
 void BindSynth(py::module_& m);
 void BindSim(py::module_& m);
 
-// Adds __init__(*args, **kwargs), __repr__, to_dict, __eq__ and copy support to a struct
-// class whose public fields are `names` (in declaration order).
-void AddStructProtocol(py::handle cls, const std::vector<std::string>& names);
+// Adds __init__(*args, **kwargs), __repr__, to_dict, __eq__, copy support and a __setattr__
+// that names the field and its expected type on a TypeError, to a struct class whose public
+// fields are `names` (in declaration order) of the Python types `types`.
+void AddStructProtocol(py::handle cls, const std::vector<std::string>& names,
+                       const std::vector<std::string>& types);
+
+/// The Python type a C++ field takes, as a user reads it ("float", "int", "bool", "str",
+/// "list of float", "float or None", a bound class's or enum's name).
+template <class M>
+struct PyTypeName {
+  static std::string get() {
+    if constexpr (std::is_same_v<M, bool>) {
+      return "bool";
+    } else if constexpr (std::is_enum_v<M>) {
+      return Registered() + " (or its name as a str)";
+    } else if constexpr (std::is_integral_v<M>) {
+      return "int";
+    } else if constexpr (std::is_floating_point_v<M>) {
+      return "float";
+    } else if constexpr (std::is_same_v<M, std::string>) {
+      return "str";
+    } else {
+      return Registered() + " (or a dict of its fields)";
+    }
+  }
+  static std::string Registered() {
+    const py::detail::type_info* t = py::detail::get_type_info(typeid(M));
+    if (t == nullptr) return "object";
+    const std::string full = t->type->tp_name;  // "deck._deck.servo.VelocityLimits"
+    return full.substr(full.rfind('.') + 1);
+  }
+};
+template <class X>
+struct PyTypeName<std::optional<X>> {
+  static std::string get() { return PyTypeName<X>::get() + " or None"; }
+};
+template <class X, class A>
+struct PyTypeName<std::vector<X, A>> {
+  static std::string get() { return "list of " + PyTypeName<X>::get(); }
+};
+template <class X, size_t N>
+struct PyTypeName<std::array<X, N>> {
+  static std::string get() { return "list of " + std::to_string(N) + " " + PyTypeName<X>::get(); }
+};
 // Sets the fields of struct object `o` from constructor arguments (TypeError on unknown ones).
 void ApplyFieldArgs(py::object& o, const py::args& args, const py::kwargs& kwargs);
 
@@ -49,6 +94,7 @@ class StructBinder {
   StructBinder& field(const char* name, M T::*member, const char* doc) {
     cls_.def_readwrite(name, member, doc);
     names_.emplace_back(name);
+    types_.push_back(PyTypeName<M>::get());
     return *this;
   }
 
@@ -64,7 +110,7 @@ class StructBinder {
     cls_.def("__copy__", [](const T& self) { return T(self); });
     cls_.def(
         "__deepcopy__", [](const T& self, const py::handle&) { return T(self); }, py::arg("memo"));
-    AddStructProtocol(cls_, names_);
+    AddStructProtocol(cls_, names_, types_);
     return cls_;
   }
 
@@ -72,7 +118,7 @@ class StructBinder {
 
  private:
   py::class_<T> cls_;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_, types_;
 };
 
 /// Raises ValueError(why) when `params.IsValid(&why)` fails; `what` names the params class.

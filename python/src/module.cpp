@@ -33,8 +33,14 @@ std::string StridesString(const py::array& a) {
   return s + ")";
 }
 
+bool IsEnum(const py::handle& v) {
+  return py::hasattr(py::type::of(v), "__members__") && py::hasattr(v, "name");
+}
+
+// Plain Python values: nested structs as dicts, enums as their names (json.dumps works).
 py::object ToPlain(const py::handle& v) {
   if (py::hasattr(v, "to_dict") && py::hasattr(v, "_fields")) return v.attr("to_dict")();
+  if (IsEnum(v)) return v.attr("name");
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     py::list out;
     for (py::handle x : v) out.append(ToPlain(x));
@@ -60,10 +66,55 @@ std::string FieldRepr(const py::handle& v) {
 
 }  // namespace
 
-void AddStructProtocol(py::handle cls, const std::vector<std::string>& names) {
+void AddStructProtocol(py::handle cls, const std::vector<std::string>& names,
+                       const std::vector<std::string>& types) {
   py::tuple fields(names.size());
   for (size_t i = 0; i < names.size(); ++i) fields[i] = py::str(names[i]);
   py::setattr(cls, "_fields", fields);
+  py::dict field_types;
+  for (size_t i = 0; i < names.size() && i < types.size(); ++i)
+    field_types[py::str(names[i])] = py::str(types[i]);
+  py::setattr(cls, "_field_types", field_types);
+
+  // Setting a field: an enum may be given by its name (to_dict gives names); a wrong type
+  // is a TypeError naming the field and the type it takes, not pybind11's "incompatible
+  // function arguments".
+  py::cpp_function setattr(
+      [](py::handle self, py::str name, py::object value) {
+        static py::object object_setattr =
+            py::module_::import("builtins").attr("object").attr("__setattr__");
+        py::dict types = py::type::of(self).attr("_field_types");
+        const bool is_field = types.contains(name);
+        if (is_field && py::isinstance<py::str>(value)) {
+          py::object current = self.attr(name);
+          if (IsEnum(current)) {
+            py::dict members = py::type::of(current).attr("__members__");
+            if (!members.contains(value)) {
+              std::string known;
+              for (auto kv : members)
+                known += (known.empty() ? "" : ", ") + py::str(kv.first).cast<std::string>();
+              throw py::value_error(py::type::of(self).attr("__name__").cast<std::string>() + "." +
+                                    name.cast<std::string>() + ": '" + value.cast<std::string>() +
+                                    "' is not one of " + known);
+            }
+            value = members[value];
+          }
+        }
+        try {
+          object_setattr(self, name, value);
+        } catch (py::error_already_set& e) {
+          if (!is_field || !e.matches(PyExc_TypeError)) throw;
+          std::string shown = py::repr(value).cast<std::string>();
+          if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+          throw py::type_error(py::type::of(self).attr("__name__").cast<std::string>() + "." +
+                               name.cast<std::string>() + ": expected " +
+                               types[name].cast<std::string>() + ", got " +
+                               py::type::of(value).attr("__name__").cast<std::string>() + " (" +
+                               shown + ")");
+        }
+      },
+      py::is_method(cls), py::name("__setattr__"));
+  py::setattr(cls, "__setattr__", setattr);
 
   py::cpp_function repr(
       [](py::handle self) {
@@ -271,6 +322,7 @@ PYBIND11_MODULE(_deck, m) {
   BindDetector(m);
   BindIo(m);
   BindEval(m);
+  BindResults(m);
   BindRefine(m);
   BindTrack(m);
   py::module_ servo = m.def_submodule("servo", "Image-based visual servoing and the gimbal law.");

@@ -38,9 +38,9 @@ def blank_image():
 
 @pytest.fixture(scope="session")
 def dataset_dir():
-    d = deck.datasets.default_dataset_dir()
-    if not d.is_dir():
+    try:
+        return deck.datasets.default_dataset_dir()
+    except deck.datasets.DatasetNotFoundError as e:
         if os.environ.get("CI"):
-            pytest.fail(f"real frames not found at {d} (DECK_DATASET_DIR); required in CI")
-        pytest.skip(f"real frames not found at {d} (set DECK_DATASET_DIR)")
-    return d
+            pytest.fail(f"real frames not found ({e}); required in CI")
+        pytest.skip(f"real frames not found ({e})")

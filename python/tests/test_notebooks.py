@@ -20,7 +20,7 @@ def test_notebook_runs(path, tmp_path):
     import nbclient
     import nbformat
 
-    if path.name in NEEDS_DATA and not deck.datasets.default_dataset_dir().is_dir():
+    if path.name in NEEDS_DATA and deck.datasets.find_dataset_dir() is None:
         if os.environ.get("CI"):
             pytest.fail("real frames not found (DECK_DATASET_DIR); required in CI")
         pytest.skip("real frames not found (set DECK_DATASET_DIR)")

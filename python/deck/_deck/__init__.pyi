@@ -10,7 +10,7 @@ from . import servo
 from . import mission
 from . import synth
 from . import sim
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DecodeReport', 'DetectionStats', 'EVAL_COLUMNS', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'EvalRecord', 'FitParams', 'FrameEntry', 'FrameError', 'FrameInput', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RUN_COLUMNS', 'RectI', 'RefineSummary', 'RobustLoss', 'RunRecord', 'RunSummary', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'csv_header', 'csv_row', 'dataset_dir_from_env', 'decode_gray', 'explain_mismatch', 'explain_outcome', 'frame_error_name', 'from_annotation', 'imread', 'is_image_file', 'json_fields', 'load_dataset', 'load_gray', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -1446,11 +1446,11 @@ class DeckDetector:
         """
     def __repr__(self) -> str:
         ...
-    def detect(self, image: typing.Any, roi: RectI | None = None) -> typing.Any:
+    def detect(self, image: typing.Any, roi: RectI | None = None) -> DeckDetection | None:
         """
         The deck in `image` (optionally only in `roi`, a RectI, full-image coordinates kept), or None when no deck is found.
         """
-    def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[typing.Any, DetectionStats]:
+    def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[DeckDetection | None, DetectionStats]:
         """
         (detection or None, DetectionStats).
         """
@@ -1640,9 +1640,111 @@ class DeckVerifier:
     @property
     def pattern(self) -> DeckPattern:
         ...
+class FrameError:
+    """
+    What reading a frame met; the `error` column of run/eval results.
+    
+    Members:
+    
+      NONE : read cleanly
+    
+      UNREADABLE : missing, empty or not decodable: no pixels
+    
+      UNSUPPORTED : a pixel format the rule rejects
+    
+      TRUNCATED : data ends early; the rest filled with grey
+    
+      CORRUPT : corrupt data the decoder recovered from
+    """
+    CORRUPT: typing.ClassVar[FrameError]
+    NONE: typing.ClassVar[FrameError]
+    TRUNCATED: typing.ClassVar[FrameError]
+    UNREADABLE: typing.ClassVar[FrameError]
+    UNSUPPORTED: typing.ClassVar[FrameError]
+    __members__: typing.ClassVar[dict[str, FrameError]]
+    @typing.overload
+    def __eq__(self, other: FrameError) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrameError) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DecodeReport:
+    """
+    How one frame was decoded.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('error', 'warnings', 'message')
+    def __copy__(self) -> DecodeReport:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DecodeReport:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, error: FrameError = ..., warnings: int = ..., message: str = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def message(self) -> str:
+        """
+        the error, or the first warning, naming the file; empty if none
+        """
+    @message.setter
+    def message(self, arg0: str) -> None:
+        ...
+    @property
+    def warnings(self) -> int:
+        """
+        decoder warnings met on this frame
+        """
+    @warnings.setter
+    def warnings(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class VideoReader:
     """
-    Frames of a video file as grayscale (H, W) uint8 arrays; iterable.
+    Frames of a video file as grayscale (H, W) uint8 arrays; iterable. Read with FFmpeg; damaged packets are skipped and listed in `warnings`; a frame whose size differs from the declared one stops the stream (OSError).
     """
     def __init__(self, path: typing.Any) -> None:
         ...
@@ -1658,6 +1760,27 @@ class VideoReader:
         ...
     @property
     def frame_index(self) -> int:
+        ...
+    @property
+    def frame_time_s(self) -> float:
+        """
+        presentation time of the last frame, s (nan when the stream gives none)
+        """
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def last_report(self) -> DecodeReport:
+        """
+        DecodeReport of the last frame returned
+        """
+    @property
+    def warnings(self) -> list[str]:
+        """
+        decoder problems met so far (skipped packets, FFmpeg warnings), naming the file
+        """
+    @property
+    def width(self) -> int:
         ...
 class Truth:
     """
@@ -1774,19 +1897,53 @@ class FrameEntry:
     @truth.setter
     def truth(self, arg0: Truth) -> None:
         ...
+class Problem:
+    """
+    A problem found while reading.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('file', 'line', 'message')
+    file: str
+    message: str
+    def __copy__(self) -> Problem:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Problem:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, file: typing.Any = ..., line: int = ..., message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __str__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def line(self) -> int:
+        """
+        1-based, 0 when not a line
+        """
+    @line.setter
+    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Sequence:
     """
     A folder of frames.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('name', 'dir', 'annotated', 'frames')
+    _fields: typing.ClassVar[tuple] = ('name', 'dir', 'annotated', 'frames', 'problems')
     def __copy__(self) -> Sequence:
         ...
     def __deepcopy__(self, memo: typing.Any) -> Sequence:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, name: str = ..., dir: str = ..., annotated: bool = ..., frames: list[FrameEntry] = ...) -> None:
+    def __init__(self, name: str = ..., dir: str = ..., annotated: bool = ..., frames: list[FrameEntry] = ..., problems: list[Problem] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1830,39 +1987,13 @@ class Sequence:
     @name.setter
     def name(self, arg0: str) -> None:
         ...
-class Problem:
-    """
-    A problem found while reading.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('file', 'line', 'message')
-    file: str
-    message: str
-    def __copy__(self) -> Problem:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> Problem:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, file: typing.Any = ..., line: int = ..., message: typing.Any = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def __str__(self) -> str:
-        ...
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
     @property
-    def line(self) -> int:
+    def problems(self) -> list[Problem]:
         """
-        1-based, 0 when not a line
+        list of Problem met reading this folder and its annotations
         """
-    @line.setter
-    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    @problems.setter
+    def problems(self, arg0: collections.abc.Sequence[Problem]) -> None:
         ...
 class Dataset:
     """
@@ -1945,7 +2076,7 @@ class MatchResult:
     Outcome of the matching rule.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('match', 'center_error_px', 'width_error_pct', 'height_error_pct', 'axis_error_pct')
+    _fields: typing.ClassVar[tuple] = ('match', 'center_error_px', 'width_error_pct', 'height_error_pct', 'axis_error_pct', 'center_tolerance_px', 'axis_tolerance_pct')
     match: bool
     def __copy__(self) -> MatchResult:
         ...
@@ -1953,7 +2084,7 @@ class MatchResult:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, match: typing.Any = ..., center_error_px: float = ..., width_error_pct: float = ..., height_error_pct: float = ..., axis_error_pct: float = ...) -> None:
+    def __init__(self, match: typing.Any = ..., center_error_px: float = ..., width_error_pct: float = ..., height_error_pct: float = ..., axis_error_pct: float = ..., center_tolerance_px: float = ..., axis_tolerance_pct: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1972,12 +2103,28 @@ class MatchResult:
     def axis_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def axis_tolerance_pct(self) -> float:
+        """
+        the rule's width and height tolerance, %
+        """
+    @axis_tolerance_pct.setter
+    def axis_tolerance_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def center_error_px(self) -> float:
         """
         distance of centres, px
         """
     @center_error_px.setter
     def center_error_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_tolerance_px(self) -> float:
+        """
+        the rule's centre tolerance for this truth, px
+        """
+    @center_tolerance_px.setter
+    def center_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def height_error_pct(self) -> float:
@@ -2125,14 +2272,14 @@ class LatencySummary:
     Latency percentiles, ms.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('median', 'p95', 'p99', 'max')
+    _fields: typing.ClassVar[tuple] = ('median', 'p95', 'p99', 'max', 'samples')
     def __copy__(self) -> LatencySummary:
         ...
     def __deepcopy__(self, memo: typing.Any) -> LatencySummary:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, median: float = ..., p95: float = ..., p99: float = ..., max: float = ...) -> None:
+    def __init__(self, median: float = ..., p95: float = ..., p99: float = ..., max: float = ..., samples: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2166,9 +2313,17 @@ class LatencySummary:
     @p99.setter
     def p99(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def samples(self) -> int:
+        """
+        frames timed (0: the figures are n/a)
+        """
+    @samples.setter
+    def samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Metrics:
     """
-    Detection metrics over frames.
+    Detection metrics over frames. A ratio whose denominator is zero (precision without detections, recall without positives, F1 without TP/FP/FN, border-cut recall without border-cut frames, the medians without a TP) is None, never 0 or 1.
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('frames', 'tp', 'fp', 'fn', 'tn', 'positives', 'negatives', 'precision', 'recall', 'f1', 'fp_rate_no_target', 'center_error_px_median', 'axis_error_pct_median', 'frames_border_cut', 'tp_border_cut', 'recall_border_cut', 'frames_unannotated', 'detected_unannotated', 'frames_failed', 'latency_ms')
@@ -2178,7 +2333,7 @@ class Metrics:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., tp: int = ..., fp: int = ..., fn: int = ..., tn: int = ..., positives: int = ..., negatives: int = ..., precision: float = ..., recall: float = ..., f1: float = ..., fp_rate_no_target: float = ..., center_error_px_median: float = ..., axis_error_pct_median: float = ..., frames_border_cut: int = ..., tp_border_cut: int = ..., recall_border_cut: float = ..., frames_unannotated: int = ..., detected_unannotated: int = ..., frames_failed: int = ..., latency_ms: LatencySummary = ...) -> None:
+    def __init__(self, frames: int = ..., tp: int = ..., fp: int = ..., fn: int = ..., tn: int = ..., positives: int = ..., negatives: int = ..., precision: float | None = ..., recall: float | None = ..., f1: float | None = ..., fp_rate_no_target: float | None = ..., center_error_px_median: float | None = ..., axis_error_pct_median: float | None = ..., frames_border_cut: int = ..., tp_border_cut: int = ..., recall_border_cut: float | None = ..., frames_unannotated: int = ..., detected_unannotated: int = ..., frames_failed: int = ..., latency_ms: LatencySummary = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2189,20 +2344,20 @@ class Metrics:
         The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
         """
     @property
-    def axis_error_pct_median(self) -> float:
+    def axis_error_pct_median(self) -> float | None:
         """
         over TPs
         """
     @axis_error_pct_median.setter
-    def axis_error_pct_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def axis_error_pct_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def center_error_px_median(self) -> float:
+    def center_error_px_median(self) -> float | None:
         """
         over TPs
         """
     @center_error_px_median.setter
-    def center_error_px_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_error_px_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def detected_unannotated(self) -> int:
@@ -2211,10 +2366,12 @@ class Metrics:
     def detected_unannotated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def f1(self) -> float:
-        ...
+    def f1(self) -> float | None:
+        """
+        2 tp / (2 tp + fp + fn), or None
+        """
     @f1.setter
-    def f1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def f1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def fn(self) -> int:
@@ -2229,12 +2386,12 @@ class Metrics:
     def fp(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def fp_rate_no_target(self) -> float:
+    def fp_rate_no_target(self) -> float | None:
         """
         FP on negatives / negatives
         """
     @fp_rate_no_target.setter
-    def fp_rate_no_target(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def fp_rate_no_target(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def frames(self) -> int:
@@ -2285,22 +2442,28 @@ class Metrics:
     def positives(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def precision(self) -> float:
-        ...
+    def precision(self) -> float | None:
+        """
+        tp / (tp + fp), or None
+        """
     @precision.setter
-    def precision(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def precision(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def recall(self) -> float:
-        ...
+    def recall(self) -> float | None:
+        """
+        tp / (tp + fn), or None
+        """
     @recall.setter
-    def recall(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def recall(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def recall_border_cut(self) -> float:
-        ...
+    def recall_border_cut(self) -> float | None:
+        """
+        tp_border_cut / frames_border_cut, or None
+        """
     @recall_border_cut.setter
-    def recall_border_cut(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def recall_border_cut(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def tn(self) -> int:
@@ -2336,6 +2499,307 @@ class MetricsAccumulator:
         ...
     @property
     def outcomes(self) -> list[FrameOutcome]:
+        ...
+class RunRecord:
+    """
+    One frame of `deckbench run` / `deck run` (README: Results files); write it with csv_row / json_fields.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('file', 'found', 'ellipse', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message')
+    found: bool
+    def __copy__(self) -> RunRecord:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RunRecord:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, file: str = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., ms: float = ..., error: FrameError = ..., sequence: str = ..., frame: int = ..., t_s: float = ..., track_status: str = ..., error_message: str = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def confidence(self) -> float:
+        """
+        when found, [0, 1]
+        """
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> AnnotatedEllipse:
+        """
+        AnnotatedEllipse, when found
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def error_message(self) -> str:
+        """
+        naming the file
+        """
+    @error_message.setter
+    def error_message(self, arg0: str) -> None:
+        ...
+    @property
+    def file(self) -> str:
+        """
+        image path, or '<video>#<index>'
+        """
+    @file.setter
+    def file(self, arg0: str) -> None:
+        ...
+    @property
+    def frame(self) -> int:
+        """
+        0-based index in the sequence or video
+        """
+    @frame.setter
+    def frame(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ms(self) -> float:
+        """
+        time of the detection or tracking call, ms
+        """
+    @ms.setter
+    def ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sequence(self) -> str:
+        """
+        the input's unique name
+        """
+    @sequence.setter
+    def sequence(self, arg0: str) -> None:
+        ...
+    @property
+    def t_s(self) -> float:
+        """
+        frame time, s (nan: none)
+        """
+    @t_s.setter
+    def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_status(self) -> str:
+        """
+        with tracking: 'detected', 'predicted' or 'lost'
+        """
+    @track_status.setter
+    def track_status(self, arg0: str) -> None:
+        ...
+class EvalRecord:
+    """
+    One frame of `deckbench eval` / `deck eval`.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sequence', 'file', 'truth', 'border_cut', 'found', 'ellipse', 'confidence', 'outcome', 'scored_match', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message')
+    border_cut: bool
+    error_message: str
+    file: str
+    found: bool
+    sequence: str
+    track_status: str
+    def __copy__(self) -> EvalRecord:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EvalRecord:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, sequence: typing.Any = ..., file: typing.Any = ..., truth: Truth = ..., border_cut: typing.Any = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., outcome: OutcomeKind = ..., scored_match: bool = ..., center_error_px: float = ..., axis_error_pct: float = ..., ms: float = ..., track_status: typing.Any = ..., reason: str = ..., error: FrameError = ..., error_message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def axis_error_pct(self) -> float:
+        ...
+    @axis_error_pct.setter
+    def axis_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_error_px(self) -> float:
+        ...
+    @center_error_px.setter
+    def center_error_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confidence(self) -> float:
+        ...
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> AnnotatedEllipse:
+        """
+        AnnotatedEllipse, when found
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def ms(self) -> float:
+        ...
+    @ms.setter
+    def ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def outcome(self) -> OutcomeKind:
+        """
+        OutcomeKind
+        """
+    @outcome.setter
+    def outcome(self, arg0: OutcomeKind) -> None:
+        ...
+    @property
+    def reason(self) -> str:
+        """
+        why a wrong frame is wrong (explain_outcome)
+        """
+    @reason.setter
+    def reason(self, arg0: str) -> None:
+        ...
+    @property
+    def scored_match(self) -> bool:
+        """
+        found on a positive frame: the two errors are set
+        """
+    @scored_match.setter
+    def scored_match(self, arg0: bool) -> None:
+        ...
+    @property
+    def truth(self) -> Truth:
+        """
+        Truth
+        """
+    @truth.setter
+    def truth(self, arg0: Truth) -> None:
+        ...
+class RunSummary:
+    """
+    Counts over the frames of a run.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('inputs', 'inputs_unusable', 'frames', 'found', 'unreadable', 'unsupported', 'truncated', 'corrupt', 'decoder_warnings', 'ms')
+    def __copy__(self) -> RunSummary:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RunSummary:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, inputs: int = ..., inputs_unusable: int = ..., frames: int = ..., found: int = ..., unreadable: int = ..., unsupported: int = ..., truncated: int = ..., corrupt: int = ..., decoder_warnings: int = ..., ms: list[float] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def add(self, record: RunRecord, warnings: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        Counts one record (and its decoder warnings).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def usable(self) -> int:
+        """
+        frames that had pixels
+        """
+    @property
+    def corrupt(self) -> int:
+        ...
+    @corrupt.setter
+    def corrupt(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def decoder_warnings(self) -> int:
+        ...
+    @decoder_warnings.setter
+    def decoder_warnings(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def found(self) -> int:
+        ...
+    @found.setter
+    def found(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames(self) -> int:
+        """
+        records
+        """
+    @frames.setter
+    def frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inputs(self) -> int:
+        """
+        paths given
+        """
+    @inputs.setter
+    def inputs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inputs_unusable(self) -> int:
+        """
+        paths that gave no frame at all
+        """
+    @inputs_unusable.setter
+    def inputs_unusable(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ms(self) -> list[float]:
+        """
+        per frame with pixels
+        """
+    @ms.setter
+    def ms(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def truncated(self) -> int:
+        ...
+    @truncated.setter
+    def truncated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unreadable(self) -> int:
+        ...
+    @unreadable.setter
+    def unreadable(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unsupported(self) -> int:
+        ...
+    @unsupported.setter
+    def unsupported(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class RobustLoss:
     """
@@ -2951,6 +3415,56 @@ class DeckTrackerParams:
     @roi_sigmas.setter
     def roi_sigmas(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class FrameInput:
+    """
+    Whether DeckTracker processed a frame.
+    
+    Members:
+    
+      ACCEPTED : processed
+    
+      TIME_NOT_FINITE : t_s is NaN or infinite
+    
+      TIME_NOT_INCREASING : t_s is not after the last accepted frame's
+    """
+    ACCEPTED: typing.ClassVar[FrameInput]
+    TIME_NOT_FINITE: typing.ClassVar[FrameInput]
+    TIME_NOT_INCREASING: typing.ClassVar[FrameInput]
+    __members__: typing.ClassVar[dict[str, FrameInput]]
+    @typing.overload
+    def __eq__(self, other: FrameInput) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrameInput) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class TrackStatus:
     """
     Members:
@@ -3213,7 +3727,7 @@ class TrackedDeck:
     Per-frame tracker output.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
+    _fields: typing.ClassVar[tuple] = ('input', 'status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
     close_range_ran: bool
     fast_path: bool
     full_frame_searched: bool
@@ -3226,7 +3740,7 @@ class TrackedDeck:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
+    def __init__(self, input: FrameInput = ..., status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3321,6 +3835,14 @@ class TrackedDeck:
     def innovation_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def input(self) -> FrameInput:
+        """
+        FrameInput: ACCEPTED, or why the frame was not processed
+        """
+    @input.setter
+    def input(self, arg0: FrameInput) -> None:
+        ...
+    @property
     def missed_frames(self) -> int:
         ...
     @missed_frames.setter
@@ -3363,14 +3885,14 @@ class TrackerCounters:
     Counters since reset.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_runs', 'close_range_updates')
+    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_runs', 'close_range_updates', 'rejected')
     def __copy__(self) -> TrackerCounters:
         ...
     def __deepcopy__(self, memo: typing.Any) -> TrackerCounters:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_runs: int = ..., close_range_updates: int = ...) -> None:
+    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_runs: int = ..., close_range_updates: int = ..., rejected: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3441,6 +3963,14 @@ class TrackerCounters:
     def predicted(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def rejected(self) -> int:
+        """
+        frames not processed for their time stamp (C++ callers)
+        """
+    @rejected.setter
+    def rejected(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def roi_searches(self) -> int:
         ...
     @roi_searches.setter
@@ -3459,14 +3989,21 @@ class DeckTracker:
     def __init__(self, params: DeckTrackerParams | None = None) -> None:
         ...
     def reset(self) -> None:
-        ...
+        """
+        Forgets the track, the counters and the last time stamp.
+        """
     def track(self, image: typing.Any, t_s: typing.SupportsFloat | typing.SupportsIndex) -> TrackedDeck:
         """
-        Next frame, taken at t_s (seconds, increasing).
+        Next frame, taken at t_s (seconds, strictly increasing). Raises ValueError for a NaN/infinite t_s or one not after the previous frame's; the track is then unchanged.
         """
     @property
     def counters(self) -> TrackerCounters:
         ...
+    @property
+    def last_time_s(self) -> float:
+        """
+        time of the last accepted frame, s (nan before the first)
+        """
     @property
     def params(self) -> DeckTrackerParams:
         ...
@@ -3478,9 +4015,39 @@ def classify(outcome: FrameOutcome) -> OutcomeKind:
     """
     OutcomeKind of a FrameOutcome.
     """
+def csv_header(columns: collections.abc.Sequence[str]) -> str:
+    """
+    One CSV line (with newline) of column names, e.g. csv_header(RUN_COLUMNS).
+    """
+@typing.overload
+def csv_row(record: RunRecord) -> str:
+    """
+    One CSV line (with newline) of a RunRecord, in RUN_COLUMNS order.
+    """
+@typing.overload
+def csv_row(record: EvalRecord) -> str:
+    """
+    One CSV line (with newline) of an EvalRecord, in EVAL_COLUMNS order.
+    """
 def dataset_dir_from_env(fallback: str) -> str:
     """
     $DECK_DATASET_DIR when set, else `fallback`.
+    """
+def decode_gray(data: bytes, name: str = '<bytes>') -> tuple:
+    """
+    (image or None, DecodeReport) of an encoded image in memory (e.g. a compressed image message); `name` names it in messages.
+    """
+def explain_mismatch(match: MatchResult) -> str:
+    """
+    Why a detection does not match, in words (centre off by N px, width/height off by N%); empty when it matches.
+    """
+def explain_outcome(outcome: FrameOutcome) -> str:
+    """
+    Why a frame was scored wrong, in words ('not found', the mismatch, ...); empty when it was right.
+    """
+def frame_error_name(error: FrameError) -> str:
+    """
+    The name written in the `error` column: '', 'unreadable', 'unsupported', 'truncated', 'corrupt'.
     """
 def from_annotation(annotation: AnnotatedEllipse) -> Ellipse:
     """
@@ -3494,13 +4061,37 @@ def is_image_file(path: str) -> bool:
     """
     True for the image extensions read.
     """
-def load_dataset(paths: typing.Any) -> Dataset:
+@typing.overload
+def json_fields(record: RunRecord) -> dict:
     """
-    Loads a path (or a list of paths), each one sequence folder or a folder of sequences. Raises FileNotFoundError / OSError naming the path; problems inside files are listed in Dataset.problems and the rest is loaded.
+    A RunRecord as its JSON object (the `frames` entries of run JSON).
     """
-def load_sequence(dir: typing.Any) -> tuple[Sequence, list[Problem]]:
+@typing.overload
+def json_fields(record: EvalRecord) -> dict:
     """
-    (Sequence, problems) of one sequence folder.
+    An EvalRecord as its JSON object.
+    """
+@typing.overload
+def json_fields(record: RunSummary) -> dict:
+    """
+    A RunSummary as the `summary` object of run JSON.
+    """
+@typing.overload
+def json_fields(record: Metrics) -> dict:
+    """
+    Metrics as the `overall` / `sequences` objects of eval JSON.
+    """
+def load_dataset(paths: typing.Any, annotations: bool = True) -> Dataset:
+    """
+    Loads a path (or a list of paths), each one sequence folder or a folder of sequences. Raises FileNotFoundError / OSError naming the path; problems inside files are listed in Dataset.problems (and each Sequence.problems) and the rest is loaded. annotations=False: every image is a frame and ground_truth.txt is not read (what `run` does).
+    """
+def load_gray(path: typing.Any) -> tuple:
+    """
+    (image or None, DecodeReport): like imread, but never raises for a bad file; the report says what the decoder met (truncated, corrupt, ...), naming the file.
+    """
+def load_sequence(dir: typing.Any, annotations: bool = True) -> Sequence:
+    """
+    One sequence folder as a Sequence; the problems met are in Sequence.problems (as load_dataset gives Dataset.problems). Raises FileNotFoundError / OSError naming it.
     """
 def looks_like_video(path: str) -> bool:
     """
@@ -3539,4 +4130,6 @@ def to_gray(image: typing.Any, order: str = 'bgr') -> numpy.typing.NDArray[numpy
     8-bit grayscale copy of `image`: a (H, W) or (H, W, 1) uint8 array is copied as is; an (H, W, 3) or (H, W, 4) uint8 array is converted with OpenCV's BGR2GRAY luma weights (Y = 0.299 R + 0.587 G + 0.114 B, fixed point), its channels read in `order` ('bgr' as cv2.imread gives, or 'rgb' as matplotlib / PIL give); alpha is ignored.
     """
 ANNOTATION_FILE: str = 'ground_truth.txt'
+EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message']
+RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message']
 __version__: str = '0.1.0'
