@@ -1,4 +1,9 @@
 // deckbench sim: closed-loop truck-pass simulation (Monte Carlo over seeds), plots, video.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -16,6 +21,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "deck/servo/ibvs.hpp"
 #include "deck/sim/truck_pass.hpp"
 
 namespace deckbench {
@@ -36,6 +42,7 @@ struct SimOptions {
   bool apriltag = false;
   double min_landed_rate = -1.0;
   int plot_runs = 12;
+  bool plot_opencv = false;
   double lambda = -1.0, landing_pitch_deg = 1e9, touchdown_height_m = -1.0;
   bool gimbal_track_always = false;
   std::string trigger = "auto";
@@ -89,10 +96,11 @@ nlohmann::json RunJson(const deck::sim::RunResult& r) {
 void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
   std::printf(
       "%-22s runs %4d  landed %5.1f%%  time-to-land med %5.2f s p95 %5.2f s  "
-      "error med %5.3f m p95 %5.3f m  v_rel med %4.2f m/s  det %5.1f%%\n",
+      "error med %5.3f m p95 %5.3f m  touchdown v_rel med horiz %4.2f vert %4.2f m/s  "
+      "det %5.1f%%\n",
       label, s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
       s.touchdown_error_m.median, s.touchdown_error_m.p95, s.v_rel_horizontal_m_s.median,
-      100.0 * s.detection_rate.median);
+      s.v_rel_vertical_m_s.median, 100.0 * s.detection_rate.median);
   for (const auto& kv : s.by_detail)
     std::printf("%26s %-28s %d\n", "", kv.first.c_str(), kv.second);
 }
@@ -110,12 +118,13 @@ deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const Si
   return deck::sim::Summarize(*results);
 }
 
-// Top view (UAV and deck paths) and altitude versus time for the first runs.
-bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::string* error) {
-  struct Trace {
-    std::vector<deck::sim::TraceSample> s;
-    deck::sim::RunResult r;
-  };
+// The first runs again, with their physics samples: what the plots draw.
+struct Trace {
+  std::vector<deck::sim::TraceSample> s;
+  deck::sim::RunResult r;
+};
+
+std::vector<Trace> CollectTraces(const deck::sim::ScenarioParams& p, const SimOptions& o) {
   std::vector<Trace> traces(static_cast<size_t>(std::min(o.plot_runs, o.runs)));
   for (size_t i = 0; i < traces.size(); ++i) {
     deck::sim::RunObserver obs;
@@ -123,6 +132,56 @@ bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::str
     obs.on_sample = [&traces, i](const deck::sim::TraceSample& s) { traces[i].s.push_back(s); };
     traces[i].r = deck::sim::RunTruckPass(p, o.seed + i, &obs);
   }
+  return traces;
+}
+
+// The traces as JSON for `deck plot` (python/deck/cli/plot.py): per run its samples (world
+// frame: x along the road, y right, z down, m), mission state changes, trigger and touchdown;
+// and the truck's size, to draw its body around the deck.
+nlohmann::json TracesJson(const deck::sim::ScenarioParams& p, const std::vector<Trace>& traces) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Trace& tr : traces) {
+    nlohmann::json t = RunJson(tr.r);
+    nlohmann::json time = nlohmann::json::array(), uav = nlohmann::json::array(),
+                   deck_w = nlohmann::json::array(), phases = nlohmann::json::array();
+    for (size_t k = 0; k < tr.s.size(); ++k) {
+      const deck::sim::TraceSample& x = tr.s[k];
+      time.push_back(x.t_s);
+      uav.push_back({x.uav_w[0], x.uav_w[1], x.uav_w[2]});
+      deck_w.push_back({x.deck_w[0], x.deck_w[1], x.deck_w[2]});
+      if (k == 0 || x.state != tr.s[k - 1].state)
+        phases.push_back({{"t_s", x.t_s}, {"state", deck::ToString(x.state)}});
+    }
+    t["samples"] = {{"t_s", time}, {"uav_w", uav}, {"deck_w", deck_w}};
+    t["phases"] = phases;
+    runs.push_back(t);
+  }
+  return {{"frame", "world: x along the road, y right, z down (NED-like), m"},
+          {"truck",
+           {{"length_m", p.truck.length_m},
+            {"width_m", p.truck.width_m},
+            {"height_m", p.truck.height_m},
+            {"deck_from_front_m", p.truck.deck_from_front_m}}},
+          {"runs", runs}};
+}
+
+// `deck plot` (matplotlib, in the Python package) when it is installed: 0 when it drew the
+// plot, -1 when it is not there (the caller falls back to the quick OpenCV plot).
+int PlotWithPython(const std::string& json_path, const std::string& out) {
+  const char* argv[] = {"deck", "plot", json_path.c_str(), "-o", out.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "deck", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0)
+    return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return 0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 127 ? -1 : 1;
+}
+
+// The quick plot without Python: top view (UAV and deck paths, the truck at the trigger and at
+// touchdown, the trigger and touchdown points) and height versus time with the mission phases.
+bool WritePlotOpenCv(const deck::sim::ScenarioParams& p, const SimOptions& o,
+                     const std::vector<Trace>& traces, std::string* error) {
   double x0 = 1e9, x1 = -1e9, y0 = -2.0, y1 = 2.0, t1 = 1.0, zmax = 1.0;
   for (const Trace& tr : traces)
     for (const auto& s : tr.s) {
@@ -133,9 +192,12 @@ bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::str
       t1 = std::max(t1, s.t_s);
       zmax = std::max(zmax, -s.uav_w[2]);
     }
-  x0 = std::max(x0, -15.0);  // the truck's approach is not interesting
-  const int Wd = 1000, Ht = 340, Ha = 340, m = 50;
-  cv::Mat img(Ht + Ha, Wd, CV_8UC3, cv::Scalar(255, 255, 255));
+  x0 = std::max(x0, -15.0);               // the truck's approach is not interesting
+  x1 += p.truck.deck_from_front_m + 0.5;  // the truck's body around the deck at touchdown
+  const int Wd = 1000, Ht = 340, Ha = 340, m = 50, title_h = 30;
+  cv::Mat img(title_h + Ht + Ha, Wd, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat whole = img;
+  img = whole(cv::Rect(0, title_h, Wd, Ht + Ha));
   auto color_of = [](deck::sim::Outcome oc) {
     switch (oc) {
       case deck::sim::Outcome::kLanded:
@@ -156,10 +218,10 @@ bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::str
     return cv::Point(cvRound(m + t * st), cvRound(Ht + Ha - m - z_up * sz));
   };
   // Axes.
-  cv::putText(img, "top view (x along the road, m)", {m, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "altitude (m) vs time (s); grey: deck", {m, Ht + 25}, cv::FONT_HERSHEY_SIMPLEX,
-              0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "top view: x along the road (m, right), y across it (m, down)", {m, 25},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "height above the road (m) vs time (s); grey: deck; ticks: mission phases",
+              {m, Ht + 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::line(img, alt(0, 0), alt(t1, 0), cv::Scalar(0, 0, 0));
   cv::line(img, alt(0, 0), alt(0, zmax + 0.4), cv::Scalar(0, 0, 0));
   for (int k = 0; k <= static_cast<int>(t1); k += 2) {
@@ -188,8 +250,69 @@ bool WritePlot(const deck::sim::ScenarioParams& p, const SimOptions& o, std::str
       cv::line(img, alt(a.t_s, -a.uav_w[2]), alt(b.t_s, -b.uav_w[2]), c, 1, cv::LINE_AA);
     }
   }
-  cv::putText(img, "green landed, red aborted, magenta missed/timeout", {Wd - 430, 25},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  // Markers: trigger (triangle), touchdown (cross), mission phase changes (ticks with the
+  // state's initial on the height plot), the truck's body at touchdown (grey rectangle).
+  const double L = p.truck.length_m, W = p.truck.width_m, ahead = p.truck.deck_from_front_m;
+  std::vector<double> vh, vv;
+  for (const Trace& tr : traces) {
+    const cv::Scalar c = color_of(tr.r.outcome);
+    for (size_t k = 0; k < tr.s.size(); ++k) {
+      const auto& a = tr.s[k];
+      if (k > 0 && a.state != tr.s[k - 1].state) {
+        const cv::Point q = alt(a.t_s, -a.uav_w[2]);
+        cv::line(img, q + cv::Point(0, -6), q + cv::Point(0, 6), cv::Scalar(0, 0, 0), 1);
+        cv::putText(img, std::string(1, deck::ToString(a.state)[0]), q + cv::Point(-3, -9),
+                    cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(0, 0, 0));
+      }
+    }
+    auto at = [&tr](double t) {
+      const deck::sim::TraceSample* best = tr.s.empty() ? nullptr : &tr.s[0];
+      for (const auto& x : tr.s)
+        if (std::abs(x.t_s - t) < std::abs(best->t_s - t)) best = &x;
+      return best;
+    };
+    if (tr.r.t_trigger_s >= 0) {
+      if (const auto* x = at(tr.r.t_trigger_s); x && x->uav_w[0] >= x0)
+        cv::drawMarker(img, top(x->uav_w[0], x->uav_w[1]), c, cv::MARKER_TRIANGLE_UP, 10, 2);
+    }
+    if (tr.r.outcome == deck::sim::Outcome::kLanded || tr.r.touchdown_error_m >= 0) {
+      if (const auto* x = at(tr.r.t_end_s)) {
+        cv::drawMarker(img, top(x->uav_w[0], x->uav_w[1]), c, cv::MARKER_TILTED_CROSS, 10, 2);
+        cv::drawMarker(img, alt(x->t_s, -x->uav_w[2]), c, cv::MARKER_TILTED_CROSS, 10, 2);
+        // The truck's body, from the deck centre and the heading of the deck's path.
+        const auto* y = at(tr.r.t_end_s - 0.3);
+        double hx = x->deck_w[0] - y->deck_w[0], hy = x->deck_w[1] - y->deck_w[1];
+        const double n = std::hypot(hx, hy);
+        if (n > 1e-6) {
+          hx /= n;
+          hy /= n;
+          const double fx = x->deck_w[0] + ahead * hx, fy = x->deck_w[1] + ahead * hy;
+          std::vector<cv::Point> body;
+          for (const auto& [u, v] :
+               {std::pair<double, double>{0, -W / 2}, {0, W / 2}, {-L, W / 2}, {-L, -W / 2}})
+            body.push_back(top(fx + u * hx - v * hy, fy + u * hy + v * hx));
+          cv::polylines(img, body, true, cv::Scalar(160, 160, 160), 1, cv::LINE_AA);
+        }
+      }
+      vh.push_back(tr.r.v_rel_horizontal_m_s);
+      vv.push_back(tr.r.v_rel_vertical_m_s);
+    }
+  }
+  cv::putText(img,
+              "green landed, red aborted, magenta missed/timeout; triangle trigger, x touchdown",
+              {m, 45}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  const deck::sim::Quantiles qh = deck::sim::ComputeQuantiles(vh),
+                             qv = deck::sim::ComputeQuantiles(vv);
+  char title[200];
+  std::snprintf(title, sizeof(title),
+                "%.0f km/h, seeds %llu-%llu: touchdown speed rel. to the deck, median horizontal "
+                "%.2f m/s, vertical %.2f m/s (%d touchdowns)",
+                p.truck.speed_kmh, static_cast<unsigned long long>(o.seed),
+                static_cast<unsigned long long>(o.seed + traces.size() - 1), qh.median, qv.median,
+                qh.n);
+  cv::putText(whole, title, {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  img = whole;
   if (!cv::imwrite(o.plot, img)) {
     *error = "cannot write the plot " + o.plot;
     return false;
@@ -207,18 +330,91 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
   }
   cv::Mat bgr;
   int frame_no = 0;
+  // s*: the features at the landing pose, constant (the sim sets its IBVS up the same way,
+  // truck_pass.cpp).
+  deck::IbvsParams ibp = p.pipeline.ibvs;
+  ibp.deck_radius_m = p.deck.ring_outer_radius_m;
+  ibp.t_body_cam_m = p.gimbal.t_body_cam_m;
+  std::string why;
+  const std::unique_ptr<deck::Ibvs> ibvs = deck::Ibvs::Create(ibp, p.camera.K, &why);
+  const bool five_points = ibp.features == deck::IbvsFeatures::kFivePoints;
   FILE* trace = o.trace.empty() ? nullptr : std::fopen(o.trace.c_str(), "w");
+  // Units and signs in the column names (docs/sim.md, "Trace CSV"): d*_m the UAV's body
+  // origin in the deck frame (x forward along the truck, y right, z down: dz_m < 0 above the
+  // deck); vr*_m_s the UAV minus the truck velocity in the world frame (z down: vrz_m_s > 0
+  // descends); the command in the levelled body frame (FRD).
   if (trace)
     std::fprintf(trace,
-                 "t,state,track,servo_ok,dx,dy,dz,vrx,vry,vrz,pitch_deg,cmd_vx,cmd_vy,cmd_vz\n");
+                 "t_s,state,track,servo_ok,dx_m,dy_m,dz_m,vrx_m_s,vry_m_s,vrz_m_s,pitch_deg,"
+                 "cmd_vx_m_s,cmd_vy_m_s,cmd_vz_m_s\n");
   deck::sim::RunObserver obs;
   obs.on_frame = [&](const deck::sim::FrameRecord& f) {
     cv::cvtColor(*f.image, bgr, cv::COLOR_GRAY2BGR);
+    // The image features: s (yellow, from the tracked ellipse) beside s* (cyan, the landing
+    // pose), joined point to point: the error the servo drives to zero.
+    const cv::Scalar s_color(0, 230, 255), s_star_color(255, 255, 0);
+    auto five = [](const deck::Ellipse& e) {
+      const deck::Box b = deck::BoundingBox(e);
+      return std::array<cv::Point, 5>{
+          cv::Point(cvRound(e.cx), cvRound(e.cy)), cv::Point(cvRound(b.x0), cvRound(b.y0)),
+          cv::Point(cvRound(b.x1), cvRound(b.y0)), cv::Point(cvRound(b.x1), cvRound(b.y1)),
+          cv::Point(cvRound(b.x0), cvRound(b.y1))};
+    };
     if (f.track.status != deck::TrackStatus::kLost) {
       DrawEllipse(&bgr, f.track.ellipse,
                   f.track.status == deck::TrackStatus::kDetected ? kDetectionColor : kTrackColor,
                   2);
     }
+    // s* is virtual (at the landing pose the deck overflows the image): an inset shows the
+    // image plane around both, the frame's rectangle in grey.
+    if (ibvs) {
+      const deck::Ellipse& d = ibvs->DesiredEllipse();
+      const deck::Box bd = deck::BoundingBox(d);
+      double x0 = std::min(0.0, bd.x0), y0 = std::min(0.0, bd.y0);
+      double x1 = std::max<double>(size.width, bd.x1), y1 = std::max<double>(size.height, bd.y1);
+      const bool tracked = f.track.status != deck::TrackStatus::kLost && f.track.ellipse.IsValid();
+      if (tracked) {
+        const deck::Box bs = deck::BoundingBox(f.track.ellipse);
+        x0 = std::min(x0, bs.x0);
+        y0 = std::min(y0, bs.y0);
+        x1 = std::max(x1, bs.x1);
+        y1 = std::max(y1, bs.y1);
+      }
+      const int iw = 200, ih = 130;
+      const double k = std::min((iw - 12) / (x1 - x0), (ih - 12) / (y1 - y0));
+      cv::Mat inset(ih, iw, CV_8UC3, cv::Scalar(35, 35, 35));
+      auto map = [&](double x, double y) {
+        return cv::Point(cvRound(6 + (x - x0) * k), cvRound(6 + (y - y0) * k));
+      };
+      auto scaled = [&](const deck::Ellipse& e) {
+        return deck::Ellipse{6 + (e.cx - x0) * k, 6 + (e.cy - y0) * k, e.a * k, e.b * k,
+                             e.theta_rad};
+      };
+      cv::rectangle(inset, map(0, 0), map(size.width, size.height), cv::Scalar(150, 150, 150), 1);
+      DrawEllipse(&inset, scaled(d), s_star_color, 1);
+      const auto sd = five(scaled(d));
+      if (five_points)
+        for (const cv::Point& q : sd)
+          cv::drawMarker(inset, q, s_star_color, cv::MARKER_SQUARE, 6, 1);
+      if (tracked) {
+        DrawEllipse(&inset, scaled(f.track.ellipse), s_color, 1);
+        if (five_points) {
+          const auto sp = five(scaled(f.track.ellipse));
+          for (size_t i = 0; i < sp.size(); ++i) {
+            cv::line(inset, sp[i], sd[i], s_color, 1, cv::LINE_AA);
+            cv::circle(inset, sp[i], 2, s_color, cv::FILLED, cv::LINE_AA);
+          }
+        }
+      }
+      cv::putText(inset, five_points ? "s -> s*" : "ellipse -> s*", {6, 14},
+                  cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+      const cv::Rect at(size.width - iw - 6, size.height - ih - 6, iw, ih);
+      if (at.x >= 0 && at.y >= 0) inset.copyTo(bgr(at));
+    }
+    cv::putText(bgr,
+                five_points ? "inset: features s (yellow) and s* at the landing pose (cyan)"
+                            : "inset: the ellipse (yellow) and s* at the landing pose (cyan)",
+                {8, size.height - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.42, s_color, 1, cv::LINE_AA);
     char line[160];
     std::snprintf(line, sizeof(line), "t %.2f s  %s  %s  servo %s", f.t_s,
                   deck::ToString(f.mission.state), deck::ToString(f.track.status),
@@ -320,7 +516,7 @@ int RunSim(const SimOptions& o) {
   if (!o.sweep.empty()) {
     std::printf(
         "| truck speed | runs | landed | time to land med / p95 (s) | touchdown error "
-        "med / p95 (m) | v_rel med (m/s) | detection rate med |\n");
+        "med / p95 (m) | touchdown v_rel med horiz / vert (m/s) | detection rate med |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     nlohmann::json sweep = nlohmann::json::array();
     std::vector<std::string> details;
@@ -334,10 +530,11 @@ int RunSim(const SimOptions& o) {
       char label[32];
       std::snprintf(label, sizeof(label), "sim %.0f km/h", v);
       const auto s = RunSet(pv, o, label, &results);
-      std::printf("| %.0f km/h | %d | %.1f%% | %.2f / %.2f | %.3f / %.3f | %.2f | %.1f%% |\n", v,
-                  s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
-                  s.touchdown_error_m.median, s.touchdown_error_m.p95,
-                  s.v_rel_horizontal_m_s.median, 100.0 * s.detection_rate.median);
+      std::printf(
+          "| %.0f km/h | %d | %.1f%% | %.2f / %.2f | %.3f / %.3f | %.2f / %.2f | %.1f%% |\n", v,
+          s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
+          s.touchdown_error_m.median, s.touchdown_error_m.p95, s.v_rel_horizontal_m_s.median,
+          s.v_rel_vertical_m_s.median, 100.0 * s.detection_rate.median);
       std::fflush(stdout);
       std::ostringstream d;
       d << v << " km/h:";
@@ -379,11 +576,37 @@ int RunSim(const SimOptions& o) {
                  {"features", o.features},      {"curvature_1_m", o.curvature},
                  {"tracker", !o.no_tracker},    {"measured_delay", o.measured_delay},
                  {"randomize", !o.no_randomize}};
-  if (!o.json.empty() && !WriteTextFile(o.json, j.dump(2) + "\n", &why)) {
-    std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
-    return kExitOutput;
+  if (!o.plot.empty()) {
+    // The plots a person studies come from matplotlib (`deck plot`, in the Python package);
+    // without it, or with --plot-opencv, the quick OpenCV plot.
+    const std::vector<Trace> traces = CollectTraces(p, o);
+    j["traces"] = TracesJson(p, traces);
+    bool drawn = false;
+    if (!o.plot_opencv) {
+      const std::string tmp = o.plot + ".deck-plot.json";
+      if (WriteTextFile(tmp, j.dump() + "\n", &why)) {
+        const int rc = PlotWithPython(tmp, o.plot);
+        std::remove(tmp.c_str());
+        drawn = rc == 0;
+        if (rc < 0)
+          std::printf(
+              "plot: `deck plot` not found (pip install the Python package, extra "
+              "'plot'); the quick OpenCV plot instead\n");
+        else if (rc > 0)
+          std::fprintf(stderr,
+                       "deckbench sim: warning: `deck plot` failed; the quick OpenCV "
+                       "plot instead\n");
+      }
+    }
+    if (!drawn && !WritePlotOpenCv(p, o, traces, &why)) {
+      std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
+      return kExitOutput;
+    }
+    std::printf("plot: %s (%s)\n", o.plot.c_str(), drawn ? "matplotlib, deck plot" : "OpenCV");
   }
-  if (!o.plot.empty() && !WritePlot(p, o, &why)) {
+  // After the plot: with --plot the JSON holds the plotted runs' traces (`deck plot` redraws
+  // them).
+  if (!o.json.empty() && !WriteTextFile(o.json, j.dump(2) + "\n", &why)) {
     std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
     return kExitOutput;
   }
@@ -419,7 +642,13 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--video", opt->video, "MJPG avi of the first seed's onboard view");
   cmd->add_option("--frames-dir", opt->frames_dir, "also write the --video frames as PNGs here");
   cmd->add_option("--trace", opt->trace, "CSV of the --video run (truth and commands per frame)");
-  cmd->add_option("--plot", opt->plot, "PNG: top view and altitude vs time of the first runs");
+  cmd->add_option("--plot", opt->plot,
+                  "PNG: top view and height vs time of the first runs, mission phases, trigger, "
+                  "touchdown and its speeds; drawn by `deck plot` (matplotlib) when the Python "
+                  "package is installed, else a quick OpenCV plot. With --json, the JSON holds "
+                  "the plotted runs' traces");
+  cmd->add_flag("--plot-opencv", opt->plot_opencv,
+                "--plot: the quick OpenCV plot even with Python");
   cmd->add_option("--plot-runs", opt->plot_runs, "runs drawn in --plot")->capture_default_str();
   cmd->add_option("--features", opt->features, "IBVS features: points | moments")
       ->capture_default_str();
