@@ -154,4 +154,65 @@ grep -q "^deckbench run: " err.txt || { cat err.txt; fail "run's CLI error not p
 "$deckbench" help eval >help.txt
 grep -q -- "--min-f1.*\[0, 1\]" help.txt || fail "help does not show --min-f1's range as [0, 1]"
 if grep -q "in \[[0-9.e-]* - " help.txt; then fail "help still shows CLI11's 'in [a - b]' ranges"; fi
+
+# --- Pictures a person can read -------------------------------------------------------------
+cat >png.py <<'PY'
+import struct, sys, zlib
+def read_png(path):  # 8-bit RGB PNGs as OpenCV writes them: (w, h, rows of (r, g, b))
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    pos, idat = 8, b""
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and ctype == 2, (depth, ctype)
+        idat += body if kind == b"IDAT" else b""
+        pos += 12 + n
+    raw, rows, prev, stride = zlib.decompress(idat), [], bytearray(w * 3), w * 3
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 3] if i >= 3 else 0
+            b, c = prev[i], prev[i - 3] if i >= 3 else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[3 * x:3 * x + 3]) for x in range(w)])
+        prev = line
+    return w, h, rows
+PY
+# Contact sheet: a legend band (its red "wrong" swatch) above the tiles, a caption under each.
+expect_rc 0 "$deckbench" eval seq --quiet --overlays ov_eval
+python3 - <<'PY' || fail "contact sheet without a legend or captions"
+from png import read_png
+w, h, rows = read_png("ov_eval/seq_sheet.png")
+tile_h, pad = 108, 4  # one row of 12 tiles here
+assert h >= tile_h + 2 * pad + 50, (w, h)  # a legend band above, a caption row below
+legend = [px for row in rows[:h - tile_h - 2 * pad - 16] for px in row]
+assert (255, 0, 0) in legend, "no red swatch in the legend band"
+band = rows[h - 16:]  # the captions under the tiles
+dark = sum(1 for row in band for px in row[:190] if max(px) < 90)
+assert dark > 20, f"no caption text under the first tile ({dark} dark pixels)"
+PY
+# Sim: the touchdown vertical speed in the summary, units in the trace's columns, s and s* in
+# the onboard video.
+expect_rc 0 "$deckbench" sim --runs 1 --seed 1 --trace trace.csv --video sim.avi --frames-dir simfr --plot-opencv --plot sim.png
+grep -Eq "touchdown v_rel med horiz [0-9.]+ vert [0-9.]+ m/s" out.txt || { cat out.txt; fail "sim summary without the touchdown vertical speed"; }
+head -1 trace.csv | grep -q "^t_s,state,track,servo_ok,dx_m,dy_m,dz_m,vrx_m_s,vry_m_s,vrz_m_s,pitch_deg,cmd_vx_m_s" || fail "trace columns without units"
+python3 - <<'PY' || fail "sim video frames do not show s* beside s"
+import glob
+from png import read_png
+frames = sorted(glob.glob("simfr/frame*.png"))
+assert len(frames) > 20
+w, h, rows = read_png(frames[len(frames) // 2])
+inset = [px for row in rows[h - 136:h - 6] for px in row[w - 206:w - 6]]
+cyan = sum(1 for r, g, b in inset if b > 200 and g > 200 and r < 60)
+yellow = sum(1 for r, g, b in inset if r > 200 and g > 180 and b < 60)
+assert cyan > 30 and yellow > 10, (cyan, yellow)
+PY
 echo "deckbench new-user checks: all passed"

@@ -328,8 +328,10 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
     *error = "cannot open the video " + o.video;
     return false;
   }
+  if (!o.frames_dir.empty() && !MakeDirs(o.frames_dir, error)) return false;
   cv::Mat bgr;
   int frame_no = 0;
+  int frames_not_written = 0;
   // s*: the features at the landing pose, constant (the sim sets its IBVS up the same way,
   // truck_pass.cpp).
   deck::IbvsParams ibp = p.pipeline.ibvs;
@@ -339,6 +341,10 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
   const std::unique_ptr<deck::Ibvs> ibvs = deck::Ibvs::Create(ibp, p.camera.K, &why);
   const bool five_points = ibp.features == deck::IbvsFeatures::kFivePoints;
   FILE* trace = o.trace.empty() ? nullptr : std::fopen(o.trace.c_str(), "w");
+  if (!o.trace.empty() && trace == nullptr) {
+    *error = o.trace + ": cannot open for writing";
+    return false;
+  }
   // Units and signs in the column names (docs/sim.md, "Trace CSV"): d*_m the UAV's body
   // origin in the deck frame (x forward along the truck, y right, z down: dz_m < 0 above the
   // deck); vr*_m_s the UAV minus the truck velocity in the world frame (z down: vrz_m_s > 0
@@ -430,7 +436,7 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
     if (!o.frames_dir.empty()) {
       char name[64];
       std::snprintf(name, sizeof(name), "/frame%04d.png", frame_no);
-      cv::imwrite(o.frames_dir + name, bgr);
+      if (!cv::imwrite(o.frames_dir + name, bgr)) ++frames_not_written;
     }
     ++frame_no;
     if (trace) {
@@ -444,6 +450,11 @@ bool WriteVideo(const deck::sim::ScenarioParams& p, const SimOptions& o, std::st
   };
   const deck::sim::RunResult r = deck::sim::RunTruckPass(p, o.seed, &obs);
   if (trace) std::fclose(trace);
+  if (frames_not_written > 0) {
+    *error =
+        o.frames_dir + ": " + std::to_string(frames_not_written) + " frames could not be written";
+    return false;
+  }
   std::printf("video: seed %llu, %s (%s), %d frames -> %s\n",
               static_cast<unsigned long long>(o.seed), deck::sim::ToString(r.outcome),
               r.detail.c_str(), r.frames, o.video.c_str());
@@ -503,7 +514,7 @@ int RunSim(const SimOptions& o) {
     std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
     return kExitUsage;
   }
-  for (const std::string* f : {&o.json, &o.plot, &o.video}) {
+  for (const std::string* f : {&o.json, &o.plot, &o.video, &o.trace}) {
     if (!f->empty() && !CheckWritable(*f, &why)) {
       std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
       return kExitOutput;
