@@ -27,3 +27,12 @@ target_link_libraries(bench_track PRIVATE deck::track deck::io deck::synth bench
                       opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_track PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_track_data}")
 deck_set_warnings(bench_track)
+
+# --- io: decoding (libjpeg with deck's error manager vs cv::imdecode) ----------------------
+get_filename_component(_deck_bench_io_data "${PROJECT_SOURCE_DIR}/../shared/datasets/mbzirc"
+                       ABSOLUTE)
+add_executable(bench_io bench_io.cpp)
+target_link_libraries(bench_io PRIVATE deck::io benchmark::benchmark opencv_core opencv_imgcodecs
+                      opencv_imgproc)
+target_compile_definitions(bench_io PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_io_data}")
+deck_set_warnings(bench_io)

@@ -514,6 +514,11 @@ int RunSim(const SimOptions& o) {
     std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
     return kExitUsage;
   }
+  if ((!o.trace.empty() || !o.frames_dir.empty()) && o.video.empty()) {
+    std::fprintf(stderr, "deckbench sim: --trace and --frames-dir record the --video run: give "
+                         "--video too\n");
+    return kExitUsage;
+  }
   for (const std::string* f : {&o.json, &o.plot, &o.video, &o.trace}) {
     if (!f->empty() && !CheckWritable(*f, &why)) {
       std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());

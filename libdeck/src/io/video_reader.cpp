@@ -154,6 +154,7 @@ struct VideoReader::Impl {
   ~Impl() { Close(); }
 
   void Close() {
+    SinkScope scope(&sink);  // what FFmpeg says while closing belongs to this reader too
     sws_freeContext(sws);
     sws = nullptr;
     av_frame_free(&frame);
