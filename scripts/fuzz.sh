@@ -3,11 +3,12 @@
 # a fixed time on the committed seed corpus, then replays the committed regression inputs.
 # New inputs go to build-fuzz/corpus/<target> (kept across runs, never committed); a crash,
 # leak or timeout leaves its input in build-fuzz/artifacts/ and fails the script.
-#   scripts/fuzz.sh [seconds-per-target]      (default: $DECK_FUZZ_SECONDS or 20)
+#   scripts/fuzz.sh [seconds-per-target]      (default: $DECK_FUZZ_SECONDS or 120; see
+#   docs/robustness.md for the CI budget behind it)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
-seconds="${1:-${DECK_FUZZ_SECONDS:-20}}"
+seconds="${1:-${DECK_FUZZ_SECONDS:-120}}"
 targets=(detector annotations image video)
 start=$(date +%s)
 
