@@ -212,7 +212,10 @@ void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
         if (r.detection.found) DrawEllipse(&bgr, r.detection.ellipse, kDetectionColor, 1);
         std::string label = OverlayLabel(f, r);
         if (r.detection.found) label += "  conf " + Fmt(r.detection.confidence, 2);
-        OutlinedText(&bgr, label, cv::Point(6, 18), 0.5, cv::Scalar(0, 255, 255));
+        const std::vector<std::string> lines = WrapText(label, 0.5, bgr.cols - 12, 2);
+        for (size_t i = 0; i < lines.size(); ++i)
+          OutlinedText(&bgr, lines[i], cv::Point(6, 18 + 18 * static_cast<int>(i)), 0.5,
+                       cv::Scalar(0, 255, 255));
         const std::string out = OverlayPath(opt, seq, f);
         if (!cv::imwrite(out, bgr)) r.overlay_error = out + ": cannot write overlay";
         cv::resize(bgr, r.thumb, cv::Size(192, 108), 0, 0, cv::INTER_AREA);
@@ -295,10 +298,10 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
           tl.reacquired = t.reacquired;
           tl.time_ms = t.time_ms;
           cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
-          // The truth as green dots: the track drawn on the same line stays visible.
-          if (f.truth == deck::Truth::kPositive)
-            DrawDottedEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor);
-          const cv::Mat pic = DrawTrackOverlay(bgr, t, OverlayLabel(f, r));
+          // The truth as green dots over the track: each stays visible on the other.
+          const deck::Ellipse truth = deck::FromAnnotation(f.ellipse);
+          const cv::Mat pic = DrawTrackOverlay(
+              bgr, t, OverlayLabel(f, r), f.truth == deck::Truth::kPositive ? &truth : nullptr);
           const std::string out = OverlayPath(opt, seq, f);
           if (!cv::imwrite(out, pic)) r.overlay_error = out + ": cannot write overlay";
           // The thumbnail shows the frame only, not the legend band.

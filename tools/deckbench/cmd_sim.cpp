@@ -515,8 +515,9 @@ int RunSim(const SimOptions& o) {
     return kExitUsage;
   }
   if ((!o.trace.empty() || !o.frames_dir.empty()) && o.video.empty()) {
-    std::fprintf(stderr, "deckbench sim: --trace and --frames-dir record the --video run: give "
-                         "--video too\n");
+    std::fprintf(stderr,
+                 "deckbench sim: --trace and --frames-dir record the --video run: give "
+                 "--video too\n");
     return kExitUsage;
   }
   for (const std::string* f : {&o.json, &o.plot, &o.video, &o.trace}) {

@@ -10,6 +10,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <sstream>
 
 namespace deckbench {
 namespace fs = std::filesystem;
@@ -239,6 +240,34 @@ void OutlinedText(cv::Mat* bgr, const std::string& text, cv::Point at, double sc
                   const cv::Scalar& color) {
   cv::putText(*bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(*bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA);
+}
+
+std::vector<std::string> WrapText(const std::string& text, double scale, int width_px,
+                                  int max_lines) {
+  auto width = [scale](const std::string& s) {
+    int base = 0;
+    return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base).width;
+  };
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream in(text);
+  while (in >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && width(longer) > width_px) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  if (static_cast<int>(lines.size()) > max_lines) {
+    lines.resize(static_cast<size_t>(max_lines));
+    std::string& last = lines.back();
+    while (!last.empty() && width(last + "...") > width_px) last.pop_back();
+    last += "...";
+  }
+  return lines;
 }
 
 cv::Mat ContactSheet(const std::string& title, const std::vector<SheetTile>& tiles,

@@ -75,6 +75,11 @@ void DrawDottedEllipse(cv::Mat* bgr, const deck::Ellipse& e, const cv::Scalar& c
 void OutlinedText(cv::Mat* bgr, const std::string& text, cv::Point at, double scale,
                   const cv::Scalar& color);
 
+/// `text` (Hershey simplex at `scale`) split at spaces into lines at most `width_px` wide, at
+/// most `max_lines` of them (the last one cut with "...").
+std::vector<std::string> WrapText(const std::string& text, double scale, int width_px,
+                                  int max_lines);
+
 /// One tile of a contact sheet: a thumbnail, its frame colour and its caption (frame name).
 struct SheetTile {
   cv::Mat thumb;

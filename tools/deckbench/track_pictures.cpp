@@ -102,8 +102,8 @@ std::string SearchLabel(const deck::TrackedDeck& t) {
 }
 
 cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
-                         const std::string& header) {
-  constexpr int kLines = 5, kLineH = 17;
+                         const std::string& header, const deck::Ellipse* truth) {
+  constexpr int kLines = 6, kLineH = 17;  // a fixed band: every picture of a run the same size
   cv::Mat out(frame_bgr.rows + kLines * kLineH + 8, frame_bgr.cols, CV_8UC3,
               cv::Scalar(25, 25, 25));
   frame_bgr.copyTo(out(cv::Rect(0, 0, frame_bgr.cols, frame_bgr.rows)));
@@ -125,10 +125,14 @@ cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
     OutlinedText(bgr, deck::ToString(t.center_source), c + cv::Point(10, -8), 0.45,
                  cv::Scalar(255, 255, 255));
   }
+  // The truth last, as sparse dots: it shows on the track's line without hiding it.
+  if (truth != nullptr) DrawDottedEllipse(bgr, *truth, cv::Scalar(0, 255, 0), 9.0);
 
-  // Legend, in the band below the frame.
-  std::vector<std::string> lines;
-  lines.push_back(header);
+  // Legend, in the band below the frame; the header (frame, outcome, why) on up to 2 lines.
+  const double scale = 0.45;
+  std::vector<std::string> lines = WrapText(header, scale, frame_bgr.cols - 12, 2);
+  if (lines.empty()) lines.emplace_back();
+  const size_t status_line = lines.size();
   lines.push_back(std::string("track ") + deck::ToString(t.status) + "  age " +
                   std::to_string(t.age_frames) + "  missed " + std::to_string(t.missed_frames) +
                   "  d2 " + Fmt("%.2f", t.innovation_mahalanobis_sq) +
@@ -147,15 +151,15 @@ cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
     s += "  " + Fmt("%.3f ms", c.time_ms);
     lines.push_back(s);
   }
-  const double scale = 0.45;
   const int swatch = 10;
-  for (size_t i = 0; i < lines.size(); ++i) {
+  for (size_t i = 0; i < lines.size() && i < static_cast<size_t>(kLines); ++i) {
     const int y = frame_bgr.rows + 16 + kLineH * static_cast<int>(i);
-    const int x = 6 + (i == 1 ? swatch + 4 : 0);
-    if (i == 1)
+    const bool status = i == status_line;
+    const int x = 6 + (status ? swatch + 4 : 0);
+    if (status)
       cv::rectangle(out, cv::Rect(6, y - swatch, swatch, swatch), status_color, cv::FILLED);
     cv::putText(out, lines[i], cv::Point(x, y), kFont, scale,
-                i == 1 ? status_color : cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
+                status ? status_color : cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
   }
   return out;
 }

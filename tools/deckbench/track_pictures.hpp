@@ -28,8 +28,9 @@ std::string SearchLabel(const deck::TrackedDeck& t);
 /// found, and a legend (status, age, missed frames, squared Mahalanobis distance, search, time,
 /// centre, close range). `header` is the legend's first line (frame name and outcome). The frame is
 /// the top `frame_bgr.rows` rows of the result.
+/// `truth` (optional) is drawn last, as sparse green dots, so that neither hides the other.
 cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
-                         const std::string& header);
+                         const std::string& header, const deck::Ellipse* truth = nullptr);
 
 /// What the timeline shows of one frame.
 struct TimelineFrame {
