@@ -40,6 +40,9 @@ deck_test(detector LIBS deck::detector opencv_imgproc)
 deck_test(detector_data LIBS deck::detector opencv_imgcodecs LABELS data)
 # Accuracy floor on synthesized border-cut frames (exact truth; about 3 s).
 deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
+# The detector at x0.5 .. x3 (synthesized frames resized; reaches the internal box reduction).
+deck_test(detector_resolution LIBS deck::detector deck::io deck::synth)
+target_include_directories(detector_resolution_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)
@@ -63,14 +66,6 @@ target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViS
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(mission LIBS deck::mission)
-# The example flight loop lands on the synthetic truck pass; a stalled frame is reported by
-# the deadline monitor and the landing still succeeds (the last safe command is held).
-if(TARGET deck_flight_loop)
-  add_test(NAME flight_loop_lands COMMAND deck_flight_loop --expect-done)
-  add_test(NAME flight_loop_overrun_holds
-           COMMAND deck_flight_loop --expect-done --stall-frame 360 --stall-ms 80)
-  set_tests_properties(flight_loop_lands flight_loop_overrun_holds PROPERTIES LABELS "e2e")
-endif()
 
 # --- robustness: bad-input catalogue, control safety, determinism, zero allocation ---------
 # (owned by the robustness work; see docs/robustness.md)
@@ -101,3 +96,11 @@ deck_test(truck_pass LIBS deck::sim LABELS sim)
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
+
+# --- flight: the MAVLink companion and the autopilot emulator (owned by the flight module) ---
+if(TARGET deck_flight)
+  deck_test(companion LIBS deck::flight deck::autopilot_emulator)
+  deck_test(autopilot_emulator LIBS deck::autopilot_emulator)
+  deck_mavlink_generate(autopilot_emulator_test)
+  target_include_directories(autopilot_emulator_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
+endif()

@@ -29,6 +29,7 @@
 #include "deck/io/image_io.hpp"
 #include "deck/io/results.hpp"
 #include "deck/track/deck_tracker.hpp"
+#include "resize.hpp"
 #include "track_pictures.hpp"
 
 namespace deckbench {
@@ -46,6 +47,7 @@ struct EvalOptions {
   bool track = false;         // --track: one DeckTracker per sequence, frames in order
   double track_dt_s = 0.1;    // --track-dt: time between consecutive frames, s
   bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
+  double resize = 1.0;        // --resize: frames and truth scaled by this factor
 };
 
 struct FrameResult {
@@ -151,14 +153,15 @@ int LoadInputs(const EvalOptions& opt, Evaluation* ev) {
   return kExitOk;
 }
 
-// The outcome of a detection (or the track's ellipse) on a frame.
-void ScoreFrame(const deck::FrameEntry& f, const cv::Mat& gray, bool found,
-                const deck::Ellipse& ellipse, deck::FrameOutcome* o) {
+// The outcome of a detection (or the track's ellipse) on a frame; `truth` is the frame's
+// annotation (moved with --resize).
+void ScoreFrame(const deck::FrameEntry& f, const deck::AnnotatedEllipse& truth, const cv::Mat& gray,
+                bool found, const deck::Ellipse& ellipse, deck::FrameOutcome* o) {
   o->truth = f.truth;
   o->detected = found;
   if (f.truth != deck::Truth::kPositive) return;
-  o->border_cut = !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
-  if (found) o->match = deck::MatchEllipses(deck::ToAnnotation(ellipse), f.ellipse);
+  o->border_cut = !deck::InsideImage(deck::FromAnnotation(truth), gray.cols, gray.rows);
+  if (found) o->match = deck::MatchEllipses(deck::ToAnnotation(ellipse), truth);
 }
 
 // Reads a frame into `gray`; false (the frame counted as failed) when it has no pixels.
@@ -191,7 +194,7 @@ void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
   Progress progress("eval", ev->items.size());
   auto worker = [&]() {
     deck::DeckDetector detector(params);
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     for (size_t k = next++; k < ev->items.size(); k = next++) {
       const deck::Sequence& seq = ev->data.sequences[ev->items[k].seq];
       const deck::FrameEntry& f = seq.frames[ev->items[k].frame];
@@ -200,15 +203,16 @@ void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
         ++done;
         continue;
       }
+      const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
       const auto t0 = std::chrono::steady_clock::now();
       r.detection = detector.Detect(deck::ViewOf(gray));
       r.outcome.latency_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      ScoreFrame(f, gray, r.detection.found, r.detection.ellipse, &r.outcome);
+      ScoreFrame(f, truth, gray, r.detection.found, r.detection.ellipse, &r.outcome);
       if (!opt.overlays_dir.empty()) {
         cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
         if (f.truth == deck::Truth::kPositive)
-          DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+          DrawEllipse(&bgr, deck::FromAnnotation(truth), kTruthColor, 2);
         if (r.detection.found) DrawEllipse(&bgr, r.detection.ellipse, kDetectionColor, 1);
         std::string label = OverlayLabel(f, r);
         if (r.detection.found) label += "  conf " + Fmt(r.detection.confidence, 2);
@@ -246,7 +250,7 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
     tparams.refine = opt.track_refine;
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     deck::DeckDetector alone(params);
     for (size_t si = next_seq++; si < ev->data.sequences.size(); si = next_seq++) {
       deck::DeckTracker tracker(tparams);
@@ -260,6 +264,7 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
           ++done;
           continue;
         }
+        const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
         const deck::TrackedDeck t =
             tracker.Track(deck::ViewOf(gray), static_cast<double>(fi) * opt.track_dt_s);
         r.track_status = t.status;
@@ -268,10 +273,10 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
         r.detection.found = t.status != deck::TrackStatus::kLost;
         r.detection.ellipse = t.ellipse;
         r.detection.confidence = t.detection.confidence;
-        ScoreFrame(f, gray, r.detection.found, r.detection.ellipse, &r.outcome);
+        ScoreFrame(f, truth, gray, r.detection.found, r.detection.ellipse, &r.outcome);
         const deck::DeckDetection pf = alone.Detect(deck::ViewOf(gray));
         deck::FrameOutcome pfo;
-        ScoreFrame(f, gray, pf.found, pf.ellipse, &pfo);
+        ScoreFrame(f, truth, gray, pf.found, pf.ellipse, &pfo);
         if (f.truth == deck::Truth::kPositive) {
           ++tr.positives;
           tr.positives_covered += r.detection.found ? 1 : 0;
@@ -299,9 +304,9 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
           tl.time_ms = t.time_ms;
           cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
           // The truth as green dots over the track: each stays visible on the other.
-          const deck::Ellipse truth = deck::FromAnnotation(f.ellipse);
+          const deck::Ellipse truth_px = deck::FromAnnotation(truth);
           const cv::Mat pic = DrawTrackOverlay(
-              bgr, t, OverlayLabel(f, r), f.truth == deck::Truth::kPositive ? &truth : nullptr);
+              bgr, t, OverlayLabel(f, r), f.truth == deck::Truth::kPositive ? &truth_px : nullptr);
           const std::string out = OverlayPath(opt, seq, f);
           if (!cv::imwrite(out, pic)) r.overlay_error = out + ": cannot write overlay";
           // The thumbnail shows the frame only, not the legend band.
@@ -597,6 +602,7 @@ int WriteResults(const EvalOptions& opt, const Evaluation& ev,
                      {"truncated", decode.truncated},
                      {"corrupt", decode.corrupt},
                      {"decoder_warnings", decode.warnings}};
+    if (opt.resize != 1.0) j["resize"] = opt.resize;
     if (opt.track) j["track"] = track_json;
     j["frames"] = nlohmann::json::array();
     for (size_t k = 0; k < ev.items.size(); ++k) {
@@ -740,6 +746,13 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--track-refine", opt->track_refine,
                 "with --track: refine each accepted detection with the Ceres refiner (slower; "
                 "Ceres allocates per call)");
+  cmd->add_option("--resize", opt->resize,
+                  "evaluate at another size: every frame resized by FACTOR with ImageMagick's "
+                  "default filters (Mitchell-Netravali cubic to enlarge, Lanczos-3 to reduce: 2 "
+                  "gives what `convert -resize 200%` gives) and its truth moved alike "
+                  "(x' = (x + 0.5) FACTOR - 0.5, axes x FACTOR)" +
+                      RangeText(0.05, 8))
+      ->check(InRange(0.05, 8.0));
   cmd->add_option("--track-dt", opt->track_dt_s,
                   "time between consecutive frames with --track, s" + RangeText(1e-4, 10))
       ->check(InRange(1e-4, 10.0));
