@@ -133,9 +133,10 @@ bool CheckWritable(const std::string& path, std::string* error) {
 
 std::vector<std::string> UniqueNames(const std::vector<std::string>& paths) {
   auto parts = [](const std::string& path) {  // own name first, then the parents
+    // Lexically, not canonically: a symlinked sequence keeps the name it is given by.
     std::error_code ec;
-    fs::path a = fs::weakly_canonical(fs::absolute(path), ec);
-    if (ec) a = fs::absolute(path).lexically_normal();
+    fs::path a = fs::absolute(path, ec).lexically_normal();
+    if (ec) a = fs::path(path).lexically_normal();
     std::vector<std::string> p;
     for (const auto& c : a) {
       const std::string s = c.string();
