@@ -27,3 +27,10 @@ target_link_libraries(bench_track PRIVATE deck::track deck::io deck::synth bench
                       opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_track PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_track_data}")
 deck_set_warnings(bench_track)
+
+# --- control (owned by the control module): servo, estimator, guidance per-frame cost ------
+add_executable(bench_control bench_control.cpp)
+target_link_libraries(bench_control PRIVATE deck::servo benchmark::benchmark visp_vs
+                      visp_visual_features visp_core)
+target_include_directories(bench_control SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+deck_set_warnings(bench_control)

@@ -55,7 +55,7 @@ target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/li
 
 # --- servo / mission -----------------------------------------------------------------------
 deck_test(frames LIBS deck::servo Eigen3::Eigen)
-deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_visual_features visp_core)
+deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_vs visp_visual_features visp_core)
 target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViSP as a reference
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
@@ -80,11 +80,13 @@ deck_test(robustness_memory LIBS deck::detector deck::track deck::io deck::synth
 # exported symbols make the allocation stacks they print readable.
 deck_test(alloc_detector LIBS deck::detector deck::io deck::synth)
 deck_test(alloc_tracker LIBS deck::track deck::io deck::synth)
+deck_test(alloc_servo LIBS deck::servo)
 foreach(_t robustness_inputs robustness_determinism robustness_memory alloc_detector
-           alloc_tracker)
+           alloc_tracker alloc_servo)
   target_include_directories(${_t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
 endforeach()
-set_target_properties(alloc_detector_test alloc_tracker_test PROPERTIES ENABLE_EXPORTS ON)
+set_target_properties(alloc_detector_test alloc_tracker_test alloc_servo_test
+                      PROPERTIES ENABLE_EXPORTS ON)
 if(TARGET deckbench)
   add_test(NAME robustness_deckbench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/deckbench_robustness.sh

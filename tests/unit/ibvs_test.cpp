@@ -6,6 +6,9 @@
 #include <visp3/core/vpCircle.h>
 #include <visp3/visual_features/vpFeatureBuilder.h>
 #include <visp3/visual_features/vpFeatureEllipse.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/vs/vpAdaptiveGain.h>
+#include <visp3/vs/vpServo.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -217,6 +220,90 @@ TEST(Ibvs, ControlLawMatchesIndependentPseudoInverse) {
       EXPECT_NEAR(cmd.error_norm, e.norm(), 1e-9);
       if (!yaw) {
         EXPECT_NEAR(cmd.feedback.yaw_rate_rad_s, 0.0, 1e-12);
+      }
+    }
+  }
+}
+
+// Compute is vpServo's control law without ViSP at run time: the same command as a vpServo task
+// set up as the controller used to be (EYEINHAND_L_cVe_eJe, DESIRED, PSEUDO_INVERSE), for both
+// feature sets, constant and adaptive gain, with and without the yaw column.
+TEST(Ibvs, ComputeEqualsViSPsServoTask) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (deck::IbvsFeatures f :
+       {deck::IbvsFeatures::kFivePoints, deck::IbvsFeatures::kEllipseMoments}) {
+    for (bool adaptive : {false, true}) {
+      for (bool yaw : {true, false}) {
+        deck::IbvsParams p;
+        p.features = f;
+        p.adaptive_gain = adaptive;
+        p.control_yaw = yaw;
+        p.lambda = 2.5;
+        p.limits.max_horizontal_m_s = 1e6;
+        p.limits.max_vertical_m_s = 1e6;
+        p.limits.max_yaw_rate_rad_s = 1e6;
+        p.landing_gimbal.pitch_rad = -80.0 * kPi / 180.0;
+        auto ibvs = Make(p);
+        ASSERT_TRUE(ibvs);
+        const double Z = ibvs->DesiredDepthM();
+        const double* ss = ibvs->DesiredFeatures();
+        vpServo task;
+        task.setServo(vpServo::EYEINHAND_L_cVe_eJe);
+        task.setInteractionMatrixType(vpServo::DESIRED, vpServo::PSEUDO_INVERSE);
+        vpAdaptiveGain gain;
+        if (adaptive) {
+          gain.initStandard(p.gain_at_zero, p.gain_at_infinity, p.slope_at_zero);
+        } else {
+          gain.initFromConstant(p.lambda);
+        }
+        task.setLambda(gain);
+        vpMatrix bJb(6, 4, 0.0);
+        bJb[0][0] = bJb[1][1] = bJb[2][2] = 1.0;
+        bJb[5][3] = yaw ? 1.0 : 0.0;
+        vpFeaturePoint pts[5], pts_d[5];
+        vpFeatureEllipse ell, ell_d;
+        if (f == deck::IbvsFeatures::kFivePoints) {
+          for (int i = 0; i < 5; ++i) {
+            pts_d[i].buildFrom(ss[2 * i], ss[2 * i + 1], Z);
+            pts[i].buildFrom(ss[2 * i], ss[2 * i + 1], Z);
+            task.addFeature(pts[i], pts_d[i]);
+          }
+        } else {
+          ell_d.buildFrom(ss[0], ss[1], ss[2], ss[3], ss[4], 0.0, 0.0, 1.0 / Z);
+          ell.buildFrom(ss[0], ss[1], ss[2], ss[3], ss[4], 0.0, 0.0, 1.0 / Z);
+          task.addFeature(ell, ell_d);
+        }
+        for (int trial = 0; trial < 100; ++trial) {
+          deck::IbvsInput in;
+          in.deck_px = {320 + 250 * U(rng), 180 + 150 * U(rng), 20 + 60 * std::abs(U(rng)),
+                        15 + 50 * std::abs(U(rng)), kPi * U(rng)};
+          in.gimbal = {0.2 * U(rng), -kPi / 2 + 1.2 * std::abs(U(rng)), 0.3 * U(rng)};
+          const deck::Pose3 Tbc = deck::BodyFromCamera(in.gimbal, p.t_body_cam_m);
+          vpHomogeneousMatrix bMc;
+          for (unsigned r = 0; r < 3; ++r) {
+            for (unsigned c = 0; c < 3; ++c) bMc[r][c] = Tbc.R[3 * r + c];
+            bMc[r][3] = Tbc.t[r];
+          }
+          task.set_cVe(vpVelocityTwistMatrix(bMc.inverse()));
+          task.set_eJe(bJb);
+          if (f == deck::IbvsFeatures::kFivePoints) {
+            const std::array<double, 10> s = deck::FivePointFeatures(in.deck_px, kK);
+            for (int i = 0; i < 5; ++i) pts[i].buildFrom(s[2 * i], s[2 * i + 1], Z);
+          } else {
+            const std::array<double, 5> m = deck::EllipseMomentFeatures(in.deck_px, kK);
+            ell.buildFrom(m[0], m[1], m[2], m[3], m[4]);
+          }
+          const vpColVector q = task.computeControlLaw();
+          const deck::ServoCommand cmd = ibvs->Compute(in);
+          ASSERT_TRUE(cmd.ok());
+          const double scale = 1.0 + q.frobeniusNorm();
+          EXPECT_NEAR(cmd.feedback.v_body_m_s[0], q[0], 1e-9 * scale);
+          EXPECT_NEAR(cmd.feedback.v_body_m_s[1], q[1], 1e-9 * scale);
+          EXPECT_NEAR(cmd.feedback.v_body_m_s[2], q[2], 1e-9 * scale);
+          EXPECT_NEAR(cmd.feedback.yaw_rate_rad_s, q[3], 1e-9 * scale);
+          EXPECT_NEAR(cmd.error_norm, task.getError().frobeniusNorm(), 1e-12);
+        }
       }
     }
   }

@@ -1,13 +1,10 @@
-// IBVS on the deck ellipse: a thin owner of vpServo and its features (paper Eq. 4-7).
+// IBVS on the deck ellipse (paper Eq. 4-7): ViSP builds the features' interaction matrix at the
+// desired pose; the per-frame law is vpServo's, in fixed-size Eigen algebra.
 #include "deck/servo/ibvs.hpp"
 
-#include <visp3/core/vpException.h>
-#include <visp3/core/vpHomogeneousMatrix.h>
-#include <visp3/core/vpVelocityTwistMatrix.h>
 #include <visp3/visual_features/vpFeatureEllipse.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 #include <visp3/vs/vpAdaptiveGain.h>
-#include <visp3/vs/vpServo.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -32,15 +29,6 @@ Eigen::Matrix3d ToEigen(const std::array<double, 9>& R) {
   Eigen::Matrix3d M;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) M(r, c) = R[3 * r + c];
-  return M;
-}
-
-vpHomogeneousMatrix ToVisp(const Pose3& T) {
-  vpHomogeneousMatrix M;
-  for (unsigned r = 0; r < 3; ++r) {
-    for (unsigned c = 0; c < 3; ++c) M[r][c] = T.R[3 * r + c];
-    M[r][3] = T.t[r];
-  }
   return M;
 }
 
@@ -188,22 +176,49 @@ bool ProjectCircle(const CameraIntrinsics& K, const Pose3& T_cam_deck, double r_
   return FromConic(q, out_px);
 }
 
+// The interaction matrix is constant (computed by ViSP at s*, as vpServo::DESIRED does), so
+// the per-frame law needs only fixed-size algebra: cVb from the gimbal angles, J = L* cVb bJb
+// (N x 4), its pseudo-inverse by SVD with ViSP's rank rule (singular values above 1e-6 times
+// the largest), e1 = J^+ (s - s*), v = -lambda(|e1|_inf) e1. That is vpServo's
+// computeControlLaw() for EYEINHAND_L_cVe_eJe / DESIRED / PSEUDO_INVERSE, without its
+// per-call vpMatrix temporaries: Compute allocates nothing (tests/unit/alloc_servo_test.cpp).
 struct Ibvs::Impl {
   IbvsParams p;
   CameraIntrinsics K;
-  // vpServo keeps raw pointers to these: Impl lives on the heap and never moves.
-  vpServo task;
-  vpFeaturePoint pts[5];
-  vpFeaturePoint pts_d[5];
-  vpFeatureEllipse ell;
-  vpFeatureEllipse ell_d;
   vpAdaptiveGain gain;
-  vpMatrix bJb = vpMatrix(6, 4, 0.0);  // not braces: vpMatrix has an initializer_list ctor
+  Eigen::Matrix<double, 6, 4> bJb = Eigen::Matrix<double, 6, 4>::Zero();
+  Eigen::Matrix<double, 10, 6> L10 = Eigen::Matrix<double, 10, 6>::Zero();  // five points
+  Eigen::Matrix<double, 5, 6> L5 = Eigen::Matrix<double, 5, 6>::Zero();     // moments
   Ellipse desired;
   double z_star = 0.0;
   std::array<double, 10> s_star{};
   int dim = 10;
 };
+
+namespace {
+
+// ViSP's vpMatrix::pseudoInverse(..., svThreshold = 1e-6) rank rule, as vpServo uses it.
+constexpr double kSvThreshold = 1e-6;
+
+// e1 = J^+ e for the N x 4 task Jacobian J (fixed sizes: no allocation).
+template <int N>
+Eigen::Vector4d SolveTask(const Eigen::Matrix<double, N, 6>& L,
+                          const Eigen::Matrix<double, 6, 6>& cVb,
+                          const Eigen::Matrix<double, 6, 4>& bJb,
+                          const Eigen::Matrix<double, N, 1>& e) {
+  const Eigen::Matrix<double, N, 4> J = L * cVb * bJb;
+  const Eigen::JacobiSVD<Eigen::Matrix<double, N, 4>> svd(
+      J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector4d sv = svd.singularValues();
+  const double max_sv = sv.maxCoeff();
+  const Eigen::Matrix<double, 4, 1> Ute = svd.matrixU().template leftCols<4>().transpose() * e;
+  Eigen::Vector4d w = Eigen::Vector4d::Zero();
+  for (int k = 0; k < 4; ++k)
+    if (sv(k) > max_sv * kSvThreshold) w(k) = Ute(k) / sv(k);
+  return svd.matrixV() * w;
+}
+
+}  // namespace
 
 std::unique_ptr<Ibvs> Ibvs::Create(const IbvsParams& params, const CameraIntrinsics& K,
                                    std::string* why) {
@@ -238,27 +253,25 @@ std::unique_ptr<Ibvs> Ibvs::Create(const IbvsParams& params, const CameraIntrins
   impl->z_star = T_cam_deck.t[2];
   try {
     Impl& m = *impl;
-    m.task.setServo(vpServo::EYEINHAND_L_cVe_eJe);
-    m.task.setInteractionMatrixType(vpServo::DESIRED, vpServo::PSEUDO_INVERSE);
     if (params.adaptive_gain) {
       m.gain.initStandard(params.gain_at_zero, params.gain_at_infinity, params.slope_at_zero);
     } else {
       m.gain.initFromConstant(params.lambda);
     }
-    m.task.setLambda(m.gain);
-    m.bJb[0][0] = 1.0;
-    m.bJb[1][1] = 1.0;
-    m.bJb[2][2] = 1.0;
-    m.bJb[5][3] = params.control_yaw ? 1.0 : 0.0;
-    m.task.set_eJe(m.bJb);
-    m.task.set_cVe(vpVelocityTwistMatrix(ToVisp(T_cam_body)));
+    m.bJb(0, 0) = 1.0;
+    m.bJb(1, 1) = 1.0;
+    m.bJb(2, 2) = 1.0;
+    m.bJb(5, 3) = params.control_yaw ? 1.0 : 0.0;
+    // ViSP builds the interaction matrix at s* (vpServo::DESIRED), once.
     if (params.features == IbvsFeatures::kFivePoints) {
       m.dim = 10;
       m.s_star = FivePointFeatures(m.desired, K);
       for (int i = 0; i < 5; ++i) {
-        m.pts_d[i].buildFrom(m.s_star[2 * i], m.s_star[2 * i + 1], m.z_star);
-        m.pts[i].buildFrom(m.s_star[2 * i], m.s_star[2 * i + 1], m.z_star);
-        m.task.addFeature(m.pts[i], m.pts_d[i]);
+        vpFeaturePoint pd;
+        pd.buildFrom(m.s_star[2 * i], m.s_star[2 * i + 1], m.z_star);
+        const vpMatrix Li = pd.interaction();
+        for (int r = 0; r < 2; ++r)
+          for (int c = 0; c < 6; ++c) m.L10(2 * i + r, c) = Li[r][c];
       }
     } else {
       m.dim = 5;
@@ -266,9 +279,11 @@ std::unique_ptr<Ibvs> Ibvs::Create(const IbvsParams& params, const CameraIntrins
       for (int i = 0; i < 5; ++i) m.s_star[i] = f[i];
       // Constant depth Z* over the deck (plane parallel to the image: A = B = 0, C = 1/Z*),
       // the same approximation as the points' single Z*.
-      m.ell_d.buildFrom(f[0], f[1], f[2], f[3], f[4], 0.0, 0.0, 1.0 / m.z_star);
-      m.ell.buildFrom(f[0], f[1], f[2], f[3], f[4], 0.0, 0.0, 1.0 / m.z_star);
-      m.task.addFeature(m.ell, m.ell_d);
+      vpFeatureEllipse ed;
+      ed.buildFrom(f[0], f[1], f[2], f[3], f[4], 0.0, 0.0, 1.0 / m.z_star);
+      const vpMatrix Le = ed.interaction();
+      for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 6; ++c) m.L5(r, c) = Le[r][c];
     }
   } catch (const std::exception& e) {
     Fail(why, std::string("ViSP: ") + e.what());
@@ -303,33 +318,31 @@ ServoCommand Ibvs::Compute(const IbvsInput& in) noexcept {
     out.status = ServoStatus::kInvalidFeedForward;
     return out;
   }
-  Impl& m = *impl_;
-  try {
-    const Pose3 T_cam_body = Inverse(BodyFromCamera(in.gimbal, m.p.t_body_cam_m));
-    m.task.set_cVe(vpVelocityTwistMatrix(ToVisp(T_cam_body)));
-    m.task.set_eJe(m.bJb);
-    if (m.p.features == IbvsFeatures::kFivePoints) {
-      const std::array<double, 10> s = FivePointFeatures(in.deck_px, m.K);
-      for (int i = 0; i < 5; ++i) m.pts[i].buildFrom(s[2 * i], s[2 * i + 1], m.z_star);
-    } else {
-      const std::array<double, 5> f = EllipseMomentFeatures(in.deck_px, m.K);
-      m.ell.buildFrom(f[0], f[1], f[2], f[3], f[4]);
-    }
-    const vpColVector q = m.task.computeControlLaw();
-    const vpColVector e = m.task.getError();
-    out.error_norm = e.frobeniusNorm();
-    out.lambda = m.gain.value_const(e.infinityNorm());
-    out.feedback.v_body_m_s = {q[0], q[1], q[2]};
-    out.feedback.yaw_rate_rad_s = q[3];
-  } catch (const std::exception&) {
-    out = ServoCommand{};
-    out.status = ServoStatus::kVispError;
-    return out;
-  } catch (...) {
-    out = ServoCommand{};
-    out.status = ServoStatus::kVispError;
-    return out;
+  const Impl& m = *impl_;
+  const std::array<double, 36> V = CameraFromBodyTwist(BodyFromCamera(in.gimbal, m.p.t_body_cam_m));
+  const Eigen::Matrix<double, 6, 6> cVb =
+      Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(V.data());
+  Eigen::Vector4d e1;
+  double e_norm = 0.0;
+  if (m.p.features == IbvsFeatures::kFivePoints) {
+    const std::array<double, 10> s = FivePointFeatures(in.deck_px, m.K);
+    Eigen::Matrix<double, 10, 1> e;
+    for (int i = 0; i < 10; ++i) e(i) = s[i] - m.s_star[i];
+    e_norm = e.norm();
+    e1 = SolveTask<10>(m.L10, cVb, m.bJb, e);
+  } else {
+    const std::array<double, 5> f = EllipseMomentFeatures(in.deck_px, m.K);
+    Eigen::Matrix<double, 5, 1> e;
+    for (int i = 0; i < 5; ++i) e(i) = f[i] - m.s_star[i];
+    e_norm = e.norm();
+    e1 = SolveTask<5>(m.L5, cVb, m.bJb, e);
   }
+  // vpServo: e = -lambda(e1) e1, the adaptive gain evaluated at |e1|_inf.
+  const double lambda = m.gain.value_const(e1.cwiseAbs().maxCoeff());
+  out.error_norm = e_norm;
+  out.lambda = lambda;
+  out.feedback.v_body_m_s = {-lambda * e1(0), -lambda * e1(1), -lambda * e1(2)};
+  out.feedback.yaw_rate_rad_s = -lambda * e1(3);
   const BodyVelocity& fb = out.feedback;
   if (!Finite3(fb.v_body_m_s) || !std::isfinite(fb.yaw_rate_rad_s) ||
       !std::isfinite(out.error_norm)) {

@@ -4,9 +4,12 @@
 /// The deck ellipse is turned into image features, compared with the features the deck
 /// would have at the landing pose (s*), and mapped to a body-frame command
 /// [vx, vy, vz, yaw rate] by  v = -lambda (L(s*, Z*) cVb bJb)^+ (s - s*) + v_ff,
-/// then saturated to the platform limits. ViSP's `vpServo` does the algebra; no ViSP type
-/// appears here (the implementation is behind a PIMPL). Linking deck::servo links ViSP,
-/// which is GPL-2.0-or-later.
+/// then saturated to the platform limits. ViSP builds the interaction matrix L(s*, Z*) of the
+/// features once, in `Create`; `Compute` is vpServo's computeControlLaw() for
+/// EYEINHAND_L_cVe_eJe with a DESIRED interaction matrix and its pseudo-inverse (same rank rule,
+/// same adaptive gain), in fixed-size algebra: once created, a call allocates nothing and
+/// throws nothing (tests/unit/alloc_servo_test.cpp; cost: bench/bench_servo.cpp). No ViSP type
+/// appears here (PIMPL). Linking deck::servo links ViSP, which is GPL-2.0-or-later.
 ///
 /// Features (`IbvsFeatures::kFivePoints`, the paper's choice): the ellipse centre and the
 /// four corners of the ellipse's *image-axis-aligned* bounding rectangle, in normalised
@@ -53,7 +56,8 @@ enum class ServoStatus {
   kInvalidGimbal,       ///< gimbal angles not finite
   kInvalidFeedForward,  ///< feed-forward velocity not finite
   kNonFiniteOutput,     ///< the control law produced NaN/inf (ill-conditioned task)
-  kVispError,           ///< ViSP threw; the exception was caught at the boundary
+  kVispError,           ///< ViSP threw; the exception was caught at the boundary (kept for API
+               ///< compatibility: since ViSP is used only in Create, Compute no longer meets it)
 };
 const char* ToString(ServoStatus s);
 
