@@ -2,10 +2,14 @@
 # sections apart so that modules can grow independently.
 
 # --- core: typed geometry, image views, status (no heavy dependencies) ---------------------
+# The control frames (deck/servo/frames.hpp) are plain geometry shared by the servo, the
+# estimator and the guidance; they live here so that the ViSP-free modules need not link ViSP.
 deck_add_library(core
   SOURCES
     src/core/ellipse.cpp
     src/core/status.cpp
+    src/servo/frames.cpp
+  PRIVATE_DEPS Eigen3::Eigen
 )
 
 # --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------
@@ -78,7 +82,6 @@ set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependenc
 find_package(VISP REQUIRED)
 deck_add_library(servo
   SOURCES
-    src/servo/frames.cpp
     src/servo/ibvs.cpp
     src/servo/gimbal.cpp
   PUBLIC_DEPS deck::core
@@ -92,6 +95,16 @@ deck_add_library(mission
     src/mission/lasers.cpp
     src/mission/mission.cpp
   PUBLIC_DEPS deck::core
+)
+
+# --- estimate: deck motion estimator (owned by the control module) --------------------------
+# The ring in a virtual level camera and a fixed-size Kalman filter; Eigen in the public API,
+# no ViSP (usable without the GPL servo).
+deck_add_library(estimate
+  SOURCES
+    src/estimate/level_view.cpp
+    src/estimate/deck_estimator.cpp
+  PUBLIC_DEPS deck::core Eigen3::Eigen
 )
 
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------

@@ -12,6 +12,12 @@ endif()
 set(DECK_DATASET_DIR "${_deck_dataset_default}" CACHE PATH "MBZIRC annotated frames")
 
 add_library(deck_test_support STATIC support/test_support.cpp)
+# The analytic truck pass (exact ring projection, quadrotor-like tilt, pitch-only gimbal) for the
+# estimator and guidance tests.
+add_library(deck_analytic_pass STATIC support/analytic_pass.cpp)
+target_include_directories(deck_analytic_pass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(deck_analytic_pass PUBLIC deck::estimate deck::servo Eigen3::Eigen)
+deck_set_warnings(deck_analytic_pass)
 target_include_directories(deck_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(deck_test_support PUBLIC GTest::gtest)
 target_compile_definitions(deck_test_support PRIVATE
@@ -59,6 +65,7 @@ deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_vs visp_visual_features visp_
 target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViSP as a reference
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
+deck_test(deck_estimator LIBS deck::estimate deck_analytic_pass)
 deck_test(mission LIBS deck::mission)
 # The example flight loop lands on the synthetic truck pass; a stalled frame is reported by
 # the deadline monitor and the landing still succeeds (the last safe command is held).
