@@ -107,6 +107,17 @@ deck_add_library(estimate
   PUBLIC_DEPS deck::core Eigen3::Eigen
 )
 
+# --- guidance: rendezvous and landing on the deck estimate (owned by the control module) -----
+# The gimbal-independent level-feature servo, the rendezvous/descent guidance and the
+# estimator-driven mission ("ours"), apart from the paper's deck::mission; no ViSP.
+deck_add_library(guidance
+  SOURCES
+    src/guidance/level_servo.cpp
+    src/guidance/rendezvous.cpp
+    src/guidance/landing_mission.cpp
+  PUBLIC_DEPS deck::estimate deck::core Eigen3::Eigen
+)
+
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------
 find_package(Threads REQUIRED)
 # Renders the scene with OpenCV (deck via deck::synth) and runs tracker -> servo -> mission.

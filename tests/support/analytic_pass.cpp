@@ -115,16 +115,18 @@ void AnalyticPass::Step() {
     const double h = vc.head<2>().norm();
     if (h > prm_.max_speed_m_s) vc.head<2>() *= prm_.max_speed_m_s / h;
     vc.z() = std::clamp(vc.z(), -prm_.max_vz_m_s, prm_.max_vz_m_s);
-    // PX4-like velocity loop: P on the velocity error with an integrator that takes out a
-    // steady wind; the thrust must also cancel the drag.
+    // PX4-like velocity loop: P on the velocity error (1/tau) with an integrator that takes out
+    // a steady wind; the thrust must also cancel the drag.
     const Eigen::Vector3d ev = vc - v_;
-    vel_int_ += ev * dt / (2.0 * prm_.tau_xy_s);
-    vel_int_ = vel_int_.cwiseMax(-3.0).cwiseMin(3.0);
     Eigen::Vector3d a_cmd(ev.x() / prm_.tau_xy_s + vel_int_.x(),
                           ev.y() / prm_.tau_xy_s + vel_int_.y(),
                           ev.z() / prm_.tau_z_s + vel_int_.z());
     const double amax = std::min(prm_.max_accel_m_s2, kG * std::tan(prm_.max_tilt_rad));
     const double an = a_cmd.head<2>().norm();
+    // Anti-windup (as PX4): the integrator runs only while the acceleration is not saturated.
+    // Integral gains as PX4's defaults: MPC_XY_VEL_I_ACC 0.4, MPC_Z_VEL_I_ACC 2.0 (1/s^2).
+    if (an <= amax) vel_int_ += Eigen::Vector3d(0.4 * ev.x(), 0.4 * ev.y(), 2.0 * ev.z()) * dt;
+    vel_int_ = vel_int_.cwiseMax(-3.0).cwiseMin(3.0);
     if (an > amax) a_cmd.head<2>() *= amax / an;
     a_cmd.z() = std::clamp(a_cmd.z(), -6.0, 6.0);
     // Thrust tilt: the horizontal thrust acceleration is a_cmd - drag, in the heading frame.

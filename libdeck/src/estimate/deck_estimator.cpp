@@ -189,6 +189,9 @@ void DeckEstimator::Initialize(const Eigen::Vector3d& p, const Eigen::Matrix3d& 
   // its cross-covariance with the new position is that of the fix: p = z - G b.
   const Eigen::Vector3d b = x_.tail<3>();
   const Eigen::Matrix3d Pb = P_.bottomRightCorner<3, 3>();
+  const bool keep_velocity = initialized_ && p_.keep_velocity_on_reacquire;
+  const Eigen::Vector3d v_keep = x_.segment<3>(3);
+  const Eigen::Matrix3d Pv_keep = P_.block<3, 3>(3, 3);
   x_.setZero();
   x_.head<3>() = p - G * b;
   x_.tail<3>() = b;
@@ -197,10 +200,17 @@ void DeckEstimator::Initialize(const Eigen::Vector3d& p, const Eigen::Matrix3d& 
   P_.block<3, 3>(0, 9) = -G * Pb;
   P_.block<3, 3>(9, 0) = -Pb * G.transpose();
   P_.bottomRightCorner<3, 3>() = Pb;
-  const double sv = have_prior_ ? prior_sigma_ : p_.init_velocity_sigma_m_s;
-  if (have_prior_) x_.segment<3>(3) = prior_v_;
-  P_(3, 3) = P_(4, 4) = sv * sv;
-  P_(5, 5) = std::min(sv, 1.0) * std::min(sv, 1.0);
+  // Velocity: a track lost and found again keeps its (coasted) velocity and covariance, which
+  // is honest about the time without vision; a first track takes the prior.
+  if (keep_velocity) {
+    x_.segment<3>(3) = v_keep;
+    P_.block<3, 3>(3, 3) = Pv_keep;
+  } else {
+    const double sv = have_prior_ ? prior_sigma_ : p_.init_velocity_sigma_m_s;
+    if (have_prior_) x_.segment<3>(3) = prior_v_;
+    P_(3, 3) = P_(4, 4) = sv * sv;
+    P_(5, 5) = std::min(sv, 1.0) * std::min(sv, 1.0);
+  }
   P_(6, 6) = P_(7, 7) = p_.init_accel_sigma_m_s2 * p_.init_accel_sigma_m_s2;
   P_(8, 8) = p_.vertical_accel_sigma_m_s2 * p_.vertical_accel_sigma_m_s2;
   initialized_ = true;

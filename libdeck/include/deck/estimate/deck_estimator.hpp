@@ -85,8 +85,8 @@ struct DeckEstimatorParams {
   /// accelerating, cornering) and vertical (road slope, suspension), and its correlation time,
   /// s, > 0. Raise them for a vehicle that brakes harder.
   double accel_sigma_m_s2 = 2.0;
-  double vertical_accel_sigma_m_s2 = 0.3;
-  double accel_tau_s = 1.5;
+  double vertical_accel_sigma_m_s2 = 0.1;
+  double accel_tau_s = 1.0;
   /// Odometry velocity error, 1-sigma, m/s, >= 0, and its correlation time, s, > 0: it drives
   /// the relative position as a random walk of spectral density 2 sigma^2 tau.
   double odom_velocity_sigma_m_s = 0.05;
@@ -103,6 +103,10 @@ struct DeckEstimatorParams {
   double gate_laser_chi2 = 10.83;
   /// This many consecutive gated-out ring fixes restart the filter on the last one, >= 1.
   int max_rejected_fixes = 4;
+  /// A restart after a loss (coasting past max_coast_s, or a jump) keeps the coasted velocity
+  /// and its covariance instead of the prior (a fast deck out of the detector's range for a few
+  /// seconds is still moving at about that speed when seen again).
+  bool keep_velocity_on_reacquire = true;
   /// Without a ring or centre update for this long the estimate is lost (valid false), s, > 0.
   double max_coast_s = 1.5;
   /// Longest prediction step (a larger time jump is predicted in steps of this), s, > 0.
