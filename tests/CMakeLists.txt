@@ -67,6 +67,7 @@ deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(deck_estimator LIBS deck::estimate deck_analytic_pass)
 deck_test(landing_closed_loop LIBS deck::guidance deck::estimate deck_analytic_pass)
+deck_test(servo_compare LIBS deck::guidance deck::estimate deck::servo deck::mission deck_analytic_pass)
 deck_test(mission LIBS deck::mission)
 # The example flight loop lands on the synthetic truck pass; a stalled frame is reported by
 # the deadline monitor and the landing still succeeds (the last safe command is held).

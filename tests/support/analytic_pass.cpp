@@ -38,6 +38,15 @@ AnalyticPass::AnalyticPass(const AnalyticPassParams& p, std::uint64_t seed)
   imu_roll_drift_ = prm_.imu_tilt_drift_rad * N_(rng_);
   imu_pitch_drift_ = prm_.imu_tilt_drift_rad * N_(rng_);
   for (int i = 0; i < 3; ++i) odom_err_(i) = prm_.odom_vel_sigma_m_s * N_(rng_);
+  if (prm_.start_relative) {
+    truck_x_ = 20.0;
+    pos_ = DeckW() + prm_.start_uav_minus_deck_m;
+    v_ = Eigen::Vector3d(truck_v_ + prm_.start_relative_speed_m_s, 0.0, 0.0);
+    cmd_.v_body = Eigen::Vector3d(v_.x(), 0.0, 0.0);
+    yaw_ = 0.0;
+    joint_ = gimbal_sp_ = prm_.start_gimbal_pitch_rad;
+    prev_legs_z_ = pos_.z() + prm_.legs_below_body_m;
+  }
 }
 
 Eigen::Vector3d AnalyticPass::DeckW() const {
@@ -241,9 +250,9 @@ PassFrame AnalyticPass::NextFrame() {
     const bool centre_in = cu >= 0 && cv >= 0 && cu < K.width && cv < K.height;
     const Ellipse ec = e.Canonical();
     const double vf = VisibleFraction(e, K.width, K.height);
-    const bool big = ec.a > 0.55 * K.height;
+    const bool big = ec.a > prm_.max_ring_radius_heights * K.height;
     f.visible_fraction = vf;
-    f.ring_in_view = centre_in && !big && vf >= 0.6 && ec.b >= 3.0;
+    f.ring_in_view = centre_in && !big && vf >= prm_.min_visible_fraction && ec.b >= 3.0;
     const bool detected = U_(rng_) < prm_.detect_probability;
     if (f.ring_in_view && detected) {
       const double k = 1.0 + 3.0 * (1.0 - vf);  // as deck::EllipseNoiseParams::border_cut_gain

@@ -12,8 +12,10 @@
 //  - Gimbal: one pitch joint, stabilised: the joint tracks (set-point - body pitch) with a
 //    slew-rate limit; the encoder reports the joint angle with noise.
 //  - Camera 640x360, f = 380 px; a frame sees the ring when its centre is in the image, at
-//    least 60% of the outline is in view and the minor axis is >= 3 px and the ring's radius
-//    is below 0.55 image heights; then the ellipse (exact projection) plus white noise in
+//    least min_visible_fraction of the outline is in view (the detector refits border-cut
+//    rings; docs/sim.md counts a frame detectable when the centre is in view) and the minor
+//    axis is >= 3 px and the ring's radius
+//    is below max_ring_radius_heights; then the ellipse (exact projection) plus white noise in
 //    (cx, cy, a, b, theta) with the levels of deck::EllipseNoiseParams (the angle's noise grows
 //    for round ellipses, every level with the part of the ring out of view). A larger ring whose
 //    centre is in view gives the centre only.
@@ -72,6 +74,10 @@ struct AnalyticPassParams {
   CameraIntrinsics K{380.0, 380.0, 320.0, 180.0, 640, 360};
   double fps = 30.0;
   double detect_probability = 0.97;
+  double min_visible_fraction = 0.4;
+  /// A ring whose semi-major axis exceeds this many image heights is not detected (docs/sim.md:
+  /// "not much larger than the image"); its centre alone is, when in view.
+  double max_ring_radius_heights = 0.6;
   double center_sigma_px = 1.0, axis_sigma_px = 1.0, angle_sigma_rad = 0.03;
   double angle_roundness_rad_px = 1.0;  ///< as deck::EllipseNoiseParams
   double close_center_sigma_px = 2.0;
@@ -80,6 +86,11 @@ struct AnalyticPassParams {
   double imu_tilt_white_rad = 0.004, imu_tilt_drift_rad = 0.006, imu_drift_tau_s = 5.0;
   double encoder_sigma_rad = 0.002;
   double physics_dt_s = 1.0 / 300.0;
+  // --- optional mid-air start (a hand-over state, for comparing servo laws) ---
+  bool start_relative = false;
+  Eigen::Vector3d start_uav_minus_deck_m{-3.0, 0.0, -2.5};  ///< world, z down
+  double start_relative_speed_m_s = 0.0;                     ///< UAV speed - truck speed
+  double start_gimbal_pitch_rad = -0.35;
 };
 
 struct LaserSample {

@@ -186,15 +186,8 @@ Summary Sweep(const test::AnalyticPassParams& P, std::uint64_t s0, int n, const 
   return SweepWith([&P](std::uint64_t) { return P; }, s0, n, name);
 }
 
-TEST(LandingClosedLoop, TraceOne) {
-  if (!std::getenv("DECK_TRACE_SEED")) GTEST_SKIP() << "set DECK_TRACE_SEED to trace a run";
-  test::AnalyticPassParams P;
-  P.speed_m_s =
-      std::getenv("DECK_TRACE_KMH") ? std::atof(std::getenv("DECK_TRACE_KMH")) / 3.6 : 30 / 3.6;
-  Fly(P, std::atoi(std::getenv("DECK_TRACE_SEED")), 25.0, true);
-}
-
-// Seeds: DECK_SEED0 (default 1) and DECK_RUNS (default 20) widen the sweep by hand.
+// Seeds: DECK_SEED0 (default 1) and DECK_RUNS (default 20) widen the sweep by hand;
+// DECK_TRACE_SEED=N [DECK_TRACE_KMH=V] prints every frame of one run first.
 std::uint64_t Seed0() {
   return std::getenv("DECK_SEED0") ? std::atoi(std::getenv("DECK_SEED0")) : 1;
 }
@@ -210,6 +203,11 @@ void ExpectFloors(const Summary& s, const char* name, double min_landed, double 
 }
 
 TEST(LandingClosedLoop, Speeds) {
+  if (std::getenv("DECK_TRACE_SEED")) {
+    test::AnalyticPassParams P;
+    P.speed_m_s = (std::getenv("DECK_TRACE_KMH") ? std::atof(std::getenv("DECK_TRACE_KMH")) : 30.0) / 3.6;
+    Fly(P, std::atoi(std::getenv("DECK_TRACE_SEED")), 25.0, true);
+  }
   for (double kmh : {15.0, 30.0, 50.0}) {
     test::AnalyticPassParams P;
     P.speed_m_s = kmh / 3.6;
