@@ -30,7 +30,8 @@ deck_set_warnings(bench_track)
 
 # --- control (owned by the control module): servo, estimator, guidance per-frame cost ------
 add_executable(bench_control bench_control.cpp)
-target_link_libraries(bench_control PRIVATE deck::servo benchmark::benchmark visp_vs
+target_link_libraries(bench_control PRIVATE deck::servo deck::estimate deck::guidance
+                      benchmark::benchmark visp_vs
                       visp_visual_features visp_core)
 target_include_directories(bench_control SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 deck_set_warnings(bench_control)

@@ -66,6 +66,7 @@ target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViS
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
 deck_test(deck_estimator LIBS deck::estimate deck_analytic_pass)
+deck_test(guidance LIBS deck::guidance deck::estimate)
 deck_test(landing_closed_loop LIBS deck::guidance deck::estimate deck_analytic_pass)
 deck_test(servo_compare LIBS deck::guidance deck::estimate deck::servo deck::mission deck_analytic_pass)
 deck_test(mission LIBS deck::mission)
@@ -90,11 +91,12 @@ deck_test(robustness_memory LIBS deck::detector deck::track deck::io deck::synth
 deck_test(alloc_detector LIBS deck::detector deck::io deck::synth)
 deck_test(alloc_tracker LIBS deck::track deck::io deck::synth)
 deck_test(alloc_servo LIBS deck::servo)
+deck_test(alloc_control LIBS deck::guidance deck::estimate deck_analytic_pass)
 foreach(_t robustness_inputs robustness_determinism robustness_memory alloc_detector
-           alloc_tracker alloc_servo)
+           alloc_tracker alloc_servo alloc_control)
   target_include_directories(${_t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
 endforeach()
-set_target_properties(alloc_detector_test alloc_tracker_test alloc_servo_test
+set_target_properties(alloc_detector_test alloc_tracker_test alloc_servo_test alloc_control_test
                       PROPERTIES ENABLE_EXPORTS ON)
 if(TARGET deckbench)
   add_test(NAME robustness_deckbench

@@ -89,7 +89,7 @@ struct AnalyticPassParams {
   // --- optional mid-air start (a hand-over state, for comparing servo laws) ---
   bool start_relative = false;
   Eigen::Vector3d start_uav_minus_deck_m{-3.0, 0.0, -2.5};  ///< world, z down
-  double start_relative_speed_m_s = 0.0;                     ///< UAV speed - truck speed
+  double start_relative_speed_m_s = 0.0;                    ///< UAV speed - truck speed
   double start_gimbal_pitch_rad = -0.35;
 };
 

@@ -205,7 +205,8 @@ void ExpectFloors(const Summary& s, const char* name, double min_landed, double 
 TEST(LandingClosedLoop, Speeds) {
   if (std::getenv("DECK_TRACE_SEED")) {
     test::AnalyticPassParams P;
-    P.speed_m_s = (std::getenv("DECK_TRACE_KMH") ? std::atof(std::getenv("DECK_TRACE_KMH")) : 30.0) / 3.6;
+    P.speed_m_s =
+        (std::getenv("DECK_TRACE_KMH") ? std::atof(std::getenv("DECK_TRACE_KMH")) : 30.0) / 3.6;
     Fly(P, std::atoi(std::getenv("DECK_TRACE_SEED")), 25.0, true);
   }
   for (double kmh : {15.0, 30.0, 50.0}) {

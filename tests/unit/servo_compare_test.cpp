@@ -185,8 +185,8 @@ Result FlyHandOver(Law law, const test::AnalyticPassParams& P, std::uint64_t see
     }
     if (std::getenv("DECK_TRACE"))
       std::printf("T %.3f rel %.2f %.2f %.2f ell %d cam_pitch %.2f v %.2f %.2f %.2f vu %.2f\n",
-                  f.t_s, rel.x(), rel.y(), rel.z(), f.ellipse_ok, cam_pitch, v_body.x(),
-                  v_body.y(), v_body.z(), f.v_uav_w.x());
+                  f.t_s, rel.x(), rel.y(), rel.z(), f.ellipse_ok, cam_pitch, v_body.x(), v_body.y(),
+                  v_body.z(), f.v_uav_w.x());
     pass.Command(f.t_s + delay, v_body, 0.0, motors_off);
   }
   const test::Contact& c = pass.contact();
