@@ -14,11 +14,13 @@ pybind11_add_module(_deck MODULE
   src/bind_track.cpp
   src/bind_servo.cpp
   src/bind_mission.cpp
+  src/bind_estimate.cpp
+  src/bind_guidance.cpp
   src/bind_synth.cpp
   src/bind_sim.cpp
 )
 target_link_libraries(_deck PRIVATE deck::core deck::detector deck::io deck::refine deck::track deck::servo
-                                    deck::mission deck::synth deck::sim opencv_core opencv_imgproc)
+                                    deck::mission deck::estimate deck::guidance deck::synth deck::sim opencv_core opencv_imgproc)
 target_compile_definitions(_deck PRIVATE DECK_VERSION_STRING="${PROJECT_VERSION}")
 deck_set_warnings(_deck)
 install(TARGETS _deck LIBRARY DESTINATION .)

@@ -22,7 +22,9 @@ Example::
         print(d.ellipse, d.to_annotation(), d.to_dict())
 
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
-state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
+state machine), :mod:`deck.estimate` (the ring in a virtual level camera, the deck motion
+estimator), :mod:`deck.guidance` (rendezvous guidance, level-feature servo, the estimator-driven
+landing mission), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
 truck-pass simulation), :mod:`deck.datasets`
 (dataset location and evaluation helpers).
 """
@@ -97,6 +99,6 @@ from ._deck import (  # noqa: F401
     to_annotation,
     to_gray,
 )
-from . import datasets, mission, servo, sim, synth  # noqa: E402,F401
+from . import datasets, estimate, guidance, mission, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

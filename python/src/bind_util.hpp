@@ -29,6 +29,8 @@ void BindRefine(py::module_& m);
 void BindTrack(py::module_& m);
 void BindServo(py::module_& m);
 void BindMission(py::module_& m);
+void BindEstimate(py::module_& m);
+void BindGuidance(py::module_& m);
 void BindSynth(py::module_& m);
 void BindSim(py::module_& m);
 

@@ -35,6 +35,8 @@ std::string StridesString(const py::array& a) {
 
 py::object ToPlain(const py::handle& v) {
   if (py::hasattr(v, "to_dict") && py::hasattr(v, "_fields")) return v.attr("to_dict")();
+  // Eigen members come as numpy arrays: plain (nested) lists compare and serialise.
+  if (py::isinstance<py::array>(v)) return v.attr("tolist")();
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     py::list out;
     for (py::handle x : v) out.append(ToPlain(x));
@@ -278,6 +280,12 @@ PYBIND11_MODULE(_deck, m) {
   py::module_ mission =
       m.def_submodule("mission", "Passing-vehicle laser sensing and the landing state machine.");
   BindMission(mission);
+  py::module_ estimate = m.def_submodule(
+      "estimate", "The deck ring in a virtual level camera and the deck motion estimator.");
+  BindEstimate(estimate);
+  py::module_ guidance = m.def_submodule(
+      "guidance", "Rendezvous and landing guidance, level-feature servo, landing mission.");
+  BindGuidance(guidance);
   py::module_ synth =
       m.def_submodule("synth", "Seeded synthesis of annotated MBZIRC-like deck frames.");
   BindSynth(synth);

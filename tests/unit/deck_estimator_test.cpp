@@ -155,6 +155,51 @@ TEST(LevelView, FixCovarianceMatchesMonteCarlo) {
   }
 }
 
+// The two ways from a ring image to a position, on the views of analytic passes at 30 km/h
+// (deck 3 m or more away: grazing views, where the minor axis is a few pixels): the weighted
+// level-circle fit takes the range from the precise major axis and halves the error of the
+// closed-form area radius; both covariances are honest (NEES about 3 for 3 dof).
+TEST(LevelView, CircleFitIsMorePreciseThanTheAreaRadius) {
+  test::AnalyticPassParams P;
+  P.speed_m_s = 30.0 / 3.6;
+  P.imu_tilt_white_rad = P.imu_tilt_drift_rad = P.encoder_sigma_rad = 0.0;  // pixels only
+  std::vector<double> rel[2], nees[2];
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    test::AnalyticPass pass(P, seed);
+    while (pass.t() < 6.0) {
+      const test::PassFrame f = pass.NextFrame();
+      test::TruthPursuit(&pass, f, 2.0, 0.5);
+      if (!f.ellipse_ok || f.p_rel_w().head<2>().norm() < 3.0) continue;
+      const Eigen::Vector3d q = f.p_deck_w - (f.p_uav_w + pass.BodyW() * P.t_body_cam_m);
+      for (int m = 0; m < 2; ++m) {
+        DeckFix fix;
+        ASSERT_TRUE(DeckFixFromEllipse(
+            f.ellipse_px,
+            EllipseNoiseCovariance(f.ellipse_px, EllipseNoiseParams(), f.visible_fraction), P.K,
+            f.R_w_cam, Eigen::Vector3d::Zero(), P.ring_radius_m, &fix,
+            m == 0 ? DeckFixMethod::kAreaRadius : DeckFixMethod::kLevelCircleFit));
+        const Eigen::Vector3d e = fix.p_cam_deck_w_m - q;
+        rel[m].push_back(e.norm() / q.norm());
+        nees[m].push_back(e.dot(fix.cov_m2.ldlt().solve(e)));
+      }
+    }
+  }
+  ASSERT_GT(rel[0].size(), 100u);
+  double mean_nees[2] = {0, 0};
+  for (int m = 0; m < 2; ++m)
+    for (double x : nees[m]) mean_nees[m] += x / nees[m].size();
+  std::printf(
+      "grazing views (%zu): relative range error median/p95: area radius %.3f/%.3f, "
+      "circle fit %.3f/%.3f; mean NEES (3 dof) %.2f / %.2f\n",
+      rel[0].size(), Median(rel[0]), Quantile(rel[0], 0.95), Median(rel[1]), Quantile(rel[1], 0.95),
+      mean_nees[0], mean_nees[1]);
+  EXPECT_LT(Median(rel[1]), 0.7 * Median(rel[0]));
+  for (int m = 0; m < 2; ++m) {
+    EXPECT_GT(mean_nees[m], 2.0) << m;
+    EXPECT_LT(mean_nees[m], 4.5) << m;
+  }
+}
+
 // --- the filter ----------------------------------------------------------------------------
 
 DeckEstimatorParams PassParams() {
@@ -426,6 +471,28 @@ TEST(DeckEstimatorPass, VelocityAndConsistencyOnTruckPasses) {
   EXPECT_GE(n.below, 0.95);
   EXPECT_GT(n.mean, 0.5 * 6);
   EXPECT_LT(n.mean, 1.5 * 6);
+}
+
+// Design check: the drifting part of the attitude error as a filter state (the default) against
+// the same error budget treated as white noise. White noise lets the filter average away an
+// error that does not average out: overconfident near the deck.
+TEST(DeckEstimatorPass, AttitudeDriftAsAStateKeepsTheFilterHonest) {
+  test::AnalyticPassParams P;
+  P.speed_m_s = 15.0 / 3.6;
+  PassStats with_state, white;
+  DeckEstimatorParams a = MatchedParams(P), b = a;
+  for (int i = 0; i < 2; ++i) {
+    b.attitude_sigma_rad(i) = std::hypot(a.attitude_sigma_rad(i), a.attitude_bias_sigma_rad(i));
+  }
+  b.attitude_bias_sigma_rad.setZero();
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    RunPass(P, seed, a, &with_state, 9.0);
+    RunPass(P, seed, b, &white, 9.0);
+  }
+  Report("15 km/h, drift as a state", with_state);
+  Report("15 km/h, drift as white", white);
+  EXPECT_GT(Nees(with_state.nees).below, Nees(white.nees).below);
+  EXPECT_GE(Nees(with_state.nees).below, 0.95);
 }
 
 }  // namespace
