@@ -34,8 +34,9 @@ def test_level_view_recovers_the_deck_position():
         assert fix.ok
         assert np.allclose(fix.p_cam_deck_w_m, q, atol=1e-6)
         assert fix.cov_m2.shape == (3, 3) and np.all(np.linalg.eigvalsh(fix.cov_m2) > 0)
-    # Above the horizon: no fix.
-    assert estimate.derotate_ellipse(deck.Ellipse(320, 10, 30, 5, 0), K, np.eye(3)) is None
+    # A camera looking at the horizon: a ring at the top of its image is above it, no fix.
+    level = estimate.camera_attitude(np.eye(3), servo.GimbalAngles(0.0, 0.0, 0.0))
+    assert estimate.derotate_ellipse(deck.Ellipse(320, 10, 30, 5, 0), K, level) is None
 
 
 def test_estimator_learns_the_velocity_and_round_trips_its_params():
