@@ -5,6 +5,8 @@
 # scripts/fuzz.sh does both and runs every target for a fixed time on the committed corpus.
 cmake_minimum_required(VERSION 3.18)
 project(deck_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with CXX=clang++")
@@ -25,6 +27,7 @@ set(DECK_BUILD_TOOLS OFF CACHE BOOL "" FORCE)
 set(DECK_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(DECK_BUILD_BENCH OFF CACHE BOOL "" FORCE)
 set(DECK_INSTALL OFF CACHE BOOL "" FORCE)
+set(DECK_WITH_MAVLINK ON CACHE BOOL "" FORCE)
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. deck EXCLUDE_FROM_ALL)
 
 function(deck_fuzzer name)
@@ -39,6 +42,7 @@ deck_fuzzer(detector LIBS deck::detector)
 deck_fuzzer(annotations LIBS deck::io)
 deck_fuzzer(image LIBS deck::io opencv_imgcodecs)
 deck_fuzzer(video LIBS deck::io)
+deck_fuzzer(mavlink LIBS deck::flight deck::autopilot_emulator)
 
 # Writes the binary seeds of fuzz/corpus (run by hand; the seeds are committed).
 add_executable(make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
