@@ -86,7 +86,8 @@ void BindEstimate(py::module_& m) {
       },
       py::arg("ellipse_px"), py::arg("cov_px"), py::arg("K"), py::arg("R_w_cam"),
       py::arg("attitude_sigma_rad"), py::arg("ring_radius_m"),
-      py::arg("method") = DeckFixMethod::kLevelCircleFit, "One fix (ok False on failure).");
+      py::arg_v("method", DeckFixMethod::kLevelCircleFit, "DeckFixMethod.LEVEL_CIRCLE_FIT"),
+      "One fix (ok False on failure).");
 
   auto ep =
       StructBinder<DeckEstimatorParams>(m, "DeckEstimatorParams", "Deck estimator settings.")

@@ -8,9 +8,11 @@ import numpy.typing
 import typing
 from . import servo
 from . import mission
+from . import estimate
+from . import guidance
 from . import synth
 from . import sim
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'from_annotation', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'dataset_dir_from_env', 'estimate', 'from_annotation', 'guidance', 'imread', 'is_image_file', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -1191,14 +1193,14 @@ class DeckDetectorParams:
     Parameters of the deck detector; defaults suit the MBZIRC deck in 640x360 frames.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('min_semi_axis_px', 'min_confidence', 'max_verified', 'ellipses', 'pattern', 'verify')
+    _fields: typing.ClassVar[tuple] = ('reference_size_px', 'min_semi_axis_px', 'min_confidence', 'max_verified', 'ellipses', 'pattern', 'verify')
     def __copy__(self) -> DeckDetectorParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckDetectorParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, min_semi_axis_px: float = ..., min_confidence: float = ..., max_verified: int = ..., ellipses: EllipseDetectorParams = ..., pattern: DeckPattern = ..., verify: VerifyParams = ...) -> None:
+    def __init__(self, reference_size_px: float = ..., min_semi_axis_px: float = ..., min_confidence: float = ..., max_verified: int = ..., ellipses: EllipseDetectorParams = ..., pattern: DeckPattern = ..., verify: VerifyParams = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1247,7 +1249,7 @@ class DeckDetectorParams:
     @property
     def min_semi_axis_px(self) -> float:
         """
-        smallest outer-ring semi-minor axis reported, px; lower for far decks
+        smallest outer-ring semi-minor axis reported, px of the reference frame; lower for far decks
         """
     @min_semi_axis_px.setter
     def min_semi_axis_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1259,6 +1261,14 @@ class DeckDetectorParams:
         """
     @pattern.setter
     def pattern(self, arg0: DeckPattern) -> None:
+        ...
+    @property
+    def reference_size_px(self) -> float:
+        """
+        longer image side, px, that the size-like params refer to (scaled by max(width, height) / this), [64, 8192]
+        """
+    @reference_size_px.setter
+    def reference_size_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def verify(self) -> VerifyParams:
@@ -1339,14 +1349,14 @@ class DetectionStats:
     Per-frame counts and times (ms) of each stage.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('total_ms', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified')
+    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified')
     def __copy__(self) -> DetectionStats:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DetectionStats:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, total_ms: float = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ...) -> None:
+    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1411,6 +1421,14 @@ class DetectionStats:
     def groups(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def reduce_ms(self) -> float:
+        """
+        box reduction to the working image (0 at factor 1)
+        """
+    @reduce_ms.setter
+    def reduce_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def total_ms(self) -> float:
         ...
     @total_ms.setter
@@ -1435,6 +1453,14 @@ class DetectionStats:
         ...
     @verify_ms.setter
     def verify_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def working_factor(self) -> int:
+        """
+        the frame was box-reduced by this factor for the search
+        """
+    @working_factor.setter
+    def working_factor(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class DeckDetector:
     """
