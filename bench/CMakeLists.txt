@@ -40,3 +40,11 @@ target_link_libraries(bench_io PRIVATE deck::io benchmark::benchmark opencv_core
                       opencv_imgproc)
 target_compile_definitions(bench_io PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_io_data}")
 deck_set_warnings(bench_io)
+
+# --- control (owned by the control module): servo, estimator, guidance per-frame cost ------
+add_executable(bench_control bench_control.cpp)
+target_link_libraries(bench_control PRIVATE deck::servo deck::estimate deck::guidance
+                      benchmark::benchmark visp_vs
+                      visp_visual_features visp_core)
+target_include_directories(bench_control SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+deck_set_warnings(bench_control)

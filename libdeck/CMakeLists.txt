@@ -2,10 +2,14 @@
 # sections apart so that modules can grow independently.
 
 # --- core: typed geometry, image views, status (no heavy dependencies) ---------------------
+# The control frames (deck/servo/frames.hpp) are plain geometry shared by the servo, the
+# estimator and the guidance; they live here so that the ViSP-free modules need not link ViSP.
 deck_add_library(core
   SOURCES
     src/core/ellipse.cpp
     src/core/status.cpp
+    src/servo/frames.cpp
+  PRIVATE_DEPS Eigen3::Eigen
 )
 
 # --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------
@@ -91,7 +95,6 @@ set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependenc
 find_package(VISP REQUIRED)
 deck_add_library(servo
   SOURCES
-    src/servo/frames.cpp
     src/servo/ibvs.cpp
     src/servo/gimbal.cpp
   PUBLIC_DEPS deck::core
@@ -105,6 +108,27 @@ deck_add_library(mission
     src/mission/lasers.cpp
     src/mission/mission.cpp
   PUBLIC_DEPS deck::core
+)
+
+# --- estimate: deck motion estimator (owned by the control module) --------------------------
+# The ring in a virtual level camera and a fixed-size Kalman filter; Eigen in the public API,
+# no ViSP (usable without the GPL servo).
+deck_add_library(estimate
+  SOURCES
+    src/estimate/level_view.cpp
+    src/estimate/deck_estimator.cpp
+  PUBLIC_DEPS deck::core Eigen3::Eigen
+)
+
+# --- guidance: rendezvous and landing on the deck estimate (owned by the control module) -----
+# The gimbal-independent level-feature servo, the rendezvous/descent guidance and the
+# estimator-driven mission ("ours"), apart from the paper's deck::mission; no ViSP.
+deck_add_library(guidance
+  SOURCES
+    src/guidance/level_servo.cpp
+    src/guidance/rendezvous.cpp
+    src/guidance/landing_mission.cpp
+  PUBLIC_DEPS deck::estimate deck::core Eigen3::Eigen
 )
 
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------
