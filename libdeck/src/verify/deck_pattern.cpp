@@ -345,11 +345,6 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
   out.ring_score = static_cast<double>(pass) / (visible - hidden);
   // Judged around hidden sectors, the rest must be clean.
   const double min_ring = hidden > 0 ? params_.min_ring_fraction_hidden : 0.0;
-  // Leaving rays out never fails a ring that passes with every visible ray judged.
-  const double ring_all = static_cast<double>(pass) / visible;
-  auto ring_ok = [&](double floor) {
-    return out.ring_score >= std::max(floor, min_ring) || ring_all >= floor;
-  };
   // White of the disc inside the ring (rays not hidden): floor of the cross test's background
   // (in partial views the visible part of a circle can be mostly cross arm).
   int nw = 0;
@@ -416,7 +411,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
     // The cross region is (mostly) outside the image: judge on the ring alone, strictly.
     out.cross_score = 0.0;
     out.confidence = 0.5 * out.ring_score + 0.25;
-    out.accepted = ring_ok(params_.min_ring_only_fraction);
+    out.accepted = out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring);
     return out;
   }
   const int win = std::max(1, na / 64);
@@ -485,7 +480,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
   out.confidence = 0.5 * (out.ring_score + out.cross_score);
   out.accepted =
-      ring_ok(params_.min_ring_fraction) &&
+      out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
       out.cross_score >= (hidden > 0 ? params_.min_cross_score_hidden : params_.min_cross_score);
   return out;
 }
