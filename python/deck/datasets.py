@@ -11,7 +11,7 @@ import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, List, Optional
+from typing import Any, Dict, Iterable, List, Optional
 
 from ._deck import (
     DeckDetection,
@@ -22,7 +22,9 @@ from ._deck import (
     MetricsAccumulator,
     Sequence,
     Truth,
+    __version__,
     imread,
+    load_sequence,
     match_ellipses,
     to_annotation,
 )
@@ -34,6 +36,10 @@ __all__ = [
     "SequenceResult",
     "evaluate_sequence",
     "evaluate",
+    "SequenceOutcomes",
+    "evaluate_sequence_dir",
+    "metrics_json",
+    "merge_evaluations",
 ]
 
 
@@ -119,3 +125,51 @@ def evaluate(sequences: Iterable[Sequence], detector: Optional[DeckDetector] = N
     """`evaluate_sequence` over several sequences (one shared detector)."""
     det = detector if detector is not None else DeckDetector()
     return [evaluate_sequence(s, det, max_frames, step) for s in sequences]
+
+
+@dataclass
+class SequenceOutcomes:
+    """One sequence's per-frame outcomes as plain data (picklable: what a worker process or a
+    Ray task sends back). ``outcomes[i]`` is ``FrameOutcome.to_dict()`` of frame i."""
+
+    name: str
+    dir: str
+    annotated: bool
+    outcomes: List[Dict[str, Any]]
+    problems: List[str]
+
+
+def evaluate_sequence_dir(path: str) -> SequenceOutcomes:
+    """Loads the sequence folder `path` and runs the default DeckDetector on every frame
+    (one task of a parallel evaluation: see :func:`merge_evaluations` and
+    :func:`deck.scale.map_items`)."""
+    seq, problems = load_sequence(str(path))
+    res = evaluate_sequence(seq)
+    return SequenceOutcomes(seq.name, seq.dir, seq.annotated,
+                            [f.outcome.to_dict() for f in res.frames],
+                            [str(p) for p in problems])
+
+
+def metrics_json(m: Metrics) -> Dict[str, Any]:
+    """A Metrics as the JSON of ``deckbench eval`` (its keys, plus ``tp_border_cut``)."""
+    return m.to_dict()
+
+
+def merge_evaluations(results: Iterable[SequenceOutcomes]) -> Dict[str, Any]:
+    """The merged metrics of per-sequence results, in the schema of ``deckbench eval
+    --json``: ``{"version", "overall", "sequences": {name: metrics}}``; ``overall`` counts
+    every frame (unannotated sequences too, as deckbench does), ``sequences`` the annotated
+    ones. The same results give the same JSON whatever order the tasks finished in, as long
+    as `results` is in input order."""
+    overall = MetricsAccumulator()
+    sequences: Dict[str, Any] = {}
+    for r in results:
+        acc = MetricsAccumulator()
+        for d in r.outcomes:
+            o = FrameOutcome(**d)
+            acc.add(o)
+            overall.add(o)
+        if r.annotated:
+            sequences[r.name] = metrics_json(acc.compute())
+    return {"version": __version__, "overall": metrics_json(overall.compute()),
+            "sequences": sequences}
