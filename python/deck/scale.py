@@ -25,6 +25,8 @@ from __future__ import annotations
 import concurrent.futures as cf
 import multiprocessing
 import os
+import socket
+import sys
 import time
 from dataclasses import dataclass
 from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Tuple, TypeVar
@@ -36,6 +38,7 @@ __all__ = [
     "RaySession",
     "imap_unordered",
     "map_items",
+    "worker_node",
 ]
 
 T = TypeVar("T")
@@ -263,3 +266,14 @@ def default_jobs() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # not on Linux
         return max(1, os.cpu_count() or 1)
+
+
+def worker_node() -> str:
+    """Where the caller runs: the Ray node id inside a Ray task, else the host name."""
+    ray = sys.modules.get("ray")
+    if ray is not None and ray.is_initialized():
+        try:
+            return "ray:" + ray.get_runtime_context().get_node_id()
+        except Exception:  # an old or partial Ray: fall back to the host
+            pass
+    return socket.gethostname()

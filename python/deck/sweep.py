@@ -462,6 +462,7 @@ def run_task(task: Tuple[Dict[str, Any], int]) -> Dict[str, Any]:
         "run_cpu_s": time.process_time() - c0,
         "build": build_id(),
         "host": socket.gethostname(),
+        "node": scale.worker_node(),
     }
 
 
@@ -809,6 +810,7 @@ class SweepResult:
     workers: int  #: worker processes or Ray CPUs
     run_s_total: float  #: sum of the new runs' wall time inside their workers
     run_cpu_s_total: float
+    nodes: Dict[str, int] = field(default_factory=dict)  #: new runs per host or Ray node
 
     @property
     def runs_per_s(self) -> float:
@@ -835,6 +837,7 @@ class SweepResult:
             "mean_run_cpu_s": self.run_cpu_s_total / self.new_runs if self.new_runs else 0.0,
             "overhead_per_run_s": self.overhead_per_run_s,
             "overhead_fraction": self.overhead_per_run_s / mean_run if mean_run > 0 else 0.0,
+            "runs_per_node": dict(self.nodes),
         }
 
 
@@ -974,6 +977,7 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
         ray_init = 0.0
         workers = backend.jobs
         elapsed = 0.0
+        nodes: Dict[str, int] = {}
         try:
             if tasks:
                 items = [(cell_params[ci], s) for ci, s in tasks]
@@ -988,6 +992,8 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
                                                  landed, n_done)
                         run_s += out["run_s"]
                         run_cpu += out["run_cpu_s"]
+                        node = out.get("node", out["host"])
+                        nodes[node] = nodes.get(node, 0) + 1
                         bar.update(landed, n_done)
                         if on_run:
                             on_run(bar.n, total)
@@ -1025,7 +1031,7 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
         plot_outcomes(summary, paths, folder / OUTCOMES)
         files.append(folder / OUTCOMES)
     res = SweepResult(spec, folder, rows, summary, table, files, len(tasks), reused, elapsed,
-                      ray_init, workers, run_s, run_cpu)
+                      ray_init, workers, run_s, run_cpu, nodes)
     _write_manifest(folder, spec, backend, table, status="done", build=build, cols=cols,
                     result=res)
     return res
@@ -1040,7 +1046,8 @@ def _record(journal: Journal, done: Dict[Tuple[str, int], Dict[str, Any]], keys:
             f"a worker on host {out['host']} runs another deck build ({out['build']}, this "
             f"process {build}): install the same deck on every node (docs/scale.md)")
     entry = {"scenario": keys[ci], "seed": seed, "build": out["build"], "result": out["result"],
-             "run_s": out["run_s"], "run_cpu_s": out["run_cpu_s"], "host": out["host"]}
+             "run_s": out["run_s"], "run_cpu_s": out["run_cpu_s"], "host": out["host"],
+             "node": out.get("node", out["host"])}
     journal.append(entry)
     done[(keys[ci], seed)] = entry
     return landed + (1 if out["result"].get("outcome") == "LANDED" else 0), n_done + 1
