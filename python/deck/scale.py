@@ -4,8 +4,9 @@ This is the execution layer under ``deck sweep`` (closed-loop runs) and dataset 
 (one task per sequence). It schedules nothing itself: local work goes to a
 :class:`concurrent.futures.ProcessPoolExecutor`, cluster work to Ray tasks.
 
-* ``fn`` must be a module-level function (importable by the workers: ``deck`` has to be
-  installed on every Ray node, see docs/scale.md), and items and results must pickle;
+* ``fn`` must pickle (a module-level function, a builtin, a ``functools.partial`` of one;
+  what it refers to must be importable by the workers: ``deck`` has to be installed on every
+  Ray node, see docs/scale.md), and so must items and results;
 * results come back in input order from :func:`map_items`, or as ``(index, result)`` pairs in
   completion order from :func:`imap_unordered` (for progress bars and journals);
 * an item whose call raises stops the map with a :class:`TaskError` naming the item.
@@ -198,12 +199,17 @@ def _local_unordered(fn: Callable[[T], R], items: Sequence[T], jobs: int,
             raise
 
 
+def _apply(fn: Callable[[T], R], item: T) -> R:
+    return fn(item)
+
+
 def _ray_unordered(fn: Callable[[T], R], items: Sequence[T], backend: Backend,
                    max_in_flight: Optional[int]) -> Iterator[Tuple[int, R]]:
     with RaySession(backend) as session:
         import ray
 
-        remote = ray.remote(num_cpus=1, max_retries=0)(fn)
+        # One remote wrapper: any picklable callable works (builtins, functools.partial).
+        remote = ray.remote(num_cpus=1, max_retries=0)(_apply)
         # Enough queued tasks to keep every CPU busy, few enough that a huge grid does not
         # sit in the scheduler's memory and a stop loses little.
         window = max_in_flight or max(4, 2 * session.cpus)
@@ -212,7 +218,7 @@ def _ray_unordered(fn: Callable[[T], R], items: Sequence[T], backend: Backend,
         try:
             while next_i < len(items) or pending:
                 while next_i < len(items) and len(pending) < window:
-                    pending[remote.remote(items[next_i])] = next_i
+                    pending[remote.remote(fn, items[next_i])] = next_i
                     next_i += 1
                 ready, _ = ray.wait(list(pending), num_returns=1)
                 for ref in ready:
