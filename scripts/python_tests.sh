@@ -27,6 +27,10 @@ need=()
   need+=(numpy pytest nbclient nbformat ipykernel matplotlib)
 # pymavlink: the independent MAVLink decoder of the companion tests (test_mavlink_companion.py).
 "$VPY" -c "import pymavlink" 2>/dev/null || need+=("pymavlink==2.4.50")
+# ray, pyarrow, tqdm: deck sweep / deck.scale on Ray, its Parquet table and progress bar
+# (test_sweep.py, test_scale_ray.py, test_scale_cluster.py). Optional for the package itself.
+"$VPY" -c "import ray" 2>/dev/null || need+=("ray==2.60.0")
+"$VPY" -c "import pyarrow, tqdm" 2>/dev/null || need+=(pyarrow tqdm)
 if ((${#need[@]})); then
   echo "== installing ${need[*]}"
   "$VPY" -m pip install -q --disable-pip-version-check "${need[@]}"

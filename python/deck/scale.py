@@ -162,6 +162,23 @@ def _item_repr(item: Any) -> str:
     return s if len(s) <= 120 else s[:117] + "..."
 
 
+def _worker_init() -> None:
+    """In each local worker: exit when the parent dies (a killed sweep leaves no workers
+    behind), and leave Ctrl-C to the parent, which stops the pool."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            PR_SET_PDEATHSIG = 1
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+        except (OSError, AttributeError):
+            pass
+
+
 def _local_unordered(fn: Callable[[T], R], items: Sequence[T], jobs: int,
                      max_in_flight: Optional[int]) -> Iterator[Tuple[int, R]]:
     if jobs == 1:
@@ -176,7 +193,8 @@ def _local_unordered(fn: Callable[[T], R], items: Sequence[T], jobs: int,
     # and a forked child can deadlock on a lock one of them held.
     window = max_in_flight or 2 * jobs
     ctx = multiprocessing.get_context("spawn")
-    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx,
+                                initializer=_worker_init) as pool:
         pending: Dict[cf.Future, int] = {}
         next_i = 0
         try:

@@ -957,9 +957,10 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
         if other_build:
             print(f"sweep: {other_build} run(s) in the journal were made by another deck build; "
                   "they are not reused", file=sys.stderr)
+        # Seed-major order: a sweep stopped early has about as many seeds in every cell.
         todo: List[Tuple[int, int]] = []
-        for ci in range(len(cells)):
-            for s in spec.seeds:
+        for s in spec.seeds:
+            for ci in range(len(cells)):
                 if (keys[ci], s) not in done:
                     todo.append((ci, s))
         total = len(cells) * len(spec.seeds)

@@ -179,27 +179,63 @@ def _journal_lines(path: Path) -> int:
         return 0
 
 
+def _children(pid: int) -> list:
+    try:
+        return [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def _alive(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def _start_and_wait(cmd, journal: Path, lines: int):
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    deadline = time.monotonic() + 300
+    while _journal_lines(journal) < lines and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return proc
+
+
 def test_killed_sweep_restarts_with_no_duplicate_or_missing_rows(small_sweep_reference, tmp_path):
     _, ref_rows = small_sweep_reference
     out = tmp_path / "killed"
     exe = str(Path(sys.executable).parent / "deck")
     cmd = [exe, "sweep", *SMALL_ARGS, "--out", str(out), "--no-plots", "--quiet"]
-    proc = subprocess.Popen(cmd + ["--jobs", "1"], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, start_new_session=True)
     journal = out / "runs.jsonl"
-    deadline = time.monotonic() + 300
+    # 1. A batch system's stop (SIGTERM to the sweep only): it exits as on Ctrl-C, and its
+    #    worker processes go with it.
+    proc = _start_and_wait(cmd + ["--jobs", "2"], journal, 1)
+    workers = _children(proc.pid)
+    proc.send_signal(signal.SIGTERM)
     try:
-        while _journal_lines(journal) < 2 and proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.05)
+        assert proc.wait(timeout=120) == 130
     finally:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
         proc.stderr.close()
+    deadline = time.monotonic() + 30
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert workers and not any(_alive(w) for w in workers), "workers left behind"
+    after_stop = _journal_lines(journal)
+    # 2. Restarted, then killed outright (SIGKILL to the whole group) after one more run.
+    proc = _start_and_wait(cmd + ["--jobs", "1"], journal, after_stop + 1)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    proc.stderr.close()
     done_before = _journal_lines(journal)
     assert 2 <= done_before < 8, "the sweep should have been killed half-way"
     # A kill while a line was being written leaves it cut: the restart must drop it.
     with open(journal, "ab") as f:
         f.write(b'{"scenario": "cut')
+    # 3. Restarted to the end.
     r = subprocess.run(cmd + ["--jobs", "2"], capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     assert f"{8 - done_before} run now, {done_before} from the journal" in r.stdout

@@ -11,6 +11,7 @@ See :mod:`deck.sweep` for the outputs and docs/scale.md for clusters.
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -155,11 +156,18 @@ def _heatmap_arg(text: Optional[str]) -> Optional[Tuple[str, str]]:
     return parts[0], parts[1]
 
 
+def _stop(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
 def run(args: argparse.Namespace) -> int:
     if args.list_fields is not None:
         return _list_fields(args.list_fields)
     from .. import scale, sweep
 
+    # A batch system's stop (SIGTERM) ends the sweep as Ctrl-C does: the pool is shut down
+    # and the journal keeps every finished run for the restart.
+    signal.signal(signal.SIGTERM, _stop)
     if not args.out:
         raise CliError("--out FOLDER is required (the table, summary, plots and journal)")
     if args.jobs < 0:

@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Throughput of deck sweep on this machine: 1 worker, 2 local processes, Ray with 2 CPUs.
+
+The same grid (default: truck.speed_kmh 15 and 30 x 12 seeds, the default scenario, 24 runs)
+runs three times into fresh folders; the tables must be equal row for row (measured-time
+columns apart), and for each backend the script reports runs per second, the mean run time in
+the worker, the overhead per run (worker time not spent in a run: elapsed x workers / runs -
+mean run time, which counts scheduling, transfer, worker start-up and idle workers at the
+end) and, for Ray, the time ray.init took (kept out of the throughput).
+
+    nice .venv/bin/python bench/sweep_throughput.py --runs 12 --json bench/results/sweep_throughput.json
+
+Needs deck installed (scripts/python_tests.sh does it) and ray for the third line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from deck import scale, sweep
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=12, help="seeds per cell (2 cells)")
+    ap.add_argument("--speeds", default="15,30", help="truck.speed_kmh values")
+    ap.add_argument("--json", help="write the figures here")
+    ap.add_argument("--no-ray", action="store_true")
+    args = ap.parse_args()
+
+    speeds = [float(v) for v in args.speeds.split(",")]
+    spec = sweep.SweepSpec(grid={"truck.speed_kmh": speeds}, seeds=range(1, args.runs + 1))
+    backends = [("1 worker (in process)", scale.Backend(jobs=1)),
+                ("2 local processes", scale.Backend(jobs=2))]
+    if not args.no_ray:
+        backends.append(("Ray, 2 CPUs (ray.init here)", scale.Backend.ray("local", 2)))
+    load0 = os.getloadavg()
+    tmp = Path(tempfile.mkdtemp(prefix="deck_sweep_bench_"))
+    results = []
+    tables = []
+    try:
+        for i, (name, backend) in enumerate(backends):
+            t0 = time.perf_counter()
+            res = sweep.run_sweep(spec, tmp / str(i), backend, progress=False, plots=False,
+                                  fresh=True)
+            total = time.perf_counter() - t0
+            t = res.timing()
+            t.update(backend=name, wall_total_s=total)
+            results.append(t)
+            tables.append([{k: v for k, v in r.items() if k not in sweep.MEASURED_COLUMNS}
+                           for r in res.rows])
+            print(f"{name:<30} {t['new_runs']:3d} runs in {t['elapsed_s']:6.1f} s: "
+                  f"{t['runs_per_s']:.3f} runs/s, {t['mean_run_s']:.2f} s per run "
+                  f"({t['mean_run_cpu_s']:.2f} s CPU), overhead {1000 * t['overhead_per_run_s']:.0f}"
+                  f" ms per run ({100 * t['overhead_fraction']:.1f}%)"
+                  + (f", ray.init {t['ray_init_s']:.1f} s" if t["ray_init_s"] else ""),
+                  flush=True)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    same = all(tb == tables[0] for tb in tables)
+    print("tables identical across backends:", same)
+    load1 = os.getloadavg()
+    print(f"load average before {load0[0]:.1f}, after {load1[0]:.1f} (2 cores: above ~2 means "
+          "other work shared the machine)")
+    if args.json:
+        Path(args.json).write_text(json.dumps({
+            "machine": platform.node(), "cpus": os.cpu_count(), "python": sys.version.split()[0],
+            "load_before": load0, "load_after": load1, "grid": spec.to_json(),
+            "tables_identical": same, "backends": results}, indent=2) + "\n")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
