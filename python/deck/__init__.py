@@ -24,7 +24,9 @@ Example::
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
 state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
 truck-pass simulation), :mod:`deck.datasets`
-(dataset location and evaluation helpers).
+(dataset location and evaluation helpers), :mod:`deck.sweep` (grids of closed-loop runs, the
+``deck sweep`` command) and :mod:`deck.scale` (local processes or Ray); import the last two
+explicitly.
 """
 
 from ._deck import (  # noqa: F401

@@ -287,6 +287,21 @@ def test_ray_asked_for_without_ray_says_how_to_install_it(tmp_path, capsys, monk
     assert scale.map_items(math.factorial, [3, 1], scale.Backend(jobs=1)) == [6, 1]
 
 
+def test_without_pyarrow_and_tqdm_csv_and_a_plain_progress_line(tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyarrow", None)
+    monkeypatch.setitem(sys.modules, "pyarrow.parquet", None)
+    monkeypatch.setitem(sys.modules, "tqdm", None)
+    assert sweep._table_path(tmp_path, "auto").name == "runs.csv"
+    with pytest.raises(sweep.SweepError, match="needs pyarrow"):
+        sweep._table_path(tmp_path, "parquet")
+    bar = sweep._Progress(total=2, initial=0, enabled=True, desc="sweep")
+    bar.update(landed=1, done=1)
+    bar.update(landed=1, done=2)
+    bar.close()
+    err = capsys.readouterr().err
+    assert "sweep: 1/2 runs" in err and "sweep: 2/2 runs" in err and "landed 1/2" in err
+
+
 # --- deck.scale --------------------------------------------------------------------------------
 
 
