@@ -130,7 +130,7 @@ def _print_summary(spec, summary: List[Dict[str, Any]]) -> None:
     print(line)
     print("-" * len(line))
     for row in summary:
-        vals = [f"{_fmt(row[p], 4) if isinstance(row[p], float) else row[p]:>{w}}"
+        vals = [f"{format(row[p], 'g') if isinstance(row[p], float) else row[p]:>{w}}"
                 for p, w in zip(paths, widths)]
         for title, key, d in cols:
             if key is None:
