@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/edge_refit.hpp"
+#include "internal/image_reduce.hpp"
 #include "internal/ring_refine.hpp"
 
 namespace deck {
@@ -21,6 +23,8 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
   if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
   if (!(fallback_max_groups >= 1)) return fail("fallback_max_groups must be >= 1");
+  if (!(reference_size_px >= 64 && reference_size_px <= 8192))
+    return fail("reference_size_px must be in [64, 8192]");
   if (!(fallback_max_edge_fraction > 0 && fallback_max_edge_fraction <= 1))
     return fail("fallback_max_edge_fraction must be in (0, 1]");
   EllipseDetectorParams e = ellipses;
@@ -32,7 +36,8 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
 }
 
 std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
-  return {{"min_semi_axis_px", min_semi_axis_px},
+  return {{"reference_size_px", reference_size_px},
+          {"min_semi_axis_px", min_semi_axis_px},
           {"min_confidence", min_confidence},
           {"max_verified", max_verified},
           {"min_support", min_support},
@@ -53,51 +58,117 @@ std::vector<std::pair<std::string, double>> DeckDetectorParams::ToList() const {
 }
 
 namespace {
-EllipseDetectorParams StageParams(const DeckDetectorParams& p) {
+// The ellipse stages' params for an input image whose object scale is `scale` times the
+// reference frame's: the size-like bounds scaled, the pixel-level tolerances kept.
+EllipseDetectorParams StageParams(const DeckDetectorParams& p, double scale) {
   EllipseDetectorParams e = p.ellipses;
-  e.min_semi_minor_px = p.min_semi_axis_px;
+  e.min_semi_minor_px = std::max(1.0, p.min_semi_axis_px * scale);
+  e.max_semi_major_px = std::max(e.min_semi_minor_px + 1.0, p.ellipses.max_semi_major_px * scale);
   e.polarity = kDarkInside;
   return e;
 }
-}  // namespace
 
-EllipseDetectorParams FullResParams(const DeckDetectorParams& p) {
-  EllipseDetectorParams e = StageParams(p);
+// The fallback pass: no 2x2 reduction, fewer groups.
+EllipseDetectorParams FallbackParams(const DeckDetectorParams& p, double scale) {
+  EllipseDetectorParams e = StageParams(p, scale);
   e.downscale = 1;
   e.grouping.max_groups = std::min(e.grouping.max_groups, p.fallback_max_groups);
   return e;
 }
 
+// For a frame reduced by the detector itself (working factor > 1): the stages get an image
+// already reduced, and the refit is done by the detector on the full frame.
+EllipseDetectorParams Prereduced(EllipseDetectorParams e) {
+  e.downscale = 1;
+  e.full_res_refine = false;
+  return e;
+}
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+WorkingScale DeckDetectorParams::ScaleFor(int width, int height) const {
+  WorkingScale w;
+  w.scale = std::max(width, height) / reference_size_px;
+  w.factor = std::max(1, std::min(8, static_cast<int>(std::floor(w.scale + 0.5))));
+  w.working_scale = w.scale / w.factor;
+  return w;
+}
+
 struct DeckDetector::Impl {
   DeckDetectorParams params;
+  // The ellipse stages are built for one working factor and scale (rebuilt when the frame
+  // size changes; their buffers then grow again once, as on the first frame). Factor 1: the
+  // frame itself is their input (they reduce it 2x2 and refit on it). Factor k > 1: they get
+  // the frame box-reduced by k * ellipses.downscale (primary) or by k (fallback), and the
+  // detector refits what they find on the full frame.
+  int stage_factor = 1;
+  double stage_scale = 1.0;
   EllipseDetector ellipses;
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
   internal::RingRefineBuffers ring_buf;
+  internal::ReduceBuffers reduce_buf;
+  std::vector<Point2f> refit_pts;
   DeckDetection Run(const ImageView& image, const RectI& roi, DetectionStats* stats);
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
-        ellipses(StageParams(p)),
-        ellipses_full(FullResParams(p)),
-        verifier(p.pattern, p.verify) {}
+        ellipses(StageParams(p, 1.0)),
+        ellipses_full(FallbackParams(p, 1.0)),
+        verifier(p.pattern, p.verify) {
+    refit_pts.reserve(2048);
+  }
 
-  // Verifies the best candidates; fills *best when one is accepted. Returns accepted count.
-  int VerifyCandidates(const ImageView& image, const std::vector<ScoredEllipse>& cands,
-                       DeckDetection* best) const {
+  void SetStages(const WorkingScale& ws) {
+    if (ws.factor == stage_factor && ws.working_scale == stage_scale) return;
+    if (ws.factor == 1) {
+      ellipses = EllipseDetector(StageParams(params, ws.working_scale));
+      ellipses_full = EllipseDetector(FallbackParams(params, ws.working_scale));
+    } else {
+      const int d = params.ellipses.downscale;
+      ellipses = EllipseDetector(Prereduced(StageParams(params, ws.working_scale / d)));
+      ellipses_full = EllipseDetector(Prereduced(FallbackParams(params, ws.working_scale)));
+    }
+    stage_factor = ws.factor;
+    stage_scale = ws.working_scale;
+  }
+
+  // Verifies the best candidates (px of the stages' input, mapped to full-image px by
+  // `frame`) on the full-resolution image; fills *best when one is accepted. With
+  // `refit_scale` > 0 each candidate is first refit on the full frame, its search band and
+  // normal spacing scaled by it (the working factor): full-resolution positions, the cost of
+  // the reference frame. Returns the accepted count.
+  int VerifyCandidates(const ImageView& image, const RectI& roi,
+                       const std::vector<ScoredEllipse>& cands, const internal::ReducedFrame& frame,
+                       double refit_scale, double refit_band, double working_factor,
+                       DeckDetection* best) {
     double best_rank = -1;
     int verified = 0;
     const int nv = std::min(static_cast<int>(cands.size()), params.max_verified);
     for (int i = 0; i < nv; ++i) {
       const ScoredEllipse& c = cands[i];
       if (c.support < params.min_support) continue;
-      const DeckVerification v = verifier.Verify(image, c.ellipse);
+      Ellipse full = frame.ToFull(c.ellipse);
+      if (refit_scale > 0) {
+        internal::EdgeRefitParams rp;
+        rp.search_px = refit_band * refit_scale;
+        rp.normal_spacing_px = 1.5 * refit_scale;
+        rp.min_points = params.ellipses.fit.min_points;
+        rp.polarity = kDarkInside;
+        full = internal::RefitOnEdges(image, roi, full, rp, &refit_pts).Canonical();
+      }
+      // Pixel-level margins of the verifier: px of the working image (the frame reduced by the
+      // working factor), whatever pass found the candidate.
+      const DeckVerification v = verifier.Verify(image, full, working_factor);
       if (!v.accepted || v.confidence < params.min_confidence) continue;
       ++verified;
       const double rank = v.confidence * c.score;
       if (rank > best_rank) {
         best_rank = rank;
         best->found = true;
-        best->ellipse = c.ellipse;
+        best->ellipse = full;
         best->confidence = v.confidence;
         best->support = c.support;
         best->verification = v;
@@ -139,57 +210,95 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
                                       DetectionStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   DeckDetection best;
+  // The frame's size (not the ROI's) sets the working factor, so that an ROI search sees the
+  // deck as the full frame does.
+  const WorkingScale ws = params.ScaleFor(image.width, image.height);
+  SetStages(ws);
+  const int k = ws.factor;
+  const int d = params.ellipses.downscale;
+  const bool fallback_allowed = params.full_res_fallback && d > 1;
+  // Factor 1: the stages see the frame (ROI) and reduce it themselves. Factor k > 1: the
+  // primary pass sees the ROI box-reduced by k * d, the fallback by k (the working image).
+  ImageView in = image;
+  RectI in_roi = roi;
+  internal::ReducedFrame frame;
+  double reduce_ms = 0;
+  // Reduced here: candidates are refit on the full frame (unless ellipses.full_res_refine is
+  // off) and verified there with the sampling scaled by k.
+  const double refit_scale = k > 1 && params.ellipses.full_res_refine ? k : 0.0;
+  auto reduce = [&](int f) {
+    const auto tr = std::chrono::steady_clock::now();
+    in = internal::BoxReduce(image, roi, f, &reduce_buf);
+    in_roi = RectI{0, 0, in.width, in.height};
+    frame = internal::ReducedFrame::Of(roi, f);
+    reduce_ms += MsSince(tr);
+  };
+  if (k > 1) reduce(k * d);
+  const bool usable = !in.empty() && in.width >= 8 && in.height >= 8;
   EllipseDetectorStats es;
-  const std::vector<ScoredEllipse>& cands = ellipses.Detect(image, roi, &es);
-  auto tv = std::chrono::steady_clock::now();
-  int verified = VerifyCandidates(image, cands, &best);
-  double verify_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
-  bool fallback = false;
-  const int rw = std::min(image.width, roi.x + roi.width) - std::max(0, roi.x);
-  const int rh = std::min(image.height, roi.y + roi.height) - std::max(0, roi.y);
-  const double reduced_px = static_cast<double>(std::max(0, rw)) * std::max(0, rh) /
-                            (params.ellipses.downscale * params.ellipses.downscale);
-  const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * reduced_px;
-  if (!best.found && params.full_res_fallback && params.ellipses.downscale > 1 && !cluttered) {
-    fallback = true;
-    EllipseDetectorStats fs;
-    const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(image, roi, &fs);
-    tv = std::chrono::steady_clock::now();
-    verified += VerifyCandidates(image, c2, &best);
-    verify_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tv).count();
-    es.edges.ms += fs.edges.ms;
-    es.arcs.ms += fs.arcs.ms;
-    es.grouping.ms += fs.grouping.ms;
-    es.fitting_ms += fs.fitting_ms;
-    es.validation_ms += fs.validation_ms;
-    es.candidates += fs.candidates;
+  int verified = 0;
+  double verify_ms = 0;
+  if (usable) {
+    const std::vector<ScoredEllipse>& cands = ellipses.Detect(in, in_roi, &es);
+    auto tv = std::chrono::steady_clock::now();
+    // The prereduced primary pass is as coarse as the native one before its full-image refit
+    // (d px of the working image), hence the same band in working px.
+    verified = VerifyCandidates(image, roi, cands, frame, refit_scale,
+                                params.ellipses.refine_search_px, k, &best);
+    verify_ms = MsSince(tv);
   }
-  if (best.found) {
-    best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
-    // Border-cut decks: refit the outer edge jointly with the ring's inner edge.
-    if (best.border_cut && params.ring_refine) {
-      const double r_hi = std::min(0.985, 1.0 - 1.5 / std::max(1.0, best.ellipse.b));
-      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf);
+  bool fallback = false;
+  // Edge density of the primary pass's image (the same whatever did the reduction).
+  const double primary_px = k > 1 ? static_cast<double>(in_roi.width) * in_roi.height
+                                  : static_cast<double>(roi.width) * roi.height / (d * d);
+  const bool cluttered = es.edges.edge_pixels > params.fallback_max_edge_fraction * primary_px;
+  if (!best.found && fallback_allowed && !cluttered && usable) {
+    if (k > 1) reduce(k);
+    if (!in.empty() && in.width >= 8 && in.height >= 8) {
+      fallback = true;
+      EllipseDetectorStats fs;
+      const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(in, in_roi, &fs);
+      auto tv = std::chrono::steady_clock::now();
+      verified += VerifyCandidates(image, roi, c2, frame, refit_scale,
+                                   params.ellipses.refine_search_px, k, &best);
+      verify_ms += MsSince(tv);
+      es.edges.ms += fs.edges.ms;
+      es.arcs.ms += fs.arcs.ms;
+      es.grouping.ms += fs.grouping.ms;
+      es.fitting_ms += fs.fitting_ms;
+      es.validation_ms += fs.validation_ms;
+      es.candidates += fs.candidates;
     }
   }
+  double refine_ms = 0;
+  if (best.found) {
+    const auto tr = std::chrono::steady_clock::now();
+    best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
+    // Border-cut decks: refit the outer edge jointly with the ring's inner edge (full frame,
+    // radial profiles scaled by the working factor).
+    if (best.border_cut && params.ring_refine) {
+      const double r_hi = std::min(0.985, 1.0 - 1.5 * k / std::max(1.0, best.ellipse.b));
+      internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf, k);
+    }
+    refine_ms = MsSince(tr);
+  }
   if (stats) {
+    stats->reduce_ms = reduce_ms;
     stats->edges_ms = es.edges.ms;
     stats->arcs_ms = es.arcs.ms;
     stats->grouping_ms = es.grouping.ms;
     stats->fitting_ms = es.fitting_ms;
-    stats->validation_ms = es.validation_ms;
+    stats->validation_ms = es.validation_ms + refine_ms;
     stats->verify_ms = verify_ms;
     stats->used_fallback = fallback;
+    stats->working_factor = k;
     stats->edge_pixels = es.edges.edge_pixels;
     stats->chains = es.edges.chains;
     stats->arcs = es.arcs.arcs;
     stats->groups = es.grouping.groups;
     stats->candidates = es.candidates;
     stats->verified = verified;
-    stats->total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats->total_ms = MsSince(t0);
   }
   return best;
 }
