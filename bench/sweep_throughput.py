@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Throughput of deck sweep on this machine: 1 worker, 2 local processes, Ray with 2 CPUs.
 
-The same grid (default: truck.speed_kmh 15 and 30 x 12 seeds, the default scenario, 24 runs)
-runs three times into fresh folders; the tables must be equal row for row (measured-time
-columns apart), and for each backend the script reports runs per second, the mean run time in
-the worker, the overhead per run (worker time not spent in a run: elapsed x workers / runs -
-mean run time, which counts scheduling, transfer, worker start-up and idle workers at the
-end) and, for Ray, the time ray.init took (kept out of the throughput).
+The same grid (truck.speed_kmh 15 and 30 x --runs seeds, the default scenario) runs three
+times into fresh folders; the tables must be equal row for row (measured-time columns apart),
+and for each backend the script reports runs per second, the mean run time in the worker (wall
+and CPU), the overhead per run (worker time not spent in a run: elapsed x workers / runs - mean
+run time, which counts scheduling, transfer, worker start-up and idle workers at the end) and,
+for Ray, the worker time per empty task (its scheduling cost alone) and the time ray.init took
+(kept out of the throughput).
 
-    nice .venv/bin/python bench/sweep_throughput.py --runs 12 --json bench/results/sweep_throughput.json
+    nice .venv/bin/python bench/sweep_throughput.py --runs 20 --json bench/results/sweep_throughput_xeon-2vcpu-shared.json
 
 Needs deck installed (scripts/python_tests.sh does it) and ray for the third line.
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import platform
 import shutil
@@ -28,12 +30,28 @@ from pathlib import Path
 from deck import scale, sweep
 
 
+def tiny_task_cost(backend: scale.Backend, n: int) -> float:
+    """Worker time per task of `n` empty tasks (math.factorial(1)): the backend's scheduling
+    and transfer cost alone, without a run or the worker start-up (warmed first)."""
+    if backend.kind == "ray":
+        with scale.RaySession(backend) as session:
+            scale.map_items(math.factorial, [1] * (2 * session.cpus), backend)  # warm workers
+            t0 = time.perf_counter()
+            scale.map_items(math.factorial, [1] * n, backend)
+            return (time.perf_counter() - t0) * session.cpus / n
+    t0 = time.perf_counter()
+    scale.map_items(math.factorial, [1] * n, backend)
+    return (time.perf_counter() - t0) * backend.jobs / n
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--runs", type=int, default=12, help="seeds per cell (2 cells)")
+    ap.add_argument("--runs", type=int, default=20, help="seeds per cell (2 cells)")
     ap.add_argument("--speeds", default="15,30", help="truck.speed_kmh values")
     ap.add_argument("--json", help="write the figures here")
     ap.add_argument("--no-ray", action="store_true")
+    ap.add_argument("--tiny-tasks", type=int, default=400,
+                    help="empty tasks timed on Ray (its scheduling cost alone)")
     args = ap.parse_args()
 
     speeds = [float(v) for v in args.speeds.split(",")]
@@ -57,11 +75,15 @@ def main() -> int:
             results.append(t)
             tables.append([{k: v for k, v in r.items() if k not in sweep.MEASURED_COLUMNS}
                            for r in res.rows])
+            if backend.kind == "ray":
+                t["tiny_task_s"] = tiny_task_cost(backend, args.tiny_tasks)
             print(f"{name:<30} {t['new_runs']:3d} runs in {t['elapsed_s']:6.1f} s: "
                   f"{t['runs_per_s']:.3f} runs/s, {t['mean_run_s']:.2f} s per run "
                   f"({t['mean_run_cpu_s']:.2f} s CPU), overhead {1000 * t['overhead_per_run_s']:.0f}"
                   f" ms per run ({100 * t['overhead_fraction']:.1f}%)"
-                  + (f", ray.init {t['ray_init_s']:.1f} s" if t["ray_init_s"] else ""),
+                  + (f", ray.init {t['ray_init_s']:.1f} s" if t["ray_init_s"] else "")
+                  + (f"; empty task {1000 * t['tiny_task_s']:.2f} ms of a worker"
+                     if "tiny_task_s" in t else ""),
                   flush=True)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
