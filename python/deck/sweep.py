@@ -120,7 +120,7 @@ def _type_name(v: Any) -> str:
         return "bool"
     if _is_enum(v):
         return type(v).__name__ + " (" + "|".join(type(v).__members__) + ")"
-    if isinstance(v, (list, tuple)):
+    if _is_array(v):
         return "list"
     return type(v).__name__
 
@@ -190,7 +190,7 @@ def coerce_value(path: str, current: Any, value: Any) -> Any:
             subs = ", ".join(current._fields)
             raise ValueError(f"it is a {type(current).__name__}; set one of its fields "
                              f"({path}.NAME with NAME one of {subs})")
-        if isinstance(current, (list, tuple)):
+        if _is_array(current):
             raise ValueError("list fields cannot be set from a sweep (set them on a base "
                              "ScenarioParams in Python)")
         if isinstance(current, bool):
@@ -289,8 +289,15 @@ def parse_assignment(text: str) -> Tuple[str, str]:
     return path.strip(), values
 
 
+def _is_array(v: Any) -> bool:
+    """A list, tuple or numpy array (Eigen vectors are bound as arrays)."""
+    return isinstance(v, (list, tuple)) or (hasattr(v, "tolist") and hasattr(v, "shape"))
+
+
 def _plain(v: Any) -> Any:
-    """A value as JSON/table data: enums by name, structs as dicts, lists as lists."""
+    """A value as JSON/table data: enums by name, structs as dicts, arrays as lists."""
+    if hasattr(v, "tolist") and hasattr(v, "shape"):  # numpy array or scalar
+        return v.tolist()
     if _is_enum(v):
         return v.name
     if _is_struct(v):
@@ -423,8 +430,8 @@ def _result_plain(r: Any) -> Dict[str, Any]:
         if _is_struct(v):
             for k in v._fields:
                 put(f"{prefix}.{k}", getattr(v, k))
-        elif isinstance(v, (list, tuple)):
-            for i, x in enumerate(v):
+        elif _is_array(v):
+            for i, x in enumerate(_plain(v)):
                 put(f"{prefix}.{i}", x)
         else:
             out[prefix] = _plain(v)

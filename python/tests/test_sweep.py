@@ -40,6 +40,29 @@ def test_field_paths_reach_every_nested_leaf():
     assert sweep.get_field(p, "uav.limits.max_vertical_m_s") == p.uav.limits.max_vertical_m_s
 
 
+class _FakeResult:
+    """A bound-struct look-alike with an Eigen vector field (bound as a numpy array)."""
+
+    _fields = ("t_s", "wind_w_m_s", "outcome")
+
+    def __init__(self):
+        import numpy as np
+
+        self.t_s, self.wind_w_m_s = 1.5, np.array([1.0, -2.0, 0.5])
+        self.outcome = sim.Outcome.MISSED
+
+    def to_dict(self):
+        return {k: getattr(self, k) for k in self._fields}
+
+
+def test_results_flatten_vectors_and_enums_to_plain_columns():
+    flat = sweep._result_plain(_FakeResult())
+    assert flat == {"t_s": 1.5, "wind_w_m_s.0": 1.0, "wind_w_m_s.1": -2.0, "wind_w_m_s.2": 0.5,
+                    "outcome": "MISSED"}
+    assert all(type(v) in (float, str) for v in flat.values())
+    json.dumps(flat)
+
+
 def test_unknown_field_is_named_with_the_fields_that_exist():
     with pytest.raises(sweep.SweepError) as e:
         sweep.SweepSpec(grid={"truck.sped_kmh": [10]})
