@@ -64,6 +64,7 @@ __all__ = [
     "SweepSpec",
     "SweepResult",
     "MEASURED_COLUMNS",
+    "HEATMAP_METRICS",
     "field_paths",
     "get_field",
     "set_field",
@@ -89,6 +90,10 @@ SUMMARY_JSON = "summary.json"
 HEATMAP = "heatmap.png"
 OUTCOMES = "outcomes.png"
 
+#: The summary's per-run rates heatmap.png can show: soft landings (where the simulator has a
+#: landing-gear limit), or deck contacts at any speed (landed or hard).
+HEATMAP_METRICS = ("landed_rate", "on_deck_rate")
+
 #: How the scenario of a cell is built before its fields are set.
 BASES = {
     # ScenarioParams.for_speed(speed) with the cell's truck.speed_kmh (swept or fixed; 15 km/h
@@ -96,6 +101,9 @@ BASES = {
     "for_speed": "ScenarioParams.for_speed(truck.speed_kmh), as deckbench sim",
     # ScenarioParams.default(), the tuned 15 km/h set-up, then the fields set.
     "default": "ScenarioParams.default(), then the fields",
+    # for_speed with every effect added after the first simulator off (kinematic UAV, no
+    # wind, camera latency, drops, gimbal lag): the first simulator's results.
+    "legacy": "ScenarioParams.for_speed(truck.speed_kmh).disable_new_effects()",
 }
 
 
@@ -320,7 +328,8 @@ class SweepSpec:
     ``grid``: dotted field path -> values (the product is run, cells in the order of the
     paths then of the values). ``seeds``: the seeds run in every cell. ``fixed``: fields set
     in every cell (not table columns; recorded in sweep.json). ``base``: ``"for_speed"`` (the
-    default), ``"default"`` (see :data:`BASES`) or a ScenarioParams to start every cell from.
+    default), ``"default"``, ``"legacy"`` (see :data:`BASES`) or a ScenarioParams to start
+    every cell from.
     """
 
     grid: Mapping[str, Sequence[Any]]
@@ -340,7 +349,7 @@ class SweepSpec:
             if self.base not in BASES:
                 raise SweepError(f"unknown base '{self.base}' (one of {', '.join(BASES)})")
         elif not isinstance(self.base, sim.ScenarioParams):
-            raise SweepError("base must be 'for_speed', 'default' or a ScenarioParams")
+            raise SweepError("base must be one of " + ", ".join(BASES) + " or a ScenarioParams")
         probe = self._base_params(15.0)
         grid: Dict[str, List[Any]] = {}
         for path, values in dict(self.grid).items():
@@ -364,6 +373,13 @@ class SweepSpec:
         if isinstance(self.base, str):
             if self.base == "for_speed":
                 return sim.ScenarioParams.for_speed(speed_kmh)
+            if self.base == "legacy":
+                p = sim.ScenarioParams.for_speed(speed_kmh)
+                if not hasattr(p, "disable_new_effects"):
+                    raise SweepError("base 'legacy' needs ScenarioParams.disable_new_effects "
+                                     "(a deck with the quadrotor simulator)")
+                p.disable_new_effects()
+                return p
             return sim.ScenarioParams.default()
         return sim.ScenarioParams(**self.base.to_dict())
 
@@ -422,8 +438,9 @@ def build_id() -> str:
 
 
 def _result_plain(r: Any) -> Dict[str, Any]:
-    """A RunResult as a flat dict of plain values (enums by name; nested structs and lists
-    flattened as ``name.sub`` / ``name.0``)."""
+    """A RunResult as a flat dict of plain values: enums by name, nested structs flattened as
+    ``name.sub``, numeric vectors as ``name.0``, ``name.1``, ...; a list of anything else (e.g.
+    the run's truck events, whose number varies) as one JSON text column."""
     out: Dict[str, Any] = {}
 
     def put(prefix: str, v: Any) -> None:
@@ -431,8 +448,12 @@ def _result_plain(r: Any) -> Dict[str, Any]:
             for k in v._fields:
                 put(f"{prefix}.{k}", getattr(v, k))
         elif _is_array(v):
-            for i, x in enumerate(_plain(v)):
-                put(f"{prefix}.{i}", x)
+            items = _plain(v)
+            if all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in items):
+                for i, x in enumerate(items):
+                    put(f"{prefix}.{i}", x)
+            else:  # a list: its length may vary from run to run
+                out[prefix] = json.dumps(items, separators=(",", ":"))
         else:
             out[prefix] = _plain(v)
 
@@ -449,6 +470,8 @@ def _result_from_plain(d: Mapping[str, Any]) -> Any:
         if k not in d:
             continue
         cur = getattr(r, k)
+        if _is_struct(cur) or _is_array(cur):
+            continue  # not used by summarize
         v = d[k]
         if _is_enum(cur):
             v = type(cur).__members__[v]
@@ -582,18 +605,21 @@ def _write_table(rows: List[Dict[str, Any]], cols: List[Tuple[str, str]], path: 
         types = {"bool": pa.bool_(), "int": pa.int64(), "float": pa.float64(),
                  "str": pa.string()}
         schema = pa.schema([(k, types[t]) for k, t in cols])
-        data = {k: [(float(r[k]) if t == "float" else r[k]) for r in rows] for k, t in cols}
+        data = {k: [(float(r[k]) if t == "float" and r.get(k) is not None else r.get(k))
+                    for r in rows] for k, t in cols}
         pq.write_table(pa.Table.from_pydict(data, schema=schema), tmp)
     else:
         with open(tmp, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow([k for k, _ in cols])
             for r in rows:
-                w.writerow([_csv_cell(r[k], t) for k, t in cols])
+                w.writerow([_csv_cell(r.get(k), t) for k, t in cols])
     os.replace(tmp, path)
 
 
 def _csv_cell(v: Any, t: str) -> str:
+    if v is None:
+        return ""
     if t == "float":
         return repr(float(v))  # round-trips exactly
     if t == "bool":
@@ -623,8 +649,8 @@ def read_table(path: Union[str, Path]) -> List[Dict[str, Any]]:
     conv: Dict[str, Callable[[str], Any]] = {
         "bool": lambda s: s == "true", "int": int, "float": float, "str": str}
     with open(path, newline="") as f:
-        return [{k: conv[types.get(k, "str")](v) for k, v in row.items()}
-                for row in csv.DictReader(f)]
+        return [{k: (conv[types.get(k, "str")](v) if v != "" or types.get(k) == "str" else None)
+                 for k, v in row.items()} for row in csv.DictReader(f)]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -702,9 +728,11 @@ def _fmt_value(v: Any) -> str:
 
 
 def plot_heatmap(summary: List[Dict[str, Any]], x: str, y: str, path: Union[str, Path],
-                 paths: Sequence[str] = (), title: Optional[str] = None) -> None:
-    """Landed rate over fields ``x`` (columns) and ``y`` (rows), each square labelled with the
-    rate and its run count; other swept fields are pooled (said in the title)."""
+                 paths: Sequence[str] = (), title: Optional[str] = None,
+                 metric: str = "landed_rate") -> None:
+    """A per-run rate of the summary (``landed_rate`` by default, or ``on_deck_rate``: landed
+    or hard) over fields ``x`` (columns) and ``y`` (rows), each square labelled with the rate
+    and its run count; other swept fields are pooled, weighted by runs (said in the title)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -718,15 +746,18 @@ def plot_heatmap(summary: List[Dict[str, Any]], x: str, y: str, path: Union[str,
             xs.append(row[x])
         if row[y] not in ys:
             ys.append(row[y])
-    landed = np.zeros((len(ys), len(xs)))
+    hits = np.zeros((len(ys), len(xs)))
     runs = np.zeros((len(ys), len(xs)))
     for row in summary:
         if "runs" not in row:
             continue
+        if metric not in row:
+            raise SweepError(f"the summary has no '{metric}' (rates: "
+                             f"{', '.join(k for k in row if k.endswith('_rate'))})")
         i, j = ys.index(row[y]), xs.index(row[x])
-        landed[i, j] += row["landed"]
+        hits[i, j] += row[metric] * row["runs"]
         runs[i, j] += row["runs"]
-    rate = np.where(runs > 0, landed / np.maximum(runs, 1), np.nan)
+    rate = np.where(runs > 0, hits / np.maximum(runs, 1), np.nan)
     others = [k for k in paths if k not in (x, y)]
     fig, ax = plt.subplots(figsize=(max(5.0, 0.75 * len(xs) + 2.5),
                                     max(3.5, 0.55 * len(ys) + 2.0)))
@@ -741,11 +772,12 @@ def plot_heatmap(summary: List[Dict[str, Any]], x: str, y: str, path: Union[str,
     ax.set_yticks(range(len(ys)), [_fmt_value(v) for v in ys])
     ax.set_xlabel(x)
     ax.set_ylabel(y)
-    t = title or "landed rate (label: rate, runs)"
+    label = metric.replace("_", " ")
+    t = title or f"{label} (label: rate, runs)"
     if others:
         t += f"\npooled over {', '.join(others)}"
     ax.set_title(t, fontsize=10)
-    fig.colorbar(im, ax=ax, label="landed rate")
+    fig.colorbar(im, ax=ax, label=label)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -913,6 +945,7 @@ def _check_writable(folder: Path) -> None:
 def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend = scale.Backend(),
               *, progress: bool = True, fresh: bool = False, table_format: str = "auto",
               heatmap: Optional[Tuple[str, str]] = None, plots: bool = True,
+              heatmap_metric: str = "landed_rate",
               on_run: Optional[Callable[[int, int], None]] = None) -> SweepResult:
     """Runs the sweep into `folder` (resuming from its journal unless `fresh`) and writes the
     table, the summary, sweep.json and (with `plots`) heatmap.png over `heatmap` (default: the
@@ -931,6 +964,9 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
             raise SweepError("the heatmap needs two different fields")
     elif len(paths) >= 2:
         heatmap = (paths[0], paths[1])
+    if heatmap_metric not in HEATMAP_METRICS:
+        raise SweepError(f"unknown heatmap metric '{heatmap_metric}' (one of "
+                         f"{', '.join(HEATMAP_METRICS)})")
     cells = spec.cells()
     # Resolve and check every cell before anything runs.
     cell_params: List[Dict[str, Any]] = []
@@ -1021,7 +1057,8 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
             row["seed"] = s
             for k, v in e["result"].items():
                 if k != "seed":
-                    row[k] = v
+                    # A result field named like a swept field (e.g. `vehicle`) keeps both.
+                    row[f"result.{k}" if k in cell else k] = v
             row["run_s"] = float(e["run_s"])
             row["run_cpu_s"] = float(e["run_cpu_s"])
             rows.append(row)
@@ -1033,8 +1070,8 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
     if plots:
         if heatmap is not None:
             plot_heatmap(summary, heatmap[0], heatmap[1], folder / HEATMAP, paths,
-                         title=f"landed rate, {len(spec.seeds)} seeds per cell "
-                               "(label: rate, runs)")
+                         title=f"{heatmap_metric.replace('_', ' ')}, {len(spec.seeds)} seeds "
+                               "per cell (label: rate, runs)", metric=heatmap_metric)
             files.append(folder / HEATMAP)
         plot_outcomes(summary, paths, folder / OUTCOMES)
         files.append(folder / OUTCOMES)

@@ -43,13 +43,14 @@ def test_field_paths_reach_every_nested_leaf():
 class _FakeResult:
     """A bound-struct look-alike with an Eigen vector field (bound as a numpy array)."""
 
-    _fields = ("t_s", "wind_w_m_s", "outcome")
+    _fields = ("t_s", "wind_w_m_s", "outcome", "events")
 
     def __init__(self):
         import numpy as np
 
         self.t_s, self.wind_w_m_s = 1.5, np.array([1.0, -2.0, 0.5])
         self.outcome = sim.Outcome.MISSED
+        self.events = [sim.Quantiles(n=2, median=0.5)]  # a list of structs, any length
 
     def to_dict(self):
         return {k: getattr(self, k) for k in self._fields}
@@ -57,8 +58,10 @@ class _FakeResult:
 
 def test_results_flatten_vectors_and_enums_to_plain_columns():
     flat = sweep._result_plain(_FakeResult())
+    events = flat.pop("events")
     assert flat == {"t_s": 1.5, "wind_w_m_s.0": 1.0, "wind_w_m_s.1": -2.0, "wind_w_m_s.2": 0.5,
                     "outcome": "MISSED"}
+    assert json.loads(events)[0]["n"] == 2 and json.loads(events)[0]["median"] == 0.5
     assert all(type(v) in (float, str) for v in flat.values())
     json.dumps(flat)
 
@@ -123,6 +126,25 @@ def test_base_for_speed_takes_the_cells_speed():
     assert fast.pipeline.mission.laser_trigger and not slow.pipeline.mission.laser_trigger
 
 
+def test_base_legacy_is_for_speed_without_the_new_effects():
+    spec = sweep.SweepSpec(grid={"truck.speed_kmh": [30]}, seeds=[1], base="legacy")
+    (p,) = (spec.params_for(c) for c in spec.cells())
+    ref = sim.ScenarioParams.for_speed(30.0)
+    assert p != ref
+    ref.disable_new_effects()
+    assert p == ref
+    with pytest.raises(sweep.SweepError, match="unknown base 'old'.*legacy"):
+        sweep.SweepSpec(grid={"truck.speed_kmh": [30]}, seeds=[1], base="old")
+
+
+def test_unknown_heatmap_metric_is_refused_before_anything_runs(tmp_path):
+    out = tmp_path / "never"
+    spec = sweep.SweepSpec(grid={"truck.speed_kmh": [15, 30], "camera.fps": [15]}, seeds=[1])
+    with pytest.raises(sweep.SweepError, match="unknown heatmap metric 'landed'.*on_deck_rate"):
+        sweep.run_sweep(spec, out, progress=False, heatmap_metric="landed")
+    assert not out.exists()
+
+
 # --- running --------------------------------------------------------------------------------
 
 
@@ -159,7 +181,10 @@ def test_summary_per_cell(small_sweep_reference):
         assert cell["landed_rate"] == pytest.approx(landed / len(rows))
         assert cell["landed_rate_low"] <= cell["landed_rate"] <= cell["landed_rate_high"]
         assert sum(cell["by_detail"].values()) == len(rows)
-        times = sorted(r["time_to_land_s"] for r in rows if r["outcome"] == "LANDED")
+        on_deck = [r for r in rows if r["outcome"] in ("LANDED", "HARD")]
+        assert cell["hard"] == len(on_deck) - landed
+        assert cell["on_deck_rate"] == pytest.approx(len(on_deck) / len(rows))
+        times = sorted(r["time_to_land_s"] for r in on_deck)  # deck contacts, as deckbench sim
         assert cell["time_to_land_s.n"] == len(times)
         if times:
             assert cell["time_to_land_s.max"] == pytest.approx(times[-1])

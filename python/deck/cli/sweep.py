@@ -47,10 +47,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="a field set in every cell (repeatable)")
     p.add_argument("--runs", type=int, default=10, help="seeds per cell (default 10)")
     p.add_argument("--seed", type=int, default=1, help="first seed (default 1)")
-    p.add_argument("--base", choices=["for_speed", "default"], default="for_speed",
+    p.add_argument("--base", choices=["for_speed", "default", "legacy"], default="for_speed",
                    help="for_speed (default): each cell starts from ScenarioParams.for_speed("
                    "its truck.speed_kmh), the trigger deckbench sim uses for the speed; "
-                   "default: ScenarioParams.default()")
+                   "default: ScenarioParams.default(); legacy: for_speed with "
+                   "disable_new_effects() (the first simulator: kinematic UAV, no wind, no "
+                   "camera latency)")
     p.add_argument("--out", "-o", help="output folder (resumed when it holds a journal)")
     p.add_argument("--jobs", "-j", type=int, default=0,
                    help="local worker processes (default: the CPUs available; 1 = in this "
@@ -62,6 +64,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="table format (auto: Parquet when pyarrow is installed, else CSV)")
     p.add_argument("--heatmap", metavar="X,Y",
                    help="the two swept fields of heatmap.png (default: the first two)")
+    p.add_argument("--heatmap-metric", default="landed_rate",
+                   choices=["landed_rate", "on_deck_rate"],
+                   help="the summary's rate shown by heatmap.png: landed_rate (default; soft "
+                   "landings where the simulator has a landing-gear limit) or on_deck_rate "
+                   "(landed or hard)")
     p.add_argument("--no-plots", action="store_true", help="no PNGs (no matplotlib needed)")
     p.add_argument("--fresh", action="store_true",
                    help="ignore and delete the folder's journal (rerun everything)")
@@ -121,9 +128,11 @@ def _fmt(v: Any, digits: int = 2) -> str:
 def _print_summary(spec, summary: List[Dict[str, Any]]) -> None:
     paths = spec.paths
     heads = [p.split(".")[-1] for p in paths]
-    cols = [("runs", "runs", 0), ("landed %", "landed_rate", 1), ("95% interval", None, 0),
-            ("t land med", "time_to_land_s.median", 2), ("p95", "time_to_land_s.p95", 2),
-            ("err med m", "touchdown_error_m.median", 3), ("p95", "touchdown_error_m.p95", 3)]
+    cols = [("runs", "runs", 0), ("landed %", "landed_rate", 1), ("95% interval", None, 0)]
+    if any("on_deck_rate" in row for row in summary):
+        cols.append(("on deck %", "on_deck_rate", 1))
+    cols += [("t land med", "time_to_land_s.median", 2), ("p95", "time_to_land_s.p95", 2),
+             ("err med m", "touchdown_error_m.median", 3), ("p95", "touchdown_error_m.p95", 3)]
     widths = [max(len(h), 8) for h in heads]
     line = "  ".join(f"{h:>{w}}" for h, w in zip(heads, widths))
     line += "  " + "  ".join(f"{c[0]:>12}" if c[1] is None else f"{c[0]:>10}" for c in cols)
@@ -136,7 +145,7 @@ def _print_summary(spec, summary: List[Dict[str, Any]]) -> None:
             if key is None:
                 lo, hi = row.get("landed_rate_low"), row.get("landed_rate_high")
                 vals.append(f"{100 * lo:5.1f}-{100 * hi:5.1f}%" if lo is not None else "-")
-            elif key == "landed_rate":
+            elif key in ("landed_rate", "on_deck_rate"):
                 vals.append(f"{100 * row[key]:>10.{d}f}" if key in row else f"{'-':>10}")
             elif key == "runs":
                 vals.append(f"{row.get(key, 0):>10d}")
@@ -186,7 +195,8 @@ def run(args: argparse.Namespace) -> int:
         heatmap = _heatmap_arg(args.heatmap)
         res = sweep.run_sweep(spec, args.out, backend, progress=not args.quiet,
                               table_format=args.format, heatmap=heatmap,
-                              plots=not args.no_plots, fresh=args.fresh)
+                              plots=not args.no_plots, fresh=args.fresh,
+                              heatmap_metric=args.heatmap_metric)
     except sweep.SweepError as e:
         msg = str(e)
         code = Exit.OUTPUT if "cannot write" in msg or "another sweep" in msg else Exit.USAGE
