@@ -38,6 +38,7 @@ Example::
 
 from __future__ import annotations
 
+import collections
 import contextlib
 import csv
 import datetime
@@ -670,8 +671,9 @@ def _wilson(k: int, n: int, z: float = 1.959964) -> Tuple[float, float]:
 def summarize_cells(spec: SweepSpec, results: Mapping[Tuple[int, int], Dict[str, Any]]
                     ) -> List[Dict[str, Any]]:
     """Per cell (in grid order): its field values, then :func:`deck.sim.summarize` of its
-    runs flattened (``time_to_land_s.median``, ...), the landed rate's 95% Wilson interval
-    (``landed_rate_low`` / ``_high``) and ``by_detail`` ({"outcome: detail": count}).
+    runs flattened (``time_to_land_s.median``, ...), the 95% Wilson intervals of the landed and
+    on-deck rates (``landed_rate_low`` / ``_high``, ``on_deck_rate_low`` / ``_high``) and
+    ``by_detail`` ({"outcome: detail": count}).
     ``results`` maps (cell index, seed) to a run's plain result."""
     out: List[Dict[str, Any]] = []
     for ci, cell in enumerate(spec.cells()):
@@ -690,6 +692,9 @@ def summarize_cells(spec: SweepSpec, results: Mapping[Tuple[int, int], Dict[str,
                 row[k] = v
         lo, hi = _wilson(int(s["landed"]), int(s["runs"]))
         row["landed_rate_low"], row["landed_rate_high"] = lo, hi
+        if "on_deck_rate" in s:  # landed or hard (a deck contact above the gear limit)
+            lo, hi = _wilson(int(s["landed"]) + int(s.get("hard", 0)), int(s["runs"]))
+            row["on_deck_rate_low"], row["on_deck_rate_high"] = lo, hi
         row["by_detail"] = by_detail
         out.append(row)
     return out
@@ -783,7 +788,9 @@ def plot_heatmap(summary: List[Dict[str, Any]], x: str, y: str, path: Union[str,
     plt.close(fig)
 
 
-_OUTCOME_COLORS = {"landed": "Greens", "hard": "YlOrBr", "aborted": "Oranges",
+# One colour family per outcome, told apart at a glance ("hard", a deck contact above the
+# landing-gear limit, in blue next to the green of "landed").
+_OUTCOME_COLORS = {"landed": "Greens", "hard": "Blues", "aborted": "Oranges",
                    "missed": "Purples", "timeout": "Greys"}
 
 
@@ -802,7 +809,7 @@ def plot_outcomes(summary: List[Dict[str, Any]], paths: Sequence[str],
     order = sorted(cats, key=lambda k: (list(_OUTCOME_COLORS).index(k.split(":")[0])
                                         if k.split(":")[0] in _OUTCOME_COLORS else 99, -cats[k]))
     colors: Dict[str, Any] = {}
-    for outcome, cmap_name in list(_OUTCOME_COLORS.items()) + [("", "Blues")]:
+    for outcome, cmap_name in list(_OUTCOME_COLORS.items()) + [("", "RdPu")]:
         ks = [k for k in order if k.split(":")[0] == outcome or
               (outcome == "" and k.split(":")[0] not in _OUTCOME_COLORS)]
         cmap = plt.get_cmap(cmap_name)
@@ -898,12 +905,19 @@ class _Progress:
             except ImportError:
                 pass
 
-    def update(self, landed: int, done: int) -> None:
+    @staticmethod
+    def _outcomes(tally: Mapping[str, int], done: int) -> str:
+        text = f"landed {tally.get('LANDED', 0)}/{done}"
+        if tally.get("HARD"):  # deck contacts above the landing-gear limit
+            text += f", on deck {tally.get('LANDED', 0) + tally['HARD']}"
+        return text
+
+    def update(self, tally: Mapping[str, int], done: int) -> None:
         self.n += 1
         if not self.enabled:
             return
         if self.bar is not None:
-            self.bar.set_postfix_str(f"landed {landed}/{done}", refresh=False)
+            self.bar.set_postfix_str(self._outcomes(tally, done), refresh=False)
             self.bar.update(1)
             return
         now = time.perf_counter()
@@ -912,7 +926,7 @@ class _Progress:
             rate = (self.n - self.start_n) / max(1e-9, now - self.t0)
             eta = (self.total - self.n) / rate if rate > 0 else float("inf")
             print(f"sweep: {self.n}/{self.total} runs, {rate:.2f} runs/s, ETA {eta:.0f} s, "
-                  f"landed {landed}/{done}", file=sys.stderr, flush=True)
+                  f"{self._outcomes(tally, done)}", file=sys.stderr, flush=True)
 
     def close(self) -> None:
         if self.bar is not None:
@@ -1015,8 +1029,10 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
         tasks = list(unique.values())
         _write_manifest(folder, spec, backend, table, status="running", build=build)
         bar = _Progress(total, reused, progress and bool(tasks), "sweep")
-        landed = sum(1 for e in done.values() if e["result"].get("outcome") == "LANDED")
-        n_done = len(done)
+        # The progress line counts this grid's runs only (a journal may hold other cells).
+        mine = {(keys[ci], s) for ci in range(len(cells)) for s in spec.seeds} & set(done)
+        tally = collections.Counter(done[k]["result"].get("outcome") for k in mine)
+        n_done = len(mine)
         run_s = run_cpu = 0.0
         ray_init = 0.0
         workers = backend.jobs
@@ -1032,13 +1048,13 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
                         ray_init, workers = session.init_s, session.cpus
                     t0 = time.perf_counter()
                     for i, out in scale.imap_unordered(run_task, items, backend):
-                        landed, n_done = _record(journal, done, keys, tasks[i], out, build,
-                                                 landed, n_done)
+                        n_done = _record(journal, done, keys, tasks[i], out, build, tally,
+                                         n_done)
                         run_s += out["run_s"]
                         run_cpu += out["run_cpu_s"]
                         node = out.get("node", out["host"])
                         nodes[node] = nodes.get(node, 0) + 1
-                        bar.update(landed, n_done)
+                        bar.update(tally, n_done)
                         if on_run:
                             on_run(bar.n, total)
                     elapsed = time.perf_counter() - t0
@@ -1083,8 +1099,8 @@ def run_sweep(spec: SweepSpec, folder: Union[str, Path], backend: scale.Backend 
 
 
 def _record(journal: Journal, done: Dict[Tuple[str, int], Dict[str, Any]], keys: List[str],
-            task: Tuple[int, int], out: Dict[str, Any], build: str, landed: int,
-            n_done: int) -> Tuple[int, int]:
+            task: Tuple[int, int], out: Dict[str, Any], build: str,
+            tally: "collections.Counter[str]", n_done: int) -> int:
     ci, seed = task
     if out["build"] != build:
         raise SweepError(
@@ -1095,7 +1111,8 @@ def _record(journal: Journal, done: Dict[Tuple[str, int], Dict[str, Any]], keys:
              "node": out.get("node", out["host"])}
     journal.append(entry)
     done[(keys[ci], seed)] = entry
-    return landed + (1 if out["result"].get("outcome") == "LANDED" else 0), n_done + 1
+    tally[out["result"].get("outcome")] += 1
+    return n_done + 1
 
 
 def _write_manifest(folder: Path, spec: SweepSpec, backend: scale.Backend, table: Path, *,

@@ -184,6 +184,7 @@ def test_summary_per_cell(small_sweep_reference):
         on_deck = [r for r in rows if r["outcome"] in ("LANDED", "HARD")]
         assert cell["hard"] == len(on_deck) - landed
         assert cell["on_deck_rate"] == pytest.approx(len(on_deck) / len(rows))
+        assert cell["on_deck_rate_low"] <= cell["on_deck_rate"] <= cell["on_deck_rate_high"]
         times = sorted(r["time_to_land_s"] for r in on_deck)  # deck contacts, as deckbench sim
         assert cell["time_to_land_s.n"] == len(times)
         if times:
@@ -343,11 +344,12 @@ def test_without_pyarrow_and_tqdm_csv_and_a_plain_progress_line(tmp_path, capsys
     with pytest.raises(sweep.SweepError, match="needs pyarrow"):
         sweep._table_path(tmp_path, "parquet")
     bar = sweep._Progress(total=2, initial=0, enabled=True, desc="sweep")
-    bar.update(landed=1, done=1)
-    bar.update(landed=1, done=2)
+    bar.update({"LANDED": 1}, done=1)
+    bar.update({"LANDED": 1, "HARD": 1}, done=2)
     bar.close()
     err = capsys.readouterr().err
-    assert "sweep: 1/2 runs" in err and "sweep: 2/2 runs" in err and "landed 1/2" in err
+    assert "sweep: 1/2 runs" in err and "sweep: 2/2 runs" in err
+    assert "landed 1/1\n" in err and "landed 1/2, on deck 2\n" in err
 
 
 # --- deck.scale --------------------------------------------------------------------------------

@@ -130,7 +130,7 @@ def _print_summary(spec, summary: List[Dict[str, Any]]) -> None:
     heads = [p.split(".")[-1] for p in paths]
     cols = [("runs", "runs", 0), ("landed %", "landed_rate", 1), ("95% interval", None, 0)]
     if any("on_deck_rate" in row for row in summary):
-        cols.append(("on deck %", "on_deck_rate", 1))
+        cols += [("on deck %", "on_deck_rate", 1), ("95% interval", None, 0)]
     cols += [("t land med", "time_to_land_s.median", 2), ("p95", "time_to_land_s.p95", 2),
              ("err med m", "touchdown_error_m.median", 3), ("p95", "touchdown_error_m.p95", 3)]
     widths = [max(len(h), 8) for h in heads]
@@ -141,11 +141,15 @@ def _print_summary(spec, summary: List[Dict[str, Any]]) -> None:
     for row in summary:
         vals = [f"{format(row[p], 'g') if isinstance(row[p], float) else row[p]:>{w}}"
                 for p, w in zip(paths, widths)]
+        rate = "landed_rate"
         for title, key, d in cols:
-            if key is None:
-                lo, hi = row.get("landed_rate_low"), row.get("landed_rate_high")
-                vals.append(f"{100 * lo:5.1f}-{100 * hi:5.1f}%" if lo is not None else "-")
-            elif key in ("landed_rate", "on_deck_rate"):
+            if key is None:  # the interval of the rate before it
+                lo, hi = row.get(rate + "_low"), row.get(rate + "_high")
+                vals.append(f"{100 * lo:5.1f}-{100 * hi:5.1f}%" if lo is not None else
+                            f"{'-':>12}")
+                continue
+            rate = key
+            if key in ("landed_rate", "on_deck_rate"):
                 vals.append(f"{100 * row[key]:>10.{d}f}" if key in row else f"{'-':>10}")
             elif key == "runs":
                 vals.append(f"{row.get(key, 0):>10d}")
