@@ -5,6 +5,7 @@
 #
 #   scripts/python_tests.sh              # install + all Python tests
 #   scripts/python_tests.sh -k detector  # extra args go to pytest
+#   scripts/python_tests.sh python/tests/test_sweep.py   # only these test files
 #   DECK_PY_SKIP_NOTEBOOKS=1 scripts/python_tests.sh   # skip the notebook runs
 #   DECK_DATASET_DIR=/data/mbzirc scripts/python_tests.sh
 set -euo pipefail
@@ -42,8 +43,21 @@ echo "== pip install $ROOT (build folder $ROOT/build/py)"
 CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-2}" \
   "$VPY" -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps "$ROOT"
 
+# Test files among the arguments (FILE.py or FILE.py::TEST, relative to where the script was
+# called or to the repository root) run alone; without any, the whole suite runs.
+args=() paths=0
+for a in "$@"; do
+  f=${a%%::*}
+  if [[ $f == *.py ]]; then
+    if [[ $f != /* && -e $f ]]; then a="$PWD/$a"; elif [[ $f != /* && -e $ROOT/$f ]]; then a="$ROOT/$a"; fi
+    paths=1
+  fi
+  args+=("$a")
+done
+((paths)) || args=("$ROOT/python/tests" "${args[@]}")
+
 # Run from outside the source tree so that the installed package is imported, not python/.
 cd "$ROOT/python/tests"
 export DECK_REPO_ROOT="$ROOT"
 echo "== pytest"
-exec "$VPY" -m pytest -c "$ROOT/pyproject.toml" --rootdir "$ROOT" "$ROOT/python/tests" "$@"
+exec "$VPY" -m pytest -c "$ROOT/pyproject.toml" --rootdir "$ROOT" "${args[@]}"
