@@ -40,7 +40,7 @@ endfunction()
 
 deck_fuzzer(detector LIBS deck::detector)
 deck_fuzzer(annotations LIBS deck::io)
-deck_fuzzer(image LIBS deck::io opencv_imgcodecs)
+deck_fuzzer(image LIBS deck::io)
 deck_fuzzer(video LIBS deck::io)
 deck_fuzzer(mavlink LIBS deck::flight deck::autopilot_emulator)
 

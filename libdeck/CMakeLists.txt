@@ -2,10 +2,14 @@
 # sections apart so that modules can grow independently.
 
 # --- core: typed geometry, image views, status (no heavy dependencies) ---------------------
+# The control frames (deck/servo/frames.hpp) are plain geometry shared by the servo, the
+# estimator and the guidance; they live here so that the ViSP-free modules need not link ViSP.
 deck_add_library(core
   SOURCES
     src/core/ellipse.cpp
     src/core/status.cpp
+    src/servo/frames.cpp
+  PRIVATE_DEPS Eigen3::Eigen
 )
 
 # --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------
@@ -27,17 +31,27 @@ deck_add_library(detector
 )
 
 # --- io + eval: dataset readers, image/video loading, matching rule, metrics ---------------
+# JPEG through libjpeg(-turbo) with deck's error manager (decoder warnings named and counted),
+# video through FFmpeg directly (see libdeck/src/io/video_reader.cpp for why not cv::VideoCapture).
+find_package(JPEG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 deck_add_library(io
   SOURCES
     src/io/dataset.cpp
     src/io/image_io.cpp
+    src/io/jpeg_decoder.cpp
+    src/io/video_reader.cpp
     src/io/natural_sort.cpp
     src/io/resize.cpp
+    src/io/results.cpp
     src/eval/matching.cpp
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs JPEG::JPEG PkgConfig::DECK_FFMPEG
 )
+set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES
+  "find_dependency(JPEG)\nfind_dependency(PkgConfig)\npkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)")
 
 # --- synth: deck pattern rendering and synthesized annotated sequences ----------------------
 # (section owned by the synth module)
@@ -81,7 +95,6 @@ set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES "find_dependenc
 find_package(VISP REQUIRED)
 deck_add_library(servo
   SOURCES
-    src/servo/frames.cpp
     src/servo/ibvs.cpp
     src/servo/gimbal.cpp
   PUBLIC_DEPS deck::core
@@ -95,6 +108,27 @@ deck_add_library(mission
     src/mission/lasers.cpp
     src/mission/mission.cpp
   PUBLIC_DEPS deck::core
+)
+
+# --- estimate: deck motion estimator (owned by the control module) --------------------------
+# The ring in a virtual level camera and a fixed-size Kalman filter; Eigen in the public API,
+# no ViSP (usable without the GPL servo).
+deck_add_library(estimate
+  SOURCES
+    src/estimate/level_view.cpp
+    src/estimate/deck_estimator.cpp
+  PUBLIC_DEPS deck::core Eigen3::Eigen
+)
+
+# --- guidance: rendezvous and landing on the deck estimate (owned by the control module) -----
+# The gimbal-independent level-feature servo, the rendezvous/descent guidance and the
+# estimator-driven mission ("ours"), apart from the paper's deck::mission; no ViSP.
+deck_add_library(guidance
+  SOURCES
+    src/guidance/level_servo.cpp
+    src/guidance/rendezvous.cpp
+    src/guidance/landing_mission.cpp
+  PUBLIC_DEPS deck::estimate deck::core Eigen3::Eigen
 )
 
 # --- sim: closed-loop truck pass (owned by the sim module) ----------------------------------
