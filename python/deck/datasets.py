@@ -185,11 +185,11 @@ def evaluate_sequence_dir(path: str) -> SequenceOutcomes:
     """Loads the sequence folder `path` and runs the default DeckDetector on every frame
     (one task of a parallel evaluation: see :func:`merge_evaluations` and
     :func:`deck.scale.map_items`)."""
-    seq, problems = load_sequence(str(path))
+    seq = load_sequence(str(path))
     res = evaluate_sequence(seq)
     return SequenceOutcomes(seq.name, seq.dir, seq.annotated,
                             [f.outcome.to_dict() for f in res.frames],
-                            [str(p) for p in problems])
+                            [str(p) for p in seq.problems])
 
 
 def metrics_json(m: Metrics) -> Dict[str, Any]:

@@ -126,7 +126,10 @@ def assert_eval_json_equal(ours: dict, theirs: dict):
             if k == "latency_ms":
                 continue
             assert k in a, f"{where}: no '{k}'"
-            assert a[k] == pytest.approx(v, rel=1e-12, abs=1e-12), f"{where}.{k}"
+            if v is None:  # a metric without a denominator has no value (null), in both
+                assert a[k] is None, f"{where}.{k}"
+            else:
+                assert a[k] == pytest.approx(v, rel=1e-12, abs=1e-12), f"{where}.{k}"
 
     check(ours["overall"], theirs["overall"], "overall")
     assert set(ours["sequences"]) == set(theirs["sequences"])
