@@ -26,7 +26,9 @@ state machine), :mod:`deck.estimate` (the ring in a virtual level camera, the de
 estimator), :mod:`deck.guidance` (rendezvous guidance, level-feature servo, the estimator-driven
 landing mission), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
 truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation helpers),
-:mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's).
+:mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's),
+:mod:`deck.sweep` (grids of closed-loop runs, the ``deck sweep`` command) and :mod:`deck.scale`
+(local processes or Ray); import the last two explicitly.
 """
 
 from ._deck import (  # noqa: F401
