@@ -4,6 +4,7 @@
 # --- core: typed geometry, image views, status (no heavy dependencies) ---------------------
 deck_add_library(core
   SOURCES
+    src/core/camera_model.cpp
     src/core/ellipse.cpp
     src/core/status.cpp
 )
@@ -27,6 +28,7 @@ deck_add_library(detector
 # --- io + eval: dataset readers, image/video loading, matching rule, metrics ---------------
 deck_add_library(io
   SOURCES
+    src/io/calibration.cpp
     src/io/dataset.cpp
     src/io/image_io.cpp
     src/io/natural_sort.cpp
@@ -34,6 +36,14 @@ deck_add_library(io
     src/eval/metrics.cpp
   PUBLIC_DEPS deck::core opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio
+)
+
+# --- pose: the deck in metres (circle pose from the ring's ellipse, ambiguity, covariance) ---
+deck_add_library(pose
+  SOURCES
+    src/pose/deck_pose.cpp
+  PUBLIC_DEPS deck::core
+  PRIVATE_DEPS Eigen3::Eigen
 )
 
 # --- synth: deck pattern rendering and synthesized annotated sequences ----------------------

@@ -20,6 +20,9 @@ target_compile_definitions(deck_test_support PRIVATE
 
 # --- foundation ----------------------------------------------------------------------------
 deck_test(ellipse LIBS deck::core)
+deck_test(camera_model LIBS deck::core opencv_calib3d)
+deck_test(calibration LIBS deck::io)
+deck_test(deck_pose LIBS deck::pose deck::synth deck::detector Eigen3::Eigen)
 deck_test(natural_sort LIBS deck::io)
 deck_test(dataset LIBS deck::io)
 deck_test(matching LIBS deck::io)
