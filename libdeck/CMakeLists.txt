@@ -7,6 +7,7 @@ deck_add_library(core
     src/core/camera_model.cpp
     src/core/ellipse.cpp
     src/core/status.cpp
+    src/core/undistort_map.cpp
 )
 
 # --- detector: edges -> arcs -> ellipses -> verified deck ----------------------------------

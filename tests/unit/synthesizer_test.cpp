@@ -274,3 +274,125 @@ TEST(WriteSynthSet, RoundTripsThroughTheDatasetReader) {
   }
   fs::remove_all(dir);
 }
+
+namespace {
+
+// A clean set (no noise, blur, lighting or occluders): only geometry.
+ds::SynthParams CleanParams(const deck::CameraModel& cam, std::uint64_t seed, int frames) {
+  ds::SynthParams p;
+  p.seed = seed;
+  p.frames = frames;
+  p.camera = cam;
+  p.negative_probability = 0;
+  p.partial_probability = 0;
+  p.thin_pattern_probability = 0;
+  p.noise_sigma_min = p.noise_sigma_max = 0;
+  p.blur_sigma_max = 0;
+  p.motion_blur_probability = 0;
+  p.glare_probability = 0;
+  p.shadow_probability = 0;
+  p.brightness_min = p.brightness_max = 0;
+  p.contrast_min = p.contrast_max = 1;
+  p.min_ring_radius_px = 25;
+  return p;
+}
+
+deck::CameraModel Lens(deck::DistortionModel m, double f, std::array<double, 4> k) {
+  deck::CameraModel c;
+  c.K = {f, f, 319.5, 179.5, 640, 360};
+  c.model = m;
+  for (int i = 0; i < 4; ++i) c.coeffs[i] = k[i];
+  return c;
+}
+
+}  // namespace
+
+// Through a lens the ring's outer edge lies on the distorted image of the exact circle: along
+// the outline's normal, the half-way level between ring and white is crossed within 0.2 px.
+TEST(Synthesizer, DistortedRingEdgeLiesOnTheDistortedCircle) {
+  for (const deck::CameraModel& cam :
+       {Lens(deck::DistortionModel::kPlumbBob, 560, {-0.3, 0, 0, 0}),
+        Lens(deck::DistortionModel::kEquidistant, 245, {0.0, 0.0, 0.0, 0.0})}) {
+    ds::Synthesizer s(CleanParams(cam, 21, 12));
+    ds::SynthFrame f;
+    int n = 0, good = 0;
+    for (int i = 0; i < 12; ++i) {
+      ASSERT_TRUE(s.Render(i, &f));
+      const ds::FrameTruth& t = f.truth;
+      if (!t.annotated || t.ring_outer.b < 20) continue;
+      const deck::Ellipse& e = t.ring_outer_undistorted;
+      for (int k = 0; k < 48; ++k) {
+        // Outline point and its normal in frame px (distort a short normal segment).
+        const double a = 2 * kPi * k / 48;
+        const auto q = e.PointAt(a), q2 = e.Scaled(1.02).PointAt(a);
+        double u, v, u2, v2;
+        cam.DistortPixel(q[0], q[1], &u, &v);
+        cam.DistortPixel(e.cx + (q2[0] - e.cx), e.cy + (q2[1] - e.cy), &u2, &v2);
+        double nx = u2 - u, ny = v2 - v;
+        const double nl = std::hypot(nx, ny);
+        nx /= nl, ny /= nl;
+        if (u < 6 || v < 6 || u > 633 || v > 353) continue;
+        // Profile from 3 px inside (ring) to 3 px outside (white), 0.05 px steps.
+        auto at = [&](double d) {
+          cv::Mat patch;
+          cv::getRectSubPix(f.image, cv::Size(1, 1),
+                            cv::Point2f(static_cast<float>(u + d * nx), static_cast<float>(v + d * ny)),
+                            patch, CV_32F);
+          return static_cast<double>(patch.at<float>(0, 0));
+        };
+        const double lo = at(-3), hi = at(3), mid = 0.5 * (lo + hi);
+        if (hi - lo < 60) continue;
+        double cross = 99;
+        for (double d = -3; d < 3; d += 0.05)
+          if (at(d) < mid && at(d + 0.05) >= mid) {
+            cross = d + 0.05 * (mid - at(d)) / (at(d + 0.05) - at(d));
+            break;
+          }
+        ++n;
+        if (std::abs(cross) < 0.2) ++good;
+      }
+    }
+    EXPECT_GT(n, 100) << deck::DistortionModelName(cam.model);
+    EXPECT_GT(good, 0.97 * n) << deck::DistortionModelName(cam.model);
+  }
+}
+
+// One seed, the same 3D scenes with and without the lens; the pose truth agrees with H.
+TEST(Synthesizer, SameScenesWithAndWithoutDistortion) {
+  const deck::CameraModel cam = Lens(deck::DistortionModel::kPlumbBob, 560, {-0.3, 0, 0, 0});
+  ds::SynthParams p = CleanParams(cam, 4, 10);
+  ds::SynthParams q = p;
+  q.apply_distortion = false;
+  ds::Synthesizer a(p), b(q);
+  ds::SynthFrame fa, fb;
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(a.Render(i, &fa));
+    ASSERT_TRUE(b.Render(i, &fb));
+    ASSERT_EQ(fa.truth.annotated, fb.truth.annotated);
+    if (!fa.truth.annotated) continue;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_DOUBLE_EQ(fa.truth.p_cam_deck_m[j], fb.truth.p_cam_deck_m[j]);
+      EXPECT_DOUBLE_EQ(fa.truth.n_cam_deck[j], fb.truth.n_cam_deck[j]);
+    }
+    EXPECT_DOUBLE_EQ(fa.truth.ring_outer_undistorted.cx, fb.truth.ring_outer_undistorted.cx);
+    // Without the lens the frame's ellipse is the undistorted one.
+    EXPECT_DOUBLE_EQ(fb.truth.ring_outer.cx, fb.truth.ring_outer_undistorted.cx);
+    // Barrel distortion pulls the ring towards the principal point.
+    const double ru = std::hypot(fa.truth.ring_outer_undistorted.cx - 319.5,
+                                 fa.truth.ring_outer_undistorted.cy - 179.5);
+    const double rd = std::hypot(fa.truth.ring_outer.cx - 319.5, fa.truth.ring_outer.cy - 179.5);
+    EXPECT_LE(rd, ru + 1e-9);
+    // The deck centre projects through K onto the undistorted deck-centre image.
+    const auto& P = fb.truth.p_cam_deck_m;
+    EXPECT_NEAR(cam.K.fx * P[0] / P[2] + cam.K.cx, fb.truth.center_x_px, 1e-6);
+    EXPECT_NEAR(cam.K.fy * P[1] / P[2] + cam.K.cy, fb.truth.center_y_px, 1e-6);
+    EXPECT_LT(fb.truth.n_cam_deck[0] * P[0] + fb.truth.n_cam_deck[1] * P[1] +
+                  fb.truth.n_cam_deck[2] * P[2],
+              0.0);
+  }
+  ds::SynthParams bad = p;
+  bad.width = 800;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("camera"), std::string::npos) << why;
+}

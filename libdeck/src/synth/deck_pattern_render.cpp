@@ -159,15 +159,148 @@ Homography HomographyFromPose(double fx, double fy, double cx, double cy,
           t[2]};
 }
 
+namespace {
+
+double Level(const DeckShading& sh, DeckPaint p, double X, double Y, double csq) {
+  switch (p) {
+    case DeckPaint::kWhite:
+      return sh.white_level;
+    case DeckPaint::kBlack:
+      return sh.black_level;
+    case DeckPaint::kBorder:
+      return sh.border_level;
+    case DeckPaint::kMarker:
+      return sh.center_marker ? sh.center_marker(X / csq + 0.5, Y / csq + 0.5) : sh.marker_level;
+    case DeckPaint::kNone:
+      break;
+  }
+  return 0.0;
+}
+
+// The deck through a lens: each pixel sample of the original frame is undistorted through the
+// table, then mapped to the deck plane by Hi. Adaptive like the pinhole path: a pixel whose
+// footprint stays clear of every pattern edge takes one sample.
+bool RenderDistorted(const DeckPatternSpec& spec, const Homography& Hi, const Homography& H,
+                     const DeckShading& shading, const deck::UndistortMap& map, cv::Mat* image,
+                     cv::Mat* coverage) {
+  const int W = image->cols, Ht = image->rows;
+  const deck::CameraModel& cam = map.camera();
+  // Region: the distorted image of the outer square's outline, sampled densely (straight
+  // edges bow under distortion); the whole frame when part of it is behind the camera.
+  const double hs = spec.OuterHalfSide();
+  int x0 = 0, y0 = 0, x1 = W - 1, y1 = Ht - 1;
+  {
+    double minu = 1e300, minv = 1e300, maxu = -1e300, maxv = -1e300;
+    bool all_front = true;
+    const double cs[4][2] = {{-hs, -hs}, {hs, -hs}, {hs, hs}, {-hs, hs}};
+    for (int k = 0; k < 4 && all_front; ++k) {
+      for (int i = 0; i < 64; ++i) {
+        const double t = i / 64.0;
+        const double X = cs[k][0] + t * (cs[(k + 1) % 4][0] - cs[k][0]);
+        const double Y = cs[k][1] + t * (cs[(k + 1) % 4][1] - cs[k][1]);
+        double uu, vu, u, v;
+        if (!ProjectPoint(H, X, Y, &uu, &vu)) {
+          all_front = false;
+          break;
+        }
+        cam.DistortPixel(uu, vu, &u, &v);
+        minu = std::min(minu, u), maxu = std::max(maxu, u);
+        minv = std::min(minv, v), maxv = std::max(maxv, v);
+      }
+    }
+    if (all_front) {
+      if (maxu < -1 || maxv < -1 || minu > W || minv > Ht) return true;  // out of view
+      x0 = std::max(0, static_cast<int>(std::floor(minu)) - 2);
+      y0 = std::max(0, static_cast<int>(std::floor(minv)) - 2);
+      x1 = std::min(W - 1, static_cast<int>(std::ceil(maxu)) + 2);
+      y1 = std::min(Ht - 1, static_cast<int>(std::ceil(maxv)) + 2);
+    }
+  }
+  const int ss = shading.supersample;
+  const double inv_n = 1.0 / (ss * ss);
+  std::vector<double> offs(ss);
+  for (int i = 0; i < ss; ++i) offs[i] = (i + 0.5) / ss - 0.5;
+  const double csq = spec.center_square_side_m;
+  const bool is8u = image->type() == CV_8UC1;
+  const double cos_a = std::cos(spec.cross_angle_rad), sin_a = std::sin(spec.cross_angle_rad);
+  auto to_deck = [&Hi](double uu, double vu, double* X, double* Y) {
+    const double w = Hi[6] * uu + Hi[7] * vu + Hi[8];
+    if (!(w > 0)) return false;
+    *X = (Hi[0] * uu + Hi[1] * vu + Hi[2]) / w;
+    *Y = (Hi[3] * uu + Hi[4] * vu + Hi[5]) / w;
+    return true;
+  };
+  for (int y = y0; y <= y1; ++y) {
+    std::uint8_t* row8 = is8u ? image->ptr<std::uint8_t>(y) : nullptr;
+    float* rowf = is8u ? nullptr : image->ptr<float>(y);
+    std::uint8_t* cov = coverage ? coverage->ptr<std::uint8_t>(y) : nullptr;
+    for (int x = x0; x <= x1; ++x) {
+      if (shading.adaptive) {
+        // Deck points under the pixel's corners bound its footprint.
+        double X, Y, uu, vu;
+        bool ok = map.Map(x, y, &uu, &vu) && to_deck(uu, vu, &X, &Y);
+        double reach = 0;
+        for (int k = 0; k < 4 && ok; ++k) {
+          double cu, cv2, cX, cY;
+          ok = map.Map(x + ((k & 1) ? 0.5 : -0.5), y + ((k & 2) ? 0.5 : -0.5), &cu, &cv2) &&
+               to_deck(cu, cv2, &cX, &cY);
+          if (ok) reach = std::max(reach, std::hypot(cX - X, cY - Y));
+        }
+        if (ok && EdgeClearance(spec, cos_a, sin_a, X, Y) > 1.25 * reach) {
+          const DeckPaint p = PaintAt(spec, X, Y);
+          if (p == DeckPaint::kNone) continue;
+          if (p != DeckPaint::kMarker || !shading.center_marker) {
+            const double val = (Level(shading, p, X, Y, csq) * (ss * ss)) * inv_n;
+            if (is8u)
+              row8[x] = cv::saturate_cast<std::uint8_t>(val);
+            else
+              rowf[x] = static_cast<float>(val);
+            if (cov) cov[x] = 255;
+            continue;
+          }
+        }
+      }
+      int hits = 0;
+      double sum = 0;
+      for (int j = 0; j < ss; ++j) {
+        for (int i = 0; i < ss; ++i) {
+          double uu, vu, X, Y;
+          if (!map.Map(x + offs[i], y + offs[j], &uu, &vu) || !to_deck(uu, vu, &X, &Y)) continue;
+          const DeckPaint p = PaintAt(spec, X, Y);
+          if (p == DeckPaint::kNone) continue;
+          sum += Level(shading, p, X, Y, csq);
+          ++hits;
+        }
+      }
+      if (hits == 0) continue;
+      const double bg = is8u ? row8[x] : rowf[x];
+      const double val = (sum + (ss * ss - hits) * bg) * inv_n;
+      if (is8u)
+        row8[x] = cv::saturate_cast<std::uint8_t>(val);
+      else
+        rowf[x] = static_cast<float>(val);
+      if (cov) cov[x] = cv::saturate_cast<std::uint8_t>(255.0 * hits * inv_n);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool RenderDeck(const DeckPatternSpec& spec, const Homography& H, const DeckShading& shading,
-                cv::Mat* image, cv::Mat* coverage) {
+                cv::Mat* image, cv::Mat* coverage, const deck::UndistortMap* distortion) {
   if (image == nullptr || image->empty()) return false;
   if (image->type() != CV_8UC1 && image->type() != CV_32FC1) return false;
   if (!spec.IsValid(nullptr) || !shading.IsValid(nullptr)) return false;
+  if (distortion && (distortion->empty() || distortion->camera().K.width != image->cols ||
+                     distortion->camera().K.height != image->rows))
+    return false;
+  if (distortion && !distortion->camera().HasDistortion()) distortion = nullptr;
   Homography Hi;
   if (!Invert3(H, &Hi)) return false;
   const int W = image->cols, Ht = image->rows;
   if (coverage) coverage->create(Ht, W, CV_8UC1), coverage->setTo(0);
+  if (distortion) return RenderDistorted(spec, Hi, H, shading, *distortion, image, coverage);
 
   // Pixel region to visit: the projected outer square when it is wholly in front.
   const double hs = spec.OuterHalfSide();

@@ -207,11 +207,13 @@ void DrawGround(Rng& rng, int W, int H, cv::Mat* out) {
 // ---- camera geometry --------------------------------------------------------------------------
 
 struct Pinhole {
-  double f, cx, cy;
+  double fx, fy, cx, cy;
 };
+bool HasCamera(const SynthParams& p) { return p.camera.K.width > 0; }
 Pinhole MakePinhole(const SynthParams& p) {
+  if (HasCamera(p)) return {p.camera.K.fx, p.camera.K.fy, p.camera.K.cx, p.camera.K.cy};
   const double f = 0.5 * p.width / std::tan(0.5 * p.hfov_deg * kDeg);
-  return {f, 0.5 * (p.width - 1), 0.5 * (p.height - 1)};
+  return {f, f, 0.5 * (p.width - 1), 0.5 * (p.height - 1)};
 }
 
 // A random view of the deck, wholly inside the image or cut by the border.
@@ -232,8 +234,8 @@ bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, 
       u = rng.Uniform(r_px, W - 1 - r_px);
       v = rng.Uniform(r_px, Hh - 1 - r_px);
     }
-    const Vec3 ray = Normalized({(u - k.cx) / k.f, (v - k.cy) / k.f, 1.0});
-    const double d = k.f * radius_m / r_px;
+    const Vec3 ray = Normalized({(u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0});
+    const double d = k.fx * radius_m / r_px;
     const Vec3 P = Lin(d, ray, 0, ray);
     const Vec3 n0 = {-ray[0], -ray[1], -ray[2]};
     const Vec3 a1 = Normalized(Cross(ray, {0, 1, 0}));
@@ -243,7 +245,7 @@ bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, 
     const Vec3 b2 = Cross(n, axis);
     const Vec3 e1 = Lin(std::cos(psi), axis, std::sin(psi), b2);
     const Vec3 e2 = Cross(n, e1);
-    const Homography h = HomographyFromPose(k.f, k.f, k.cx, k.cy, e1, e2, P);
+    const Homography h = HomographyFromPose(k.fx, k.fy, k.cx, k.cy, e1, e2, P);
     Ellipse e;
     if (!ProjectCircle(h, radius_m, &e)) continue;
     if (e.b < 3.0) continue;
@@ -262,17 +264,30 @@ bool SampleView(Rng& rng, const SynthParams& p, double radius_m, bool want_cut, 
   return false;
 }
 
-// Fills the projection of a deck-plane rectangle (a vehicle roof) when wholly in front.
-void FillPlaneRect(const Homography& H, double hx, double hy, double level, cv::Mat* img) {
+// Fills the projection of a deck-plane rectangle (a vehicle roof) when wholly in front; through
+// a lens its edges are sampled and distorted (they bow).
+void FillPlaneRect(const Homography& H, double hx, double hy, double level, cv::Mat* img,
+                   const deck::UndistortMap* lens) {
   std::vector<cv::Point> pts;
   const double cs[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-  for (const auto& c : cs) {
-    double u, v;
-    if (!ProjectPoint(H, c[0], c[1], &u, &v)) return;
-    if (std::abs(u) > 1e5 || std::abs(v) > 1e5) return;
-    pts.emplace_back(cvRound(u * 16), cvRound(v * 16));
+  const int per_edge = lens ? 32 : 1;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < per_edge; ++i) {
+      const double t = static_cast<double>(i) / per_edge;
+      const double X = cs[k][0] + t * (cs[(k + 1) % 4][0] - cs[k][0]);
+      const double Y = cs[k][1] + t * (cs[(k + 1) % 4][1] - cs[k][1]);
+      double u, v;
+      if (!ProjectPoint(H, X, Y, &u, &v)) return;
+      if (lens) lens->camera().DistortPixel(u, v, &u, &v);
+      if (std::abs(u) > 1e5 || std::abs(v) > 1e5) return;
+      pts.emplace_back(cvRound(u * 16), cvRound(v * 16));
+    }
   }
-  cv::fillConvexPoly(*img, pts, cv::Scalar(level), cv::LINE_AA, 4);
+  if (lens)
+    cv::fillPoly(*img, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(level), cv::LINE_AA,
+                 4);
+  else
+    cv::fillConvexPoly(*img, pts, cv::Scalar(level), cv::LINE_AA, 4);
 }
 
 struct DeckLook {
@@ -388,17 +403,53 @@ void Degrade(Rng& rng, Rng& noise_rng, const SynthParams& p, cv::Mat* f, cv::Mat
     }
 }
 
+// The least-squares ellipse through the distorted image of an undistorted ellipse.
+bool DistortedEllipse(const deck::CameraModel& cam, const Ellipse& e, Ellipse* out) {
+  const int n = 720;
+  std::vector<cv::Point2d> pts(n);
+  double mx = 0, my = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto q = e.PointAt(2 * kPi * i / n);
+    cam.DistortPixel(q[0], q[1], &pts[i].x, &pts[i].y);
+    mx += pts[i].x / n;
+    my += pts[i].y / n;
+  }
+  std::vector<cv::Point2f> rel(n);
+  for (int i = 0; i < n; ++i)
+    rel[i] = cv::Point2f(static_cast<float>(pts[i].x - mx), static_cast<float>(pts[i].y - my));
+  const cv::RotatedRect r = cv::fitEllipseDirect(rel);
+  AnnotatedEllipse a{r.center.x + mx, r.center.y + my, r.size.width, r.size.height, r.angle};
+  *out = deck::FromAnnotation(a).Canonical();
+  return out->IsValid();
+}
+
 void FillTruth(const SynthParams& p, const Homography& H, double radius_m, double distance_m,
-               bool thin, FrameTruth* t) {
+               bool thin, const deck::UndistortMap* lens, FrameTruth* t) {
   t->H_img_deck = H;
   t->thin_pattern = thin;
   t->distance_m = distance_m;
   t->center_valid = ProjectPoint(H, 0, 0, &t->center_x_px, &t->center_y_px);
-  t->annotated = ProjectCircle(H, radius_m, &t->ring_outer);
+  if (t->center_valid && lens)
+    lens->camera().DistortPixel(t->center_x_px, t->center_y_px, &t->center_x_px, &t->center_y_px);
+  t->annotated = ProjectCircle(H, radius_m, &t->ring_outer_undistorted);
+  t->ring_outer = t->ring_outer_undistorted;
+  if (t->annotated && lens)
+    t->annotated = DistortedEllipse(lens->camera(), t->ring_outer_undistorted, &t->ring_outer);
   if (t->annotated) {
     t->annotation = deck::ToAnnotation(t->ring_outer);
     t->border_cut = !InsideImage(t->ring_outer, p.width, p.height);
   }
+  // Pose: H = K [r1 r2 t], so K^-1 H gives the deck axes and centre in the camera frame.
+  const Pinhole k = MakePinhole(p);
+  auto col = [&](int c) {
+    const double x = H[c], y = H[3 + c], z = H[6 + c];
+    return Vec3{(x - k.cx * z) / k.fx, (y - k.cy * z) / k.fy, z};
+  };
+  const Vec3 r1 = col(0), r2 = col(1), tr = col(2);
+  Vec3 n = Normalized(Cross(r1, r2));
+  if (n[0] * tr[0] + n[1] * tr[1] + n[2] * tr[2] > 0) n = {-n[0], -n[1], -n[2]};
+  t->p_cam_deck_m = tr;
+  t->n_cam_deck = n;
 }
 
 }  // namespace
@@ -424,6 +475,14 @@ bool SynthParams::IsValid(std::string* why) const {
   if (width < 64 || width > 4096) return Fail(why, "width must be in [64, 4096]");
   if (height < 64 || height > 4096) return Fail(why, "height must be in [64, 4096]");
   if (!(hfov_deg > 10 && hfov_deg < 150)) return Fail(why, "hfov_deg must be in (10, 150)");
+  if (camera.K.width > 0) {
+    std::string cw;
+    if (!camera.IsValid(&cw)) return Fail(why, "camera: " + cw);
+    if (camera.K.width != width || camera.K.height != height)
+      return Fail(why, "camera: its frame size " + std::to_string(camera.K.width) + "x" +
+                           std::to_string(camera.K.height) + " differs from width x height " +
+                           std::to_string(width) + "x" + std::to_string(height));
+  }
   if (!prob(negative_probability, "negative_probability") ||
       !prob(border_cut_probability, "border_cut_probability") ||
       !prob(partial_probability, "partial_probability") ||
@@ -457,6 +516,8 @@ bool SynthParams::IsValid(std::string* why) const {
 
 Synthesizer::Synthesizer(const SynthParams& params) : params_(params) {
   valid_ = params_.IsValid(nullptr);
+  if (valid_ && HasCamera(params_) && params_.apply_distortion && params_.camera.HasDistortion())
+    valid_ = lens_.Build(params_.camera, nullptr);
 }
 
 bool Synthesizer::Render(int index, SynthFrame* out) {
@@ -470,6 +531,7 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
   out->occlusion_mask.setTo(0);
   Rng rng(Mix(p.seed, static_cast<std::uint64_t>(index)));
   cv::Mat& img = work_;
+  const deck::UndistortMap* lens = lens_.empty() ? nullptr : &lens_;
 
   if (!p.close_range) {
     DrawGround(rng, W, H, &img);
@@ -482,11 +544,14 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
       Ellipse ring;
       double dist = 0;
       if (SampleView(rng, p, look.spec.ring_outer_radius_m, cut, &Hd, &ring, &dist)) {
-        if (look.roof) FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img);
-        RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage);
-        FillTruth(p, Hd, look.spec.ring_outer_radius_m, dist, look.thin, &out->truth);
+        if (look.roof)
+          FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img, lens);
+        RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage, lens);
+        FillTruth(p, Hd, look.spec.ring_outer_radius_m, dist, look.thin, lens, &out->truth);
         out->truth.has_target = cv::countNonZero(out->deck_coverage) > 0;
-        if (partial) DrawOccluders(rng, ring, &img, &out->occlusion_mask);
+        if (partial)
+          DrawOccluders(rng, out->truth.annotated ? out->truth.ring_outer : ring, &img,
+                        &out->occlusion_mask);
       }
     }
   } else {
@@ -528,20 +593,35 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
     auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
     const Vec3 t = {-dot(cx, C), -dot(cy, C), -dot(cz, C)};
     const Pinhole k = MakePinhole(p);
-    const Homography Hd = HomographyFromPose(k.f, k.f, k.cx, k.cy, r1, r2, t);
+    const Homography Hd = HomographyFromPose(k.fx, k.fy, k.cx, k.cy, r1, r2, t);
     // Ground plane z = -deck_height, textured: texture px (i, j) -> ground metres.
     const Vec3 r3 = {cx[2], cy[2], cz[2]};
     const Vec3 tg = Lin(1.0, t, -c.deck_height_m, r3);
-    const Homography Hg = HomographyFromPose(k.f, k.f, k.cx, k.cy, r1, r2, tg);
+    const Homography Hg = HomographyFromPose(k.fx, k.fy, k.cx, k.cy, r1, r2, tg);
     const double half = 0.5 * kTex * kTexM;
     cv::Matx33d A(kTexM, 0, -half, 0, kTexM, -half, 0, 0, 1);
     cv::Matx33d G(Hg[0], Hg[1], Hg[2], Hg[3], Hg[4], Hg[5], Hg[6], Hg[7], Hg[8]);
-    cv::warpPerspective(ground_texture_, img, cv::Mat(G * A), cv::Size(W, H), cv::INTER_LINEAR,
-                        cv::BORDER_REFLECT);
-    if (look.roof) FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img);
-    RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage);
+    if (!lens) {
+      cv::warpPerspective(ground_texture_, img, cv::Mat(G * A), cv::Size(W, H), cv::INTER_LINEAR,
+                          cv::BORDER_REFLECT);
+    } else {
+      // Through the lens: frame px -> undistorted px -> texture px.
+      const cv::Matx33d Ti = (G * A).inv();
+      cv::Mat mx(H, W, CV_32FC1), my(H, W, CV_32FC1);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          double uu = x, vu = y;
+          lens->Map(x, y, &uu, &vu);
+          const cv::Vec3d q = Ti * cv::Vec3d(uu, vu, 1.0);
+          mx.at<float>(y, x) = static_cast<float>(q[0] / q[2]);
+          my.at<float>(y, x) = static_cast<float>(q[1] / q[2]);
+        }
+      cv::remap(ground_texture_, img, mx, my, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    }
+    if (look.roof) FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img, lens);
+    RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage, lens);
     FillTruth(p, Hd, look.spec.ring_outer_radius_m,
-              std::sqrt(C[0] * C[0] + C[1] * C[1] + C[2] * C[2]), look.thin, &out->truth);
+              std::sqrt(C[0] * C[0] + C[1] * C[1] + C[2] * C[2]), look.thin, lens, &out->truth);
     out->truth.has_target = cv::countNonZero(out->deck_coverage) > 0;
   }
 
@@ -575,9 +655,13 @@ deck::Status WriteSynthSet(const SynthParams& params, const std::string& dir, in
                                (ec ? ": " + ec.message() : ""));
   const std::string gt_path = (fs::path(dir) / "ground_truth.txt").string();
   const std::string dc_path = (fs::path(dir) / "deck_centers.txt").string();
-  std::ofstream gt(gt_path), dc(dc_path);
+  const std::string dp_path = (fs::path(dir) / "deck_pose.txt").string();
+  std::ofstream gt(gt_path), dc(dc_path), dp(dp_path);
   if (!gt) return deck::Status::Error("cannot write " + gt_path);
   if (!dc) return deck::Status::Error("cannot write " + dc_path);
+  if (!dp) return deck::Status::Error("cannot write " + dp_path);
+  dp << "Filename\tHasTarget\tUndistCenterX\tUndistCenterY\tUndistWidth\tUndistHeight\t"
+        "UndistAngle\tX_m\tY_m\tZ_m\tNX\tNY\tNZ\n";
   gt << "Filename\tHasTarget\tTargetCenterX\tTargetCenterY\tTargetWidth\tTargetHeight\tTargetAngle"
         "\n";
   dc << "Filename\tHasTarget\tDeckCenterX\tDeckCenterY\tBorderCut\tOccluded\tThinPattern\t"
@@ -626,11 +710,25 @@ deck::Status WriteSynthSet(const SynthParams& params, const std::string& dir, in
       dc << buf;
     }
     dc << '\n';
+    if (t.has_target && t.annotated) {
+      const deck::AnnotatedEllipse u = deck::ToAnnotation(t.ring_outer_undistorted);
+      std::snprintf(buf, sizeof(buf),
+                    "%s\t1\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.6f\t%.6f\t%.6f\t%.7f\t%.7f\t%.7f\n",
+                    name, u.cx, u.cy, u.width, u.height, u.angle_deg, t.p_cam_deck_m[0],
+                    t.p_cam_deck_m[1], t.p_cam_deck_m[2], t.n_cam_deck[0], t.n_cam_deck[1],
+                    t.n_cam_deck[2]);
+    } else {
+      std::snprintf(buf, sizeof(buf), "%s\t%d\t-1\t-1\t-1\t-1\t-1\t0\t0\t0\t0\t0\t0\n", name,
+                    t.has_target ? 1 : 0);
+    }
+    dp << buf;
   }
   gt.flush();
   dc.flush();
+  dp.flush();
   if (!gt) return deck::Status::Error("cannot write " + gt_path);
   if (!dc) return deck::Status::Error("cannot write " + dc_path);
+  if (!dp) return deck::Status::Error("cannot write " + dp_path);
   if (positives) *positives = npos;
   if (border_cut) *border_cut = ncut;
   return deck::Status::Ok();

@@ -28,6 +28,7 @@
 #include <opencv2/core.hpp>
 
 #include "deck/core/ellipse.hpp"
+#include "deck/core/undistort_map.hpp"
 
 namespace deck::synth {
 
@@ -104,8 +105,14 @@ DeckPaint PaintAt(const DeckPatternSpec& spec, double x_m, double y_m);
 /// null it receives a CV_8UC1 image of the same size with the covered fraction 0..255.
 /// Returns false (image untouched) on an invalid spec/shading, an unsupported image type or a
 /// singular H.
+///
+/// With `distortion` (a table built for a camera of the image's size), `H_img_deck` maps to
+/// *undistorted* pixels and the image is the camera's original (distorted) frame: every
+/// sample is first undistorted through the table, so the ring's edges land exactly where the
+/// lens puts them.
 bool RenderDeck(const DeckPatternSpec& spec, const Homography& H_img_deck,
-                const DeckShading& shading, cv::Mat* image, cv::Mat* coverage = nullptr);
+                const DeckShading& shading, cv::Mat* image, cv::Mat* coverage = nullptr,
+                const deck::UndistortMap* distortion = nullptr);
 
 /// Renders the flat deck (square plus band) into a size_px x size_px CV_8UC1 canvas whose
 /// edges are the deck's outer edges; `background` fills nothing here but is used for the

@@ -24,13 +24,16 @@
 /// \endcode
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
 #include <opencv2/core.hpp>
 
+#include "deck/core/camera_model.hpp"
 #include "deck/core/ellipse.hpp"
 #include "deck/core/status.hpp"
+#include "deck/core/undistort_map.hpp"
 #include "deck/synth/deck_pattern_render.hpp"
 
 namespace deck::synth {
@@ -53,7 +56,16 @@ struct SynthParams {
   int frames = 100;        ///< frames per set (or per sequence), >= 1
   int width = 640;         ///< image width, px, [64, 4096]
   int height = 360;        ///< image height, px, [64, 4096]
-  double hfov_deg = 80.0;  ///< horizontal field of view, deg, (10, 150)
+  double hfov_deg = 80.0;  ///< horizontal field of view, deg, (10, 150); unused with `camera`
+
+  /// Optional camera with lens distortion. When `camera.K.width > 0` its intrinsics replace
+  /// hfov_deg (its frame size must equal width x height) and, with `apply_distortion`, frames
+  /// are rendered through its distortion model: the original (distorted) frame the lens
+  /// delivers. Views are drawn in the pinhole image of its K, so one seed gives the same 3D
+  /// scenes with and without distortion (`apply_distortion = false`): the undistorted render
+  /// of the same scenes.
+  deck::CameraModel camera;
+  bool apply_distortion = true;
 
   // --- what is in view (independent mode) ---
   double negative_probability = 0.2;      ///< frames without the deck, [0, 1]
@@ -90,15 +102,25 @@ struct SynthParams {
 struct FrameTruth {
   bool has_target = false;   ///< the deck is (at least partly) in view
   bool annotated = false;    ///< the ring image is a real ellipse (else write -1 like the files)
-  deck::Ellipse ring_outer;  ///< image of the ring's outer edge, px
+  /// Image of the ring's outer edge in the frame's pixels. Through a distorting lens the ring's
+  /// image is not an ellipse: this is then the least-squares ellipse through the distorted
+  /// outline (what an annotator draws on the frame, and what the detector reports as
+  /// `DeckDetection::ellipse`).
+  deck::Ellipse ring_outer;
   deck::AnnotatedEllipse annotation;        ///< same, annotation convention (W <= H, degrees)
+  /// The exact ellipse in undistorted px (the pinhole image of the camera's K); equal to
+  /// ring_outer without distortion.
+  deck::Ellipse ring_outer_undistorted;
   bool center_valid = false;                ///< the deck centre is in front of the camera
-  double center_x_px = 0, center_y_px = 0;  ///< image of the deck centre, H (0,0,1)
+  double center_x_px = 0, center_y_px = 0;  ///< image of the deck centre (frame px)
+  /// The deck in the camera frame (x right, y down, z forward, m): centre and unit normal of
+  /// the deck plane pointing towards the camera.
+  std::array<double, 3> p_cam_deck_m{}, n_cam_deck{};
   bool border_cut = false;                  ///< the ring ellipse is not wholly inside the image
   bool occluded = false;      ///< an occluder, shadow or glare covers part of the deck
   bool thin_pattern = false;  ///< drawn with DeckPatternSpec::Thin()
   double distance_m = 0;      ///< camera to deck centre, m
-  Homography H_img_deck{};    ///< deck metres -> pixels
+  Homography H_img_deck{};    ///< deck metres -> pixels (undistorted px with a lens)
 };
 
 /// One rendered frame; buffers are reused across calls.
@@ -121,12 +143,15 @@ class Synthesizer {
  private:
   SynthParams params_;
   bool valid_ = false;
+  deck::UndistortMap lens_;  // built when frames are rendered through a distortion
   cv::Mat work_, layer_, ground_texture_;
 };
 
 /// Renders params.frames frames into `dir` (created if needed): frameNNNN.jpg (three identical
 /// channels, like the real files), ground_truth.txt (the 7 standard columns, 3 decimals) and
-/// deck_centers.txt (deck-centre image, flags, distance and H per frame). `positives` and
+/// deck_centers.txt (deck-centre image, flags, distance and H per frame) and deck_pose.txt
+/// (the undistorted ring ellipse in the annotation convention and the deck's pose in the camera
+/// frame: x_m y_m z_m, normal nx ny nz). `positives` and
 /// `border_cut` (optional) receive counts. Errors name the path that failed.
 deck::Status WriteSynthSet(const SynthParams& params, const std::string& dir,
                            int* positives = nullptr, int* border_cut = nullptr);
