@@ -9,7 +9,7 @@ add_executable(deckbench
   deckbench/cmd_synth.cpp
   deckbench/cmd_sim.cpp
 )
-target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth CLI11::CLI11
+target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth deck::pose CLI11::CLI11
                       nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
                       opencv_videoio Threads::Threads)
 # --track in deckbench eval (tracker module)

@@ -32,7 +32,8 @@ class Calibration : public ::testing::Test {
   std::string OpenCvSample(const std::string& name, const cv::Mat& D, bool fisheye = false) {
     const std::string p = (dir_ / name).string();
     cv::FileStorage f(p, cv::FileStorage::WRITE);
-    f << "calibration_time" << "Tue Dec 15 2026";
+    f << "calibration_time"
+      << "Tue Dec 15 2026";
     f << "nr_of_frames" << 25 << "image_width" << 640 << "image_height" << 360;
     f << "board_width" << 9 << "board_height" << 6 << "square_size" << 0.025;
     f << "flags" << 0;
@@ -186,8 +187,8 @@ TEST_F(Calibration, ErrorsNameTheFileAndTheField) {
 TEST(CameraInfo, MessageFieldsAndErrors) {
   deck::CameraModel c;
   const std::vector<double> K = {400, 0, 320, 0, 400, 180, 0, 0, 1};
-  ASSERT_TRUE(deck::CameraModelFromCameraInfo(640, 360, "equidistant", K,
-                                              {0.01, 0.0, 0.0, 0.0}, "bag:/cam/info", &c)
+  ASSERT_TRUE(deck::CameraModelFromCameraInfo(640, 360, "equidistant", K, {0.01, 0.0, 0.0, 0.0},
+                                              "bag:/cam/info", &c)
                   .ok());
   EXPECT_EQ(c.model, deck::DistortionModel::kEquidistant);
   deck::Status s =

@@ -61,8 +61,8 @@ TEST(CameraModel, MatchesOpenCvProjection) {
     const std::vector<cv::Point2d> ref = OpenCvProject(c.cam, pts);
     for (size_t i = 0; i < pts.size(); ++i) {
       double u, v;
-      c.cam.DistortPixel(c.cam.K.fx * pts[i].x + c.cam.K.cx, c.cam.K.fy * pts[i].y + c.cam.K.cy,
-                         &u, &v);
+      c.cam.DistortPixel(c.cam.K.fx * pts[i].x + c.cam.K.cx, c.cam.K.fy * pts[i].y + c.cam.K.cy, &u,
+                         &v);
       ASSERT_NEAR(u, ref[i].x, 1e-6) << deck::DistortionModelName(c.cam.model) << " pt " << i;
       ASSERT_NEAR(v, ref[i].y, 1e-6) << deck::DistortionModelName(c.cam.model) << " pt " << i;
     }

@@ -58,8 +58,8 @@ TEST(CirclePose, TruthIsOneOfTheTwoSolutions) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(0, 1);
   for (int i = 0; i < 200; ++i) {
-    const View w = MakeView(kK, 60 + 520 * U(rng), 40 + 280 * U(rng), 2 + 6 * U(rng),
-                            70 * U(rng), 360 * U(rng), 6.28 * U(rng));
+    const View w = MakeView(kK, 60 + 520 * U(rng), 40 + 280 * U(rng), 2 + 6 * U(rng), 70 * U(rng),
+                            360 * U(rng), 6.28 * U(rng));
     deck::Ellipse e;
     ASSERT_TRUE(ds::ProjectCircle(w.H, 0.525, &e));
     deck::CirclePoseSolution s[2];
@@ -115,17 +115,16 @@ TEST(DeckPose, GravityResolvesALevelDeckWithoutTheImage) {
   const Eigen::Vector3d t(0.4, 0.3, 5.0);
   Eigen::Vector3d e1 = n.cross(Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d e2 = (-n).cross(e1);
-  const ds::Homography H = ds::HomographyFromPose(kK.fx, kK.fy, kK.cx, kK.cy,
-                                                  {e1.x(), e1.y(), e1.z()},
-                                                  {e2.x(), e2.y(), e2.z()}, {t.x(), t.y(), t.z()});
+  const ds::Homography H =
+      ds::HomographyFromPose(kK.fx, kK.fy, kK.cx, kK.cy, {e1.x(), e1.y(), e1.z()},
+                             {e2.x(), e2.y(), e2.z()}, {t.x(), t.y(), t.z()});
   deck::Ellipse e;
   ASSERT_TRUE(ds::ProjectCircle(H, 0.525, &e));
   const deck::Vec3d g{g_cam.x(), g_cam.y(), g_cam.z()};
   const deck::DeckPose p = deck::EstimateDeckPose(deck::ImageView(), e, cam, {}, &g);
   ASSERT_TRUE(p.valid);
   EXPECT_EQ(p.resolved_by, deck::PoseAmbiguity::kGravity);
-  EXPECT_LT(AngleDeg(Eigen::Vector3d(p.n_cam_deck[0], p.n_cam_deck[1], p.n_cam_deck[2]), n),
-            1e-4);
+  EXPECT_LT(AngleDeg(Eigen::Vector3d(p.n_cam_deck[0], p.n_cam_deck[1], p.n_cam_deck[2]), n), 1e-4);
   const deck::DeckPose q = deck::EstimateDeckPose(deck::ImageView(), e, cam, {});
   EXPECT_EQ(q.resolved_by, deck::PoseAmbiguity::kUnresolved);
 }

@@ -335,9 +335,10 @@ TEST(Synthesizer, DistortedRingEdgeLiesOnTheDistortedCircle) {
         // Profile from 3 px inside (ring) to 3 px outside (white), 0.05 px steps.
         auto at = [&](double d) {
           cv::Mat patch;
-          cv::getRectSubPix(f.image, cv::Size(1, 1),
-                            cv::Point2f(static_cast<float>(u + d * nx), static_cast<float>(v + d * ny)),
-                            patch, CV_32F);
+          cv::getRectSubPix(
+              f.image, cv::Size(1, 1),
+              cv::Point2f(static_cast<float>(u + d * nx), static_cast<float>(v + d * ny)), patch,
+              CV_32F);
           return static_cast<double>(patch.at<float>(0, 0));
         };
         const double lo = at(-3), hi = at(3), mid = 0.5 * (lo + hi);

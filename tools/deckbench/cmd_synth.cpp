@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "deck/io/calibration.hpp"
 #include "deck/synth/synthesizer.hpp"
 
 namespace deckbench {
@@ -16,6 +17,8 @@ struct SynthOptions {
   std::uint64_t seed = 1;
   bool close_range = false;
   int sequences = 0;
+  std::string camera;  // calibration file: render through its lens
+  bool no_distortion = false;
   deck::synth::SynthParams params;
 };
 
@@ -24,6 +27,19 @@ int RunSynth(SynthOptions& o) {
   p.frames = o.frames;
   p.seed = o.seed;
   p.close_range = o.close_range;
+  if (!o.camera.empty()) {
+    const deck::Status cs = deck::LoadCameraModel(o.camera, &p.camera);
+    if (!cs.ok()) {
+      std::fprintf(stderr, "deckbench synth: --camera: %s\n", cs.message().c_str());
+      return kExitUsage;
+    }
+    p.width = p.camera.K.width;
+    p.height = p.camera.K.height;
+    p.apply_distortion = !o.no_distortion;
+  } else if (o.no_distortion) {
+    std::fprintf(stderr, "deckbench synth: --no-distortion needs --camera\n");
+    return kExitUsage;
+  }
   std::string why;
   if (o.sequences < 0) {
     std::fprintf(stderr, "deckbench synth: --sequences must be >= 0\n");
@@ -52,12 +68,23 @@ int RunSynth(SynthOptions& o) {
     }
     total_pos += pos;
     total_cut += cut;
+    if (!o.camera.empty()) {  // the set describes its camera (what the frames went through)
+      deck::CameraModel used = p.camera;
+      if (o.no_distortion) used = deck::CameraModel::Pinhole(p.camera.K);
+      const deck::Status cs = deck::SaveCameraModel(dir + "/camera.yaml", used);
+      if (!cs.ok()) {
+        std::fprintf(stderr, "deckbench synth: %s\n", cs.message().c_str());
+        return kExitOutput;
+      }
+    }
   }
-  std::printf("synth: %d frames (%d with the deck, %d border-cut) in %d %s under %s, seed %llu%s\n",
-              nseq * p.frames, total_pos, total_cut, nseq,
-              nseq == 1 ? "folder" : "sequence folders", o.out.c_str(),
-              static_cast<unsigned long long>(p.seed),
-              p.close_range ? ", close-range descent" : "");
+  std::printf(
+      "synth: %d frames (%d with the deck, %d border-cut) in %d %s under %s, seed %llu%s%s%s\n",
+      nseq * p.frames, total_pos, total_cut, nseq, nseq == 1 ? "folder" : "sequence folders",
+      o.out.c_str(), static_cast<unsigned long long>(p.seed),
+      p.close_range ? ", close-range descent" : "",
+      o.camera.empty() ? "" : (o.no_distortion ? ", pinhole of " : ", through the lens of "),
+      o.camera.c_str());
   return kExitOk;
 }
 
@@ -68,8 +95,10 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "synth",
       "Render seeded synthetic MBZIRC deck frames with exact annotations: DIR/frameNNNN.jpg, "
-      "DIR/ground_truth.txt (the dataset's 7 columns) and DIR/deck_centers.txt (image of the "
-      "deck centre, flags, camera distance, homography). The same seed gives the same bytes.");
+      "DIR/ground_truth.txt (the dataset's 7 columns), DIR/deck_centers.txt (image of the "
+      "deck centre, flags, camera distance, homography) and DIR/deck_pose.txt (the ring's "
+      "undistorted ellipse and the deck's position and normal in the camera frame). The same "
+      "seed gives the same bytes.");
   cmd->add_option("--out", opt->out, "output folder (created if missing)")->required();
   cmd->add_option("--frames", opt->frames, "frames per folder (>= 1)")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "random seed")->capture_default_str();
@@ -78,7 +107,20 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--sequences", opt->sequences,
                   "write K subfolders seq00..seqK-1 (sequence k uses seed S+k); 0 = one folder")
       ->capture_default_str();
+  cmd->add_option("--camera", opt->camera,
+                  "calibration file (OpenCV YAML/XML or ROS camera_info YAML): its intrinsics and "
+                  "frame size, frames rendered through its distortion; written to DIR/camera.yaml")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--no-distortion", opt->no_distortion,
+                "with --camera: the same scenes through the pinhole of its intrinsics (the "
+                "undistorted render)");
   auto& p = opt->params;
+  cmd->add_option("--max-tilt", p.max_tilt_deg, "largest deck tilt from the line of sight, deg")
+      ->capture_default_str();
+  cmd->add_option("--min-radius", p.min_ring_radius_px, "smallest ring radius, px")
+      ->capture_default_str();
+  cmd->add_option("--max-radius", p.max_ring_radius_px, "largest ring radius, px")
+      ->capture_default_str();
   cmd->add_option("--negatives", p.negative_probability, "probability of a frame without deck")
       ->capture_default_str();
   cmd->add_option("--border-cut", p.border_cut_probability,

@@ -1,8 +1,8 @@
 #include "deck/core/camera_model.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 namespace deck {
@@ -41,8 +41,8 @@ inline double Val(double a) { return a; }
 inline double Val(Dual a) { return a.v; }
 
 template <typename T>
-void DistortT(DistortionModel model, const std::array<double, 8>& k, const T& x, const T& y,
-              T* xd, T* yd) {
+void DistortT(DistortionModel model, const std::array<double, 8>& k, const T& x, const T& y, T* xd,
+              T* yd) {
   switch (model) {
     case DistortionModel::kNone:
       *xd = x;
@@ -301,9 +301,8 @@ bool CameraModel::IsValid(std::string* why) const {
       const double det = J[0] * J[3] - J[1] * J[2];
       // Radial derivative along the ray must stay positive too.
       const double rx = x, ry = y, rl = std::hypot(rx, ry);
-      const double drad = rl > 0 ? ((J[0] * rx + J[1] * ry) * rx + (J[2] * rx + J[3] * ry) * ry) /
-                                       (rl * rl)
-                                 : 1.0;
+      const double drad =
+          rl > 0 ? ((J[0] * rx + J[1] * ry) * rx + (J[2] * rx + J[3] * ry) * ry) / (rl * rl) : 1.0;
       if (!(det > 0) || !(drad > 0)) {
         std::snprintf(buf, sizeof(buf),
                       "CameraModel.coeffs: the %s distortion folds back inside the %dx%d frame "

@@ -26,8 +26,7 @@ std::string ReadMatrix(const cv::FileNode& n, const char* name, std::vector<doub
   *rows = *cols = -1;
   if (n.isMap()) {
     data = n["data"];
-    if (data.empty() || !data.isSeq())
-      return std::string(name) + " has no 'data' sequence";
+    if (data.empty() || !data.isSeq()) return std::string(name) + " has no 'data' sequence";
     if (!n["rows"].empty()) *rows = static_cast<int>(n["rows"].real());
     if (!n["cols"].empty()) *cols = static_cast<int>(n["cols"].real());
   } else if (!n.isSeq()) {
@@ -97,13 +96,12 @@ std::string Assemble(int width, int height, DistortionModel model, const std::ve
   const int have = static_cast<int>(D.size());
   if (model == DistortionModel::kNone && have > 0) {
     for (double d : D)
-      if (d != 0.0)
-        return std::string(d_name) + " holds non-zero values but the model is 'none'";
+      if (d != 0.0) return std::string(d_name) + " holds non-zero values but the model is 'none'";
     D.clear();
   } else if (have != DistortionCoefficientCount(model)) {
     return std::string(d_name) + ": the " + DistortionModelName(model) + " model takes " +
            std::to_string(want) + " coefficients (" +
-           (model == DistortionModel::kPlumbBob ? "k1 k2 p1 p2 k3"
+           (model == DistortionModel::kPlumbBob             ? "k1 k2 p1 p2 k3"
             : model == DistortionModel::kRationalPolynomial ? "k1 k2 p1 p2 k3 k4 k5 k6"
                                                             : "k1 k2 k3 k4") +
            "), got " + std::to_string(have);
@@ -156,8 +154,7 @@ Status CameraModelFromCameraInfo(int width, int height, const std::string& disto
   if (distortion_model.empty() && !D.empty()) {
     bool any = false;
     for (double d : D) any = any || d != 0.0;
-    if (any)
-      return Status::Error(what + ": distortion_model is empty but D holds coefficients");
+    if (any) return Status::Error(what + ": distortion_model is empty but D holds coefficients");
   } else if (!ParseDistortionModel(distortion_model, &model)) {
     return Status::Error(what + ": distortion_model '" + distortion_model +
                          "' is not supported (plumb_bob, rational_polynomial or equidistant)");
@@ -220,9 +217,9 @@ Status LoadCameraModel(const std::string& path, CameraModel* out) {
       err = std::string(k_name) + " must be 3x3 (got " + std::to_string(rows) + "x" +
             std::to_string(cols) + ")";
     if (!err.empty()) return Status::Error(path + ": " + err);
-    const cv::FileNode dn = First(
-        fs, {"distortion_coefficients", "dist_coeffs", "distCoeffs", "distortion", "D", "d"},
-        &d_name);
+    const cv::FileNode dn =
+        First(fs, {"distortion_coefficients", "dist_coeffs", "distCoeffs", "distortion", "D", "d"},
+              &d_name);
     if (!dn.empty()) {
       err = ReadMatrix(dn, d_name, &D, &rows, &cols);
       if (err.empty() && rows != 1 && cols != 1)
@@ -257,8 +254,9 @@ Status LoadCameraModel(const std::string& path, CameraModel* out) {
     const cv::FileNode fish = fs["fisheye_model"];
     if (!mn.empty()) {
       if (!mn.isString())
-        return Status::Error(path + ": distortion_model must be a string (plumb_bob, "
-                                    "rational_polynomial or equidistant)");
+        return Status::Error(path +
+                             ": distortion_model must be a string (plumb_bob, "
+                             "rational_polynomial or equidistant)");
       if (!ParseDistortionModel(mn.string(), &model))
         return Status::Error(path + ": distortion_model '" + mn.string() +
                              "' is not supported (plumb_bob, rational_polynomial or "

@@ -284,8 +284,7 @@ void FillPlaneRect(const Homography& H, double hx, double hy, double level, cv::
     }
   }
   if (lens)
-    cv::fillPoly(*img, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(level), cv::LINE_AA,
-                 4);
+    cv::fillPoly(*img, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(level), cv::LINE_AA, 4);
   else
     cv::fillConvexPoly(*img, pts, cv::Scalar(level), cv::LINE_AA, 4);
 }
@@ -544,8 +543,7 @@ bool Synthesizer::Render(int index, SynthFrame* out) {
       Ellipse ring;
       double dist = 0;
       if (SampleView(rng, p, look.spec.ring_outer_radius_m, cut, &Hd, &ring, &dist)) {
-        if (look.roof)
-          FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img, lens);
+        if (look.roof) FillPlaneRect(Hd, look.roof_hx, look.roof_hy, look.roof_level, &img, lens);
         RenderDeck(look.spec, Hd, look.shading, &img, &out->deck_coverage, lens);
         FillTruth(p, Hd, look.spec.ring_outer_radius_m, dist, look.thin, lens, &out->truth);
         out->truth.has_target = cv::countNonZero(out->deck_coverage) > 0;

@@ -50,9 +50,9 @@ int DistortionCoefficientCount(DistortionModel m);
 
 /// Intrinsics and distortion of one camera.
 struct CameraModel {
-  CameraIntrinsics K;                      ///< fx, fy, cx, cy (px) and the frame size
+  CameraIntrinsics K;  ///< fx, fy, cx, cy (px) and the frame size
   DistortionModel model = DistortionModel::kNone;
-  std::array<double, 8> coeffs{};          ///< in the model's order; unused entries are 0
+  std::array<double, 8> coeffs{};  ///< in the model's order; unused entries are 0
 
   /// A pinhole camera without distortion.
   static CameraModel Pinhole(const CameraIntrinsics& K);

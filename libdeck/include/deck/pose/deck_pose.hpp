@@ -86,10 +86,10 @@ struct DeckPoseParams {
 
 struct DeckPose {
   bool valid = false;
-  Vec3d p_cam_deck_m{};  ///< deck centre, camera frame, m
-  Vec3d n_cam_deck{};    ///< unit deck normal towards the camera
-  Mat3d cov_p_m2{};      ///< covariance of p_cam_deck_m, m^2
-  Mat3d cov_n{};         ///< covariance of n_cam_deck (unitless; rank 2)
+  Vec3d p_cam_deck_m{};      ///< deck centre, camera frame, m
+  Vec3d n_cam_deck{};        ///< unit deck normal towards the camera
+  Mat3d cov_p_m2{};          ///< covariance of p_cam_deck_m, m^2
+  Mat3d cov_n{};             ///< covariance of n_cam_deck (unitless; rank 2)
   CirclePoseSolution other;  ///< the solution not chosen
   PoseAmbiguity resolved_by = PoseAmbiguity::kUnresolved;
   /// Cross asymmetry of the chosen and the other solution (fraction of the ring contrast;
@@ -112,7 +112,7 @@ DeckPose EstimateDeckPose(const ImageView& image, const Ellipse& ring_undistorte
 /// The ellipse's 5x5 covariance (cx, cy, a, b, theta; px, px, px, px, rad), row-major, from
 /// edge noise `edge_noise_px` (original px) on the part of its outline that lands inside the
 /// camera's frame. Returns false when too little is visible.
-bool EllipseCovariance(const Ellipse& undistorted, const CameraModel& camera,
-                       double edge_noise_px, std::array<double, 25>* cov) noexcept;
+bool EllipseCovariance(const Ellipse& undistorted, const CameraModel& camera, double edge_noise_px,
+                       std::array<double, 25>* cov) noexcept;
 
 }  // namespace deck

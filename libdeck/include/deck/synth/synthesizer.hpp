@@ -100,14 +100,14 @@ struct SynthParams {
 
 /// Exact truth of one frame.
 struct FrameTruth {
-  bool has_target = false;   ///< the deck is (at least partly) in view
-  bool annotated = false;    ///< the ring image is a real ellipse (else write -1 like the files)
+  bool has_target = false;  ///< the deck is (at least partly) in view
+  bool annotated = false;   ///< the ring image is a real ellipse (else write -1 like the files)
   /// Image of the ring's outer edge in the frame's pixels. Through a distorting lens the ring's
   /// image is not an ellipse: this is then the least-squares ellipse through the distorted
   /// outline (what an annotator draws on the frame, and what the detector reports as
   /// `DeckDetection::ellipse`).
   deck::Ellipse ring_outer;
-  deck::AnnotatedEllipse annotation;        ///< same, annotation convention (W <= H, degrees)
+  deck::AnnotatedEllipse annotation;  ///< same, annotation convention (W <= H, degrees)
   /// The exact ellipse in undistorted px (the pinhole image of the camera's K); equal to
   /// ring_outer without distortion.
   deck::Ellipse ring_outer_undistorted;
@@ -116,7 +116,7 @@ struct FrameTruth {
   /// The deck in the camera frame (x right, y down, z forward, m): centre and unit normal of
   /// the deck plane pointing towards the camera.
   std::array<double, 3> p_cam_deck_m{}, n_cam_deck{};
-  bool border_cut = false;                  ///< the ring ellipse is not wholly inside the image
+  bool border_cut = false;    ///< the ring ellipse is not wholly inside the image
   bool occluded = false;      ///< an occluder, shadow or glare covers part of the deck
   bool thin_pattern = false;  ///< drawn with DeckPatternSpec::Thin()
   double distance_m = 0;      ///< camera to deck centre, m
