@@ -27,3 +27,11 @@ target_link_libraries(bench_track PRIVATE deck::track deck::io deck::synth bench
                       opencv_core opencv_imgcodecs)
 target_compile_definitions(bench_track PRIVATE DECK_BENCH_DATASET_DIR="${_deck_bench_track_data}")
 deck_set_warnings(bench_track)
+
+# --- lens (issue 16): detection through a distortion, edge points vs a remapped image -------
+add_executable(bench_lens bench_lens.cpp)
+target_link_libraries(bench_lens PRIVATE deck::detector deck::io deck::synth benchmark::benchmark
+                      opencv_core opencv_imgproc)
+target_include_directories(bench_lens PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
+target_compile_definitions(bench_lens PRIVATE DECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+deck_set_warnings(bench_lens)

@@ -22,6 +22,7 @@ deck_add_library(detector
     src/verify/deck_pattern.cpp
     src/internal/ring_refine.cpp
     src/detector/detector.cpp
+    src/detector/lens.cpp
   PUBLIC_DEPS deck::core
   PRIVATE_DEPS Eigen3::Eigen
 )

@@ -7,6 +7,7 @@ add_executable(deckbench
   deckbench/cmd_eval.cpp
   deckbench/cmd_run.cpp
   deckbench/cmd_synth.cpp
+  deckbench/pose_eval.cpp
   deckbench/cmd_sim.cpp
 )
 target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth deck::pose CLI11::CLI11

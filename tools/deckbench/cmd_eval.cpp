@@ -16,9 +16,12 @@
 #include "deck/detector.hpp"
 #include "deck/eval/matching.hpp"
 #include "deck/eval/metrics.hpp"
+#include "deck/io/calibration.hpp"
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
+#include "deck/pose/deck_pose.hpp"
 #include "deck/track/deck_tracker.hpp"
+#include "pose_eval.hpp"
 #include "track_pictures.hpp"
 
 namespace deckbench {
@@ -34,13 +37,16 @@ struct EvalOptions {
   bool track = false;         // --track: one DeckTracker per sequence, frames in order
   double track_dt_s = 0.1;    // --track-dt: time between consecutive frames, s
   bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
+  std::string camera;         // --camera: calibration file (distortion, metric pose)
+  std::vector<double> pose_range{2.0, 8.0};  // --pose-range: ranges the pose block reports
 };
 
 struct FrameResult {
   deck::FrameOutcome outcome;
   deck::DeckDetection detection;
-  std::string error;  // set when the frame could not be read
-  cv::Mat thumb;      // for the contact sheet, with --overlays
+  deck::DeckPose pose;  // with --camera
+  std::string error;    // set when the frame could not be read
+  cv::Mat thumb;        // for the contact sheet, with --overlays
   deck::TrackStatus track_status = deck::TrackStatus::kLost;  // with --track
   TimelineFrame timeline;                                     // with --track --overlays
 };
@@ -162,11 +168,27 @@ int RunEval(const EvalOptions& opt) {
       }
 
   const deck::DeckDetectorParams params;
+  deck::CameraModel camera;
+  const bool use_camera = !opt.camera.empty();
+  if (use_camera) {
+    const deck::Status cs = deck::LoadCameraModel(opt.camera, &camera);
+    if (!cs.ok()) {
+      std::cerr << "deckbench eval: --camera: " << cs.message() << "\n";
+      return kExitUsage;
+    }
+    if (opt.track) {
+      std::cerr << "deckbench eval: --camera with --track is not supported yet (the tracker "
+                   "works in frame px without the lens)\n";
+      return kExitUsage;
+    }
+  }
+  const deck::DeckPoseParams pose_params;
   std::vector<FrameResult> results(items.size());
   std::atomic<size_t> next{0}, done{0};
   Progress progress("eval", items.size());
   auto worker = [&]() {
-    deck::DeckDetector detector(params);
+    deck::DeckDetector detector =
+        use_camera ? deck::DeckDetector(params, camera) : deck::DeckDetector(params);
     cv::Mat gray, bgr;
     for (size_t k = next++; k < items.size(); k = next++) {
       const deck::Sequence& seq = data.sequences[items[k].seq];
@@ -185,6 +207,13 @@ int RunEval(const EvalOptions& opt) {
       r.outcome.latency_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       r.outcome.detected = r.detection.found;
+      if (use_camera && r.detection.found)
+        r.pose = deck::EstimateDeckPose(deck::ViewOf(gray), r.detection.ellipse_undistorted, camera,
+                                        pose_params);
+      if (use_camera && !r.detection.found && gray.cols != camera.K.width)
+        r.error = f.path + ": frame is " + std::to_string(gray.cols) + "x" +
+                  std::to_string(gray.rows) + " but the camera calibration is for " +
+                  std::to_string(camera.K.width) + "x" + std::to_string(camera.K.height);
       if (f.truth == deck::Truth::kPositive) {
         r.outcome.border_cut =
             !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
@@ -340,6 +369,31 @@ int RunEval(const EvalOptions& opt) {
   }
   const deck::Metrics overall = all.Compute();
   PrintTable(names, rows, overall);
+  // --camera: the undistorted ellipse and the pose against exact truth (synthesized sets).
+  PoseSummary pose_summary;
+  if (use_camera) {
+    for (size_t si = 0; si < data.sequences.size(); ++si) {
+      std::vector<std::string> problems;
+      const auto truth = LoadPoseTruth(data.sequences[si].dir, &problems);
+      for (const auto& p : problems) std::cerr << "warning: " << p << "\n";
+      if (truth.empty()) continue;
+      for (size_t k = seq_begin[si]; k < seq_begin[si + 1]; ++k) {
+        const FrameResult& r = results[k];
+        const deck::FrameEntry& f = data.sequences[si].frames[k - seq_begin[si]];
+        if (deck::Classify(r.outcome) != deck::OutcomeKind::kTP || !r.pose.valid) continue;
+        const auto it = truth.find(f.name);
+        if (it == truth.end() || !it->second.valid) continue;
+        pose_summary.Add(ScorePose(r.pose, r.detection.ellipse_undistorted, it->second));
+      }
+    }
+    std::printf("\ncamera: %s (%s, fx %.2f fy %.2f cx %.2f cy %.2f, %dx%d)\n", opt.camera.c_str(),
+                deck::DistortionModelName(camera.model), camera.K.fx, camera.K.fy, camera.K.cx,
+                camera.K.cy, camera.K.width, camera.K.height);
+    if (!pose_summary.errors.empty()) {
+      pose_summary.Print(0.0, 1e9);
+      if (opt.pose_range.size() == 2) pose_summary.Print(opt.pose_range[0], opt.pose_range[1]);
+    }
+  }
   if (jobs > 1)
     std::printf("note: latency measured with %d jobs in parallel; use --jobs 1 for timing\n", jobs);
   nlohmann::json track_json;
@@ -466,6 +520,17 @@ int RunEval(const EvalOptions& opt) {
     j["detector"] = ParamsToJson(params);
     j["jobs"] = jobs;
     if (opt.track) j["track"] = track_json;
+    if (use_camera) {
+      j["camera"] = {{"file", opt.camera},      {"model", deck::DistortionModelName(camera.model)},
+                     {"fx", camera.K.fx},       {"fy", camera.K.fy},
+                     {"cx", camera.K.cx},       {"cy", camera.K.cy},
+                     {"width", camera.K.width}, {"height", camera.K.height}};
+      if (!pose_summary.errors.empty()) {
+        j["pose"]["all"] = pose_summary.ToJson(0.0, 1e9);
+        if (opt.pose_range.size() == 2)
+          j["pose"]["range"] = pose_summary.ToJson(opt.pose_range[0], opt.pose_range[1]);
+      }
+    }
     if (!WriteTextFile(opt.json_path, j.dump(2) + "\n", &err)) {
       std::cerr << "deckbench eval: " << err << "\n";
       return kExitOutput;
@@ -548,6 +613,16 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                 "Ceres allocates per call)");
   cmd->add_option("--track-dt", opt->track_dt_s, "time between consecutive frames with --track, s")
       ->check(CLI::Range(1e-4, 10.0));
+  cmd->add_option("--camera", opt->camera,
+                  "camera calibration (OpenCV YAML/XML or ROS camera_info YAML): detection "
+                  "through its distortion and the deck's pose in metres; sequences with a "
+                  "deck_pose.txt (deckbench synth) are also scored on the undistorted ellipse, "
+                  "position and normal")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--pose-range", opt->pose_range,
+                  "with --camera: also report the pose figures over this range band, m")
+      ->expected(2)
+      ->capture_default_str();
   cmd->callback([opt, exit_code]() {
     if (opt->paths.empty()) {
       const std::string env = deck::DatasetDirFromEnv("");

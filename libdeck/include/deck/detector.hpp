@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "deck/core/camera_model.hpp"
 #include "deck/core/ellipse.hpp"
 #include "deck/core/image_view.hpp"
 #include "deck/ellipses/ellipse_detector.hpp"
@@ -65,8 +66,15 @@ struct DeckDetectorParams {
 /// One deck found in a frame.
 struct DeckDetection {
   bool found = false;
-  /// Outer edge of the black ring, in image px (the edge the MBZIRC annotations use).
+  /// Outer edge of the black ring, in the frame's (original) px: the edge the MBZIRC
+  /// annotations use. Through a distorting lens (a detector built with a CameraModel) the
+  /// ring's image is not an ellipse; this is then the least-squares ellipse through its
+  /// distorted outline, i.e. what an annotator would draw on the frame.
   Ellipse ellipse;
+  /// The same edge in undistorted px (the ideal pinhole image of the camera's K), where it is an
+  /// exact ellipse: the input of the metric pose (`deck::EstimateDeckPose`). Equal to `ellipse`
+  /// without a camera or without distortion.
+  Ellipse ellipse_undistorted;
   /// Verification confidence in [0, 1].
   double confidence = 0.0;
   /// Edge support of the ellipse (fraction of its visible part), in [0, 1].
@@ -87,6 +95,9 @@ struct DetectionStats {
   double verify_ms = 0.0;
   double validation_ms = 0.0;  ///< ellipse support validation, refit and merging
   bool used_fallback = false;  ///< the full-resolution pass ran
+  /// The frame's size differs from the camera's (a detector built with a CameraModel): the
+  /// frame was not searched.
+  bool frame_size_mismatch = false;
   int edge_pixels = 0;
   int chains = 0;
   int arcs = 0;
@@ -99,6 +110,11 @@ class DeckDetector {
  public:
   /// Params must be valid (DECK_ENSURE); check `IsValid` first on user input.
   explicit DeckDetector(const DeckDetectorParams& params = DeckDetectorParams());
+  /// Detection on frames of a calibrated camera, distortion included: edge points are
+  /// undistorted before arcs are fitted, and each detection carries both `ellipse` (frame px)
+  /// and `ellipse_undistorted`. `camera` must be valid (DECK_ENSURE; check `IsValid` first);
+  /// frames must have its size. Without distortion it behaves as the plain constructor.
+  DeckDetector(const DeckDetectorParams& params, const CameraModel& camera);
   ~DeckDetector();
   DeckDetector(DeckDetector&&) noexcept;
   DeckDetector& operator=(DeckDetector&&) noexcept;
@@ -113,6 +129,8 @@ class DeckDetector {
                        DetectionStats* stats = nullptr) noexcept;
 
   const DeckDetectorParams& params() const;
+  /// The camera given at construction (K.width == 0 when none).
+  const CameraModel& camera() const;
 
  private:
   struct Impl;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/lens.hpp"
 #include "internal/ring_refine.hpp"
 
 namespace deck {
@@ -74,6 +75,9 @@ struct DeckDetector::Impl {
   EllipseDetector ellipses_full;  // fallback pass
   DeckVerifier verifier;
   internal::RingRefineBuffers ring_buf;
+  CameraModel camera;  // K.width == 0: none
+  UndistortMap lens;   // built when the camera distorts
+  internal::LensRefitBuffers lens_buf;
   DeckDetection Run(const ImageView& image, const RectI& roi, DetectionStats* stats);
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
@@ -112,11 +116,23 @@ DeckDetector::DeckDetector(const DeckDetectorParams& params) {
   DECK_ENSURE(params.IsValid(&why), why.c_str());
   impl_.reset(new Impl(params));
 }
+DeckDetector::DeckDetector(const DeckDetectorParams& params, const CameraModel& camera)
+    : DeckDetector(params) {
+  std::string why;
+  DECK_ENSURE(camera.IsValid(&why), why.c_str());
+  impl_->camera = camera;
+  if (camera.HasDistortion()) {
+    impl_->lens.Build(camera, nullptr);
+    impl_->ellipses.SetLens(&impl_->lens);
+    impl_->ellipses_full.SetLens(&impl_->lens);
+  }
+}
 DeckDetector::~DeckDetector() = default;
 DeckDetector::DeckDetector(DeckDetector&&) noexcept = default;
 DeckDetector& DeckDetector::operator=(DeckDetector&&) noexcept = default;
 
 const DeckDetectorParams& DeckDetector::params() const { return impl_->params; }
+const CameraModel& DeckDetector::camera() const { return impl_->camera; }
 
 DeckDetection DeckDetector::Detect(const ImageView& image, DetectionStats* stats) noexcept {
   return Detect(image, RectI{0, 0, image.width, image.height}, stats);
@@ -127,6 +143,11 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   if (stats) *stats = DetectionStats();
   if (image.empty() || image.width < 8 || image.height < 8 || image.stride_bytes < image.width)
     return DeckDetection();
+  if (impl_->camera.K.width > 0 &&
+      (image.width != impl_->camera.K.width || image.height != impl_->camera.K.height)) {
+    if (stats) stats->frame_size_mismatch = true;
+    return DeckDetection();
+  }
   try {
     return impl_->Run(image, ClipToImage(roi, image.width, image.height), stats);
   } catch (...) {  // only std::bad_alloc can reach here; a bad frame is "not found"
@@ -173,6 +194,12 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
       const double r_hi = std::min(0.985, 1.0 - 1.5 / std::max(1.0, best.ellipse.b));
       internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf);
     }
+    best.ellipse_undistorted = best.ellipse;
+    // Through a lens: the ring measured again on the frame and fitted in undistorted px.
+    if (!lens.empty() && !internal::RefitUndistorted(image, lens, &best.ellipse,
+                                                     &best.ellipse_undistorted, &lens_buf))
+      best = DeckDetection();
+    if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
   }
   if (stats) {
     stats->edges_ms = es.edges.ms;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "internal/lens.hpp"
 
 namespace deck {
 namespace {
@@ -94,6 +95,10 @@ struct EllipseDetector::Impl {
   std::vector<std::uint8_t> half;  // reduced ROI when downscale == 2
   std::vector<Point2f> refine_pts;
   double scale = 1.0, off_x = 0.0, off_y = 0.0;  // full = off + scale * edge coordinates
+  const UndistortMap* lens = nullptr;            // distortion hook (internal/lens.hpp)
+  std::vector<EdgePoint> lens_pts;               // undistorted edge points
+  std::vector<EdgeChain> lens_chains;
+  const std::vector<EdgePoint>* pts = nullptr;  // what the arc stage sees
 
   explicit Impl(const EllipseDetectorParams& p)
       : params(p), edges(p.edges), arcs(p.arcs), grouper(p.grouping) {
@@ -298,10 +303,9 @@ struct EllipseDetector::Impl {
   }
 
   void AddArcPoints(const Arc& a, int max_points) {
-    const std::vector<EdgePoint>& pts = edges.points();
     const int n = a.size();
     const int stride = std::max(1, n / max_points);
-    for (int i = a.begin; i < a.end; i += stride) fit_pts.push_back({pts[i].x, pts[i].y});
+    for (int i = a.begin; i < a.end; i += stride) fit_pts.push_back({(*pts)[i].x, (*pts)[i].y});
   }
 
   void Run(const ImageView& image, const RectI& roi, EllipseDetectorStats* st) {
@@ -312,6 +316,8 @@ struct EllipseDetector::Impl {
     found.clear();
     results.clear();
     seen.clear();
+    if (lens && (image.width != lens->camera().K.width || image.height != lens->camera().K.height))
+      return;  // a lens describes frames of one size only
     if (params.downscale == 2) {
       const int x0 = std::max(0, roi.x), y0 = std::max(0, roi.y);
       const int x1 = std::min(image.width, roi.x + roi.width);
@@ -327,7 +333,15 @@ struct EllipseDetector::Impl {
       off_x = off_y = 0.0;
       edges.Extract(image, roi, &s.edges);
     }
-    arcs.Extract(edges.points(), edges.chains(), &s.arcs);
+    pts = &edges.points();
+    const std::vector<EdgeChain>* chains = &edges.chains();
+    if (lens) {  // the distortion hook: arcs see undistorted edge points
+      internal::UndistortEdgePoints(*lens, {scale, off_x, off_y}, edges.points(), edges.chains(),
+                                    &lens_pts, &lens_chains);
+      pts = &lens_pts;
+      chains = &lens_chains;
+    }
+    arcs.Extract(*pts, *chains, &s.arcs);
     grouper.Group(arcs.arcs(), params.polarity, &s.grouping);
 
     double fit_ms = 0, val_ms = 0;
@@ -337,11 +351,13 @@ struct EllipseDetector::Impl {
       fit_pts.clear();
       for (int k = 0; k < g.count; ++k) AddArcPoints(arcs.arcs()[g.arc[k]], 96);
       Ellipse e;
-      const bool ok = static_cast<int>(fit_pts.size()) >= params.fit.min_points &&
-                      FitEllipse(fit_pts.data(), static_cast<int>(fit_pts.size()), &e) &&
-                      ShapeOk(e) &&
-                      RmsResidual(e, fit_pts.data(), static_cast<int>(fit_pts.size())) <=
-                          params.fit.max_rms_residual_px;
+      const bool ok =
+          static_cast<int>(fit_pts.size()) >= params.fit.min_points &&
+          FitEllipse(fit_pts.data(), static_cast<int>(fit_pts.size()), &e) && ShapeOk(e) &&
+          RmsResidual(e, fit_pts.data(), static_cast<int>(fit_pts.size())) <=
+              params.fit.max_rms_residual_px &&
+          (!lens ||
+           internal::ToFrameEllipse(lens->camera(), {scale, off_x, off_y}, Ellipse(e), &e));
       bool dup = false;
       if (ok) {
         for (const Ellipse& q : seen)
@@ -445,6 +461,11 @@ ScoredEllipse EllipseDetector::Score(const Ellipse& full, int polarity) const no
       impl_->Validate(e, polarity, impl_->params.validation.sample_spacing_px, nullptr);
   r.ellipse = full;
   return r;
+}
+
+void EllipseDetector::SetLens(const UndistortMap* lens) noexcept {
+  impl_->lens =
+      lens != nullptr && !lens->empty() && lens->camera().HasDistortion() ? lens : nullptr;
 }
 
 const EllipseDetectorParams& EllipseDetector::params() const { return impl_->params; }

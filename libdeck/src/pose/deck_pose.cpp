@@ -188,7 +188,7 @@ int SolveCirclePose(const Ellipse& e, const CameraIntrinsics& K, double radius_m
   return 2;
 }
 
-bool EllipseCovariance(const Ellipse& e, const CameraModel& cam, double sigma,
+bool RingEllipseCovariance(const Ellipse& e, const CameraModel& cam, double sigma,
                        std::array<double, 25>* cov) noexcept {
   if (!e.IsValid() || !(sigma > 0)) return false;
   const int n = 720;
@@ -273,7 +273,7 @@ DeckPose EstimateDeckPose(const ImageView& image, const Ellipse& ring, const Cam
   pose.valid = std::isfinite(pose.range_m);
   // Covariance: the ellipse's, through a central-difference Jacobian of the chosen branch.
   std::array<double, 25> ce;
-  if (pose.valid && EllipseCovariance(ring, cam, pp.edge_noise_px, &ce)) {
+  if (pose.valid && RingEllipseCovariance(ring, cam, pp.edge_noise_px, &ce)) {
     Eigen::Matrix<double, 6, 5> Jp;
     const double steps[5] = {1e-3, 1e-3, 1e-3, 1e-3, 1e-5};
     bool ok = true;

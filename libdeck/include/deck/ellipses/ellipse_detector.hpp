@@ -25,6 +25,7 @@
 #include "deck/arcs/arc_grouper.hpp"
 #include "deck/core/ellipse.hpp"
 #include "deck/core/image_view.hpp"
+#include "deck/core/undistort_map.hpp"
 #include "deck/edges/edge_extractor.hpp"
 #include "deck/ellipses/ellipse_fit.hpp"
 
@@ -116,6 +117,12 @@ class EllipseDetector {
   /// next call. Never throws.
   const std::vector<ScoredEllipse>& Detect(const ImageView& image, const RectI& roi,
                                            EllipseDetectorStats* stats = nullptr) noexcept;
+
+  /// Detection through a distorting lens (non-owning; nullptr = none; must outlive the
+  /// detector's use). Edge points are undistorted before the arc stage, so arcs are grouped and
+  /// fitted as true ellipses; results stay in frame px (each as the least-squares ellipse of its
+  /// distorted outline). Frames must have the lens's size.
+  void SetLens(const UndistortMap* lens) noexcept;
 
   /// Support of an arbitrary ellipse against the current frame's edges (after Detect).
   ScoredEllipse Score(const Ellipse& e, int polarity) const noexcept;
