@@ -236,6 +236,41 @@ bool CameraModel::Undistort(double xd, double yd, double* x, double* y) const no
   return true;
 }
 
+double CameraModel::MaxUndistortedRadius() const noexcept {
+  if (!HasDistortion()) return 1e9;
+  const double* k = coeffs.data();
+  // Radial image r_d(r) along the +x axis (tangential terms are small and left out).
+  auto rd = [&](double r) {
+    if (model == DistortionModel::kEquidistant) {
+      const double th = std::atan(r), t2 = th * th;
+      return th * (1 + k[0] * t2 + k[1] * t2 * t2 + k[2] * t2 * t2 * t2 + k[3] * t2 * t2 * t2 * t2);
+    }
+    const double r2 = r * r;
+    return r * (1 + k[0] * r2 + k[1] * r2 * r2 + k[4] * r2 * r2 * r2) /
+           (1 + k[5] * r2 + k[6] * r2 * r2 + k[7] * r2 * r2 * r2);
+  };
+  // Scan on a geometric grid up to r = 1e4 (89.99 deg), then bisect the first decrease.
+  double prev_r = 0, prev = 0;
+  for (double r = 1e-3; r < 1e4; r *= 1.01) {
+    const double v = rd(r);
+    if (!(v > prev)) {
+      double lo = prev_r, hi = r;
+      for (int i = 0; i < 60; ++i) {
+        const double m = 0.5 * (lo + hi);
+        const double h = 1e-7 * std::max(1.0, m);
+        if (rd(m + h) > rd(m))
+          lo = m;
+        else
+          hi = m;
+      }
+      return lo;
+    }
+    prev_r = r;
+    prev = v;
+  }
+  return 1e9;
+}
+
 void CameraModel::DistortPixel(double uu, double vu, double* u, double* v) const noexcept {
   double xd, yd;
   Distort((uu - K.cx) / K.fx, (vu - K.cy) / K.fy, &xd, &yd);

@@ -7,6 +7,8 @@ namespace deck {
 bool UndistortMap::Build(const CameraModel& camera, std::string* why) {
   if (!camera.IsValid(why)) return false;
   camera_ = camera;
+  const double rmax = 0.999 * camera.MaxUndistortedRadius();
+  max_r2_ = rmax * rmax;
   tw_ = camera.K.width + 2;
   th_ = camera.K.height + 2;
   // Offsets are stored relative to the principal point: floats keep ~1e-4 px over +-4000 px.

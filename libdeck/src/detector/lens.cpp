@@ -144,19 +144,20 @@ bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* fr
   const CameraModel& cam = lens.camera();
   const Ellipse e0 = *frame_ellipse;
   std::vector<Point2f>& pts = buf->pts;
-  // Start: the frame ellipse's outline mapped point by point (table inside the frame, Newton
-  // outside). It differs from the ring's true undistorted image only by how far the distorted
-  // ring is from an ellipse.
+  // Start: the frame ellipse's outline mapped point by point, where it lies in the frame (and
+  // is supported by the image: a border-cut ring's ellipse beyond the frame is extrapolated,
+  // and mapping it near a strong lens's fold would magnify the extrapolation). It differs from
+  // the ring's true undistorted image only by how far the distorted ring is from an ellipse.
   Ellipse em;
   {
-    constexpr int kN = 48;
+    constexpr int kN = 96;
     Point2f q[kN];
     int k = 0;
     for (int i = 0; i < kN; ++i) {
       const auto p = e0.PointAt(2 * kPi * i / kN);
       double uu, vu;
-      if (lens.Map(p[0], p[1], &uu, &vu) || cam.UndistortPixel(p[0], p[1], &uu, &vu))
-        q[k++] = {static_cast<float>(uu), static_cast<float>(vu)};
+      if (p[0] < 0 || p[1] < 0 || p[0] > im.width - 1 || p[1] > im.height - 1) continue;
+      if (lens.Map(p[0], p[1], &uu, &vu)) q[k++] = {static_cast<float>(uu), static_cast<float>(vu)};
     }
     if (k < 12 || !FitEllipse(q, k, &em)) return false;
   }

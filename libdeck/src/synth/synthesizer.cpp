@@ -403,18 +403,26 @@ void Degrade(Rng& rng, Rng& noise_rng, const SynthParams& p, cv::Mat* f, cv::Mat
 }
 
 // The least-squares ellipse through the distorted image of an undistorted ellipse.
+// Points past the lens's fold (MaxUndistortedRadius) have no image and are left out.
 bool DistortedEllipse(const deck::CameraModel& cam, const Ellipse& e, Ellipse* out) {
   const int n = 720;
-  std::vector<cv::Point2d> pts(n);
+  const double rmax = 0.999 * cam.MaxUndistortedRadius();
+  std::vector<cv::Point2d> pts;
   double mx = 0, my = 0;
   for (int i = 0; i < n; ++i) {
     const auto q = e.PointAt(2 * kPi * i / n);
-    cam.DistortPixel(q[0], q[1], &pts[i].x, &pts[i].y);
-    mx += pts[i].x / n;
-    my += pts[i].y / n;
+    if (std::hypot((q[0] - cam.K.cx) / cam.K.fx, (q[1] - cam.K.cy) / cam.K.fy) > rmax) continue;
+    cv::Point2d d;
+    cam.DistortPixel(q[0], q[1], &d.x, &d.y);
+    pts.push_back(d);
+    mx += d.x;
+    my += d.y;
   }
-  std::vector<cv::Point2f> rel(n);
-  for (int i = 0; i < n; ++i)
+  if (pts.size() < 36) return false;
+  mx /= pts.size();
+  my /= pts.size();
+  std::vector<cv::Point2f> rel(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i)
     rel[i] = cv::Point2f(static_cast<float>(pts[i].x - mx), static_cast<float>(pts[i].y - my));
   const cv::RotatedRect r = cv::fitEllipseDirect(rel);
   AnnotatedEllipse a{r.center.x + mx, r.center.y + my, r.size.width, r.size.height, r.angle};

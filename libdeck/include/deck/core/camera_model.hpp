@@ -72,6 +72,11 @@ struct CameraModel {
   /// outside the model's valid domain, e.g. past the fold of a strong barrel distortion).
   bool Undistort(double xd, double yd, double* x, double* y) const noexcept;
 
+  /// Largest normalised undistorted radius sqrt(x^2 + y^2) up to which the radial distortion
+  /// is one-to-one (where a strong barrel distortion folds back; 1e9 when it never does
+  /// within reach). Points beyond it have no image through the lens: outlines are cut there.
+  double MaxUndistortedRadius() const noexcept;
+
   /// Undistorted px -> original (distorted) px.
   void DistortPixel(double uu, double vu, double* u, double* v) const noexcept;
   /// Original px -> undistorted px; false as for Undistort.

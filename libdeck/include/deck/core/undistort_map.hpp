@@ -30,6 +30,8 @@ class UndistortMap {
   bool Build(const CameraModel& camera, std::string* why);
   bool empty() const { return table_.empty(); }
   const CameraModel& camera() const { return camera_; }
+  /// Square of 0.999 CameraModel::MaxUndistortedRadius() (normalised units).
+  double max_radius2() const { return max_r2_; }
 
   /// Original px -> undistorted px (pixel centres at integers). False outside [-1, width] x
   /// [-1, height] or where the model has no inverse.
@@ -73,6 +75,7 @@ class UndistortMap {
  private:
   CameraModel camera_;
   int tw_ = 0, th_ = 0;
+  double max_r2_ = 1e18;
   double base_u_ = 0, base_v_ = 0;  // table holds offsets from these (float precision)
   std::vector<float> table_;        // (uu, vu) - base per table pixel
 };
