@@ -7,6 +7,7 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(_deck MODULE
   src/module.cpp
   src/bind_core.cpp
+  src/bind_camera.cpp
   src/bind_detector.cpp
   src/bind_io.cpp
   src/bind_eval.cpp
@@ -18,7 +19,8 @@ pybind11_add_module(_deck MODULE
   src/bind_sim.cpp
 )
 target_link_libraries(_deck PRIVATE deck::core deck::detector deck::io deck::refine deck::track deck::servo
-                                    deck::mission deck::synth deck::sim opencv_core opencv_imgproc)
+                                    deck::mission deck::synth deck::sim deck::pose opencv_core opencv_imgproc
+                                    opencv_imgcodecs)
 target_compile_definitions(_deck PRIVATE DECK_VERSION_STRING="${PROJECT_VERSION}")
 deck_set_warnings(_deck)
 install(TARGETS _deck LIBRARY DESTINATION .)

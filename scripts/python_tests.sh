@@ -25,6 +25,9 @@ need=()
 "$VPY" -c "import pybind11" 2>/dev/null || need+=("pybind11>=2.12")
 "$VPY" -c "import numpy, pytest, nbclient, nbformat, ipykernel, matplotlib" 2>/dev/null ||
   need+=(numpy pytest nbclient nbformat ipykernel matplotlib)
+# The 'bags' extra (pyproject.toml): bag and MCAP readers/writers for deck run|eval|topics.
+"$VPY" -c "import rosbags, mcap, mcap_ros2, tqdm" 2>/dev/null ||
+  need+=("rosbags>=0.10" "mcap>=1.1" "mcap-ros2-support>=0.5" "tqdm>=4.60")
 if ((${#need[@]})); then
   echo "== installing ${need[*]}"
   "$VPY" -m pip install -q --disable-pip-version-check "${need[@]}"

@@ -24,7 +24,14 @@ Example::
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
 state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
 truck-pass simulation), :mod:`deck.datasets`
-(dataset location and evaluation helpers).
+(dataset location and evaluation helpers), :mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP
+through the optional ``rosbags``: image topics in, results out) and :mod:`deck.bagrun`
+(detection and evaluation over a bag topic).
+
+Cameras with lens distortion: :class:`CameraModel` (plumb_bob, rational polynomial,
+equidistant fisheye), :func:`load_camera_model` (OpenCV YAML/XML, ROS camera_info YAML),
+``DeckDetector(camera=...)`` (detections with ``ellipse`` in frame px and
+``ellipse_undistorted``) and :func:`estimate_deck_pose` (the deck in metres, camera frame).
 """
 
 from ._deck import (  # noqa: F401
@@ -33,6 +40,8 @@ from ._deck import (  # noqa: F401
     ArcParams,
     Box,
     CameraIntrinsics,
+    CameraModel,
+    CirclePoseSolution,
     CenterCandidate,
     CenterSource,
     CloseRangeEstimate,
@@ -44,9 +53,12 @@ from ._deck import (  # noqa: F401
     DeckTracker,
     DeckTrackerParams,
     DeckPattern,
+    DeckPose,
+    DeckPoseParams,
     DeckVerification,
     DeckVerifier,
     DetectionStats,
+    DistortionModel,
     EdgeParams,
     EdgePolarity,
     Ellipse,
@@ -66,6 +78,7 @@ from ._deck import (  # noqa: F401
     MetricsAccumulator,
     OutcomeKind,
     Polarity,
+    PoseAmbiguity,
     Problem,
     RectI,
     RefineSummary,
@@ -80,11 +93,17 @@ from ._deck import (  # noqa: F401
     VerifyParams,
     VideoReader,
     __version__,
+    camera_info_yaml,
+    camera_model_from_camera_info,
     classify,
     dataset_dir_from_env,
+    estimate_deck_pose,
     from_annotation,
+    imdecode,
     imread,
+    inside_image,
     is_image_file,
+    load_camera_model,
     load_dataset,
     load_sequence,
     looks_like_video,
@@ -92,11 +111,14 @@ from ._deck import (  # noqa: F401
     natural_sort,
     parse_annotations,
     read_annotations,
+    save_camera_model,
     signed_distance_to_ellipse,
+    solve_circle_pose,
     summarize_latency,
     to_annotation,
     to_gray,
+    visible_fraction,
 )
-from . import datasets, mission, servo, sim, synth  # noqa: E402,F401
+from . import bagrun, bags, datasets, mission, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

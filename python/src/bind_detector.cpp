@@ -25,6 +25,7 @@ RectI RoiOrFull(const std::optional<RectI>& roi, const ImageView& v) {
 // the GIL is released while C++ works, so other Python threads keep running).
 struct PyDeckDetector {
   explicit PyDeckDetector(const DeckDetectorParams& p) : det(p) {}
+  PyDeckDetector(const DeckDetectorParams& p, const CameraModel& c) : det(p, c) {}
   DeckDetector det;
   DetectionStats last_stats;
   std::mutex mu;
@@ -212,7 +213,11 @@ void BindDetector(py::module_& m) {
   auto det = StructBinder<DeckDetection>(m, "DeckDetection", "One deck found in a frame.")
                  .field("found", &DeckDetection::found, "always True for a returned detection")
                  .field("ellipse", &DeckDetection::ellipse,
-                        "outer edge of the black ring, px (the edge the annotations use)")
+                        "outer edge of the black ring, frame px (the edge the annotations use; "
+                        "through a lens the least-squares ellipse of its distorted outline)")
+                 .field("ellipse_undistorted", &DeckDetection::ellipse_undistorted,
+                        "the same edge in undistorted px (exact ellipse; equal to ellipse "
+                        "without a camera or distortion): the input of estimate_deck_pose")
                  .field("confidence", &DeckDetection::confidence, "verification confidence, [0, 1]")
                  .field("support", &DeckDetection::support, "edge support of the ellipse, [0, 1]")
                  .field("border_cut", &DeckDetection::border_cut,
@@ -238,6 +243,8 @@ void BindDetector(py::module_& m) {
                    .field("groups", &DetectionStats::groups, "")
                    .field("candidates", &DetectionStats::candidates, "")
                    .field("verified", &DetectionStats::verified, "")
+                   .field("frame_size_mismatch", &DetectionStats::frame_size_mismatch,
+                          "the frame's size differs from the camera's: not searched")
                    .done();
   (void)stats;
 
@@ -248,13 +255,25 @@ void BindDetector(py::module_& m) {
       "colour is taken as BGR and converted with OpenCV's luma weights (use deck.to_gray(img, "
       "'rgb') for RGB). The GIL is released while detecting; one detector may be shared by "
       "threads (calls are serialised), use one per thread for parallelism.")
-      .def(py::init([](const std::optional<DeckDetectorParams>& p) {
+      .def(py::init([](const std::optional<DeckDetectorParams>& p,
+                       const std::optional<CameraModel>& camera) {
              DeckDetectorParams params = p.value_or(DeckDetectorParams());
              RequireValid(params, "DeckDetectorParams");
-             return std::make_unique<PyDeckDetector>(params);
+             if (!camera) return std::make_unique<PyDeckDetector>(params);
+             RequireValid(*camera, "CameraModel");
+             return std::make_unique<PyDeckDetector>(params, *camera);
            }),
-           py::arg("params") = py::none(),
-           "Raises ValueError naming the field when the params are invalid.")
+           py::arg("params") = py::none(), py::arg("camera") = py::none(),
+           "Raises ValueError naming the field when the params (or the camera) are invalid. "
+           "With `camera` (a CameraModel) detection works through its distortion: frames must "
+           "have its size, and detections carry ellipse (frame px) and ellipse_undistorted.")
+      .def_property_readonly(
+          "camera",
+          [](PyDeckDetector& d) -> py::object {
+            if (d.det.camera().K.width == 0) return py::none();
+            return py::cast(d.det.camera());
+          },
+          "The CameraModel given at construction, or None.")
       .def_property_readonly(
           "params", [](PyDeckDetector& d) { return d.det.params(); }, "A copy of the params.")
       .def_property_readonly(

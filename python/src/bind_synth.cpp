@@ -178,6 +178,11 @@ void BindSynth(py::module_& m) {
                 .field("jpeg_quality", &P::jpeg_quality, "")
                 .field("close_range", &P::close_range, "render one descent sequence")
                 .field("close_range_params", &P::close_range_params, "CloseRangeParams")
+                .field("camera", &P::camera,
+                       "CameraModel; K.width > 0: its intrinsics and frame size replace hfov_deg, "
+                       "and with apply_distortion frames go through its lens")
+                .field("apply_distortion", &P::apply_distortion,
+                       "False: the same scenes through the pinhole of camera.K")
                 .done();
   AddValidity(sp);
 
@@ -185,7 +190,11 @@ void BindSynth(py::module_& m) {
   auto ft = StructBinder<T>(m, "FrameTruth", "Exact truth of one synthesized frame.")
                 .field("has_target", &T::has_target, "")
                 .field("annotated", &T::annotated, "")
-                .field("ring_outer", &T::ring_outer, "Ellipse of the ring's outer edge, px")
+                .field("ring_outer", &T::ring_outer,
+                       "Ellipse of the ring's outer edge, frame px (through a lens: the "
+                       "least-squares ellipse of its distorted outline)")
+                .field("ring_outer_undistorted", &T::ring_outer_undistorted,
+                       "the exact ellipse in undistorted px")
                 .field("annotation", &T::annotation, "AnnotatedEllipse (W <= H, degrees)")
                 .field("center_valid", &T::center_valid, "")
                 .field("center_x_px", &T::center_x_px, "image of the deck centre")
@@ -194,6 +203,8 @@ void BindSynth(py::module_& m) {
                 .field("occluded", &T::occluded, "")
                 .field("thin_pattern", &T::thin_pattern, "")
                 .field("distance_m", &T::distance_m, "")
+                .field("p_cam_deck_m", &T::p_cam_deck_m, "deck centre, camera frame, m")
+                .field("n_cam_deck", &T::n_cam_deck, "deck normal towards the camera")
                 .field("H_img_deck", &T::H_img_deck, "deck metres -> px, row-major 9")
                 .done();
   (void)ft;

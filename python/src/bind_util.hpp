@@ -22,6 +22,7 @@ namespace py = pybind11;
 
 // Entry points, one per binding source.
 void BindCore(py::module_& m);
+void BindCamera(py::module_& m);
 void BindDetector(py::module_& m);
 void BindIo(py::module_& m);
 void BindEval(py::module_& m);

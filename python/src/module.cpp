@@ -268,6 +268,7 @@ PYBIND11_MODULE(_deck, m) {
       "('bgr' as cv2.imread gives, or 'rgb' as matplotlib / PIL give); alpha is ignored.");
 
   BindCore(m);
+  BindCamera(m);
   BindDetector(m);
   BindIo(m);
   BindEval(m);
