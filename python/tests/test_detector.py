@@ -35,7 +35,7 @@ def test_detection_is_plain_data(deck_image):
     img, _ = deck_image
     d = deck.DeckDetector().detect(img)
     dd = d.to_dict()
-    assert set(dd) == {"found", "ellipse", "confidence", "support", "border_cut"}
+    assert set(dd) == {"found", "ellipse", "ellipse_undistorted", "confidence", "support", "border_cut"}
     assert set(dd["ellipse"]) == {"cx", "cy", "a", "b", "theta_rad"}
     assert deck.DeckDetection(**dd) == d
     assert repr(d).startswith("DeckDetection(found=True, ellipse=Ellipse(cx=")

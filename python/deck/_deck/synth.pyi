@@ -304,14 +304,14 @@ class SynthParams:
     Everything the synthesizer draws (seeded).
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('seed', 'frames', 'width', 'height', 'hfov_deg', 'negative_probability', 'border_cut_probability', 'partial_probability', 'thin_pattern_probability', 'min_ring_radius_px', 'max_ring_radius_px', 'max_tilt_deg', 'noise_sigma_min', 'noise_sigma_max', 'blur_sigma_max', 'motion_blur_probability', 'motion_blur_max_px', 'brightness_min', 'brightness_max', 'contrast_min', 'contrast_max', 'glare_probability', 'shadow_probability', 'jpeg_quality', 'close_range', 'close_range_params')
+    _fields: typing.ClassVar[tuple] = ('seed', 'frames', 'width', 'height', 'hfov_deg', 'negative_probability', 'border_cut_probability', 'partial_probability', 'thin_pattern_probability', 'min_ring_radius_px', 'max_ring_radius_px', 'max_tilt_deg', 'noise_sigma_min', 'noise_sigma_max', 'blur_sigma_max', 'motion_blur_probability', 'motion_blur_max_px', 'brightness_min', 'brightness_max', 'contrast_min', 'contrast_max', 'glare_probability', 'shadow_probability', 'jpeg_quality', 'close_range', 'close_range_params', 'camera', 'apply_distortion')
     def __copy__(self) -> SynthParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> SynthParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, seed: int = ..., frames: int = ..., width: int = ..., height: int = ..., hfov_deg: float = ..., negative_probability: float = ..., border_cut_probability: float = ..., partial_probability: float = ..., thin_pattern_probability: float = ..., min_ring_radius_px: float = ..., max_ring_radius_px: float = ..., max_tilt_deg: float = ..., noise_sigma_min: float = ..., noise_sigma_max: float = ..., blur_sigma_max: float = ..., motion_blur_probability: float = ..., motion_blur_max_px: float = ..., brightness_min: float = ..., brightness_max: float = ..., contrast_min: float = ..., contrast_max: float = ..., glare_probability: float = ..., shadow_probability: float = ..., jpeg_quality: int = ..., close_range: bool = ..., close_range_params: CloseRangeParams = ...) -> None:
+    def __init__(self, seed: int = ..., frames: int = ..., width: int = ..., height: int = ..., hfov_deg: float = ..., negative_probability: float = ..., border_cut_probability: float = ..., partial_probability: float = ..., thin_pattern_probability: float = ..., min_ring_radius_px: float = ..., max_ring_radius_px: float = ..., max_tilt_deg: float = ..., noise_sigma_min: float = ..., noise_sigma_max: float = ..., blur_sigma_max: float = ..., motion_blur_probability: float = ..., motion_blur_max_px: float = ..., brightness_min: float = ..., brightness_max: float = ..., contrast_min: float = ..., contrast_max: float = ..., glare_probability: float = ..., shadow_probability: float = ..., jpeg_quality: int = ..., close_range: bool = ..., close_range_params: CloseRangeParams = ..., camera: deck._deck.CameraModel = ..., apply_distortion: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -329,6 +329,14 @@ class SynthParams:
         """
         Empty when valid, else the field and the rule it breaks.
         """
+    @property
+    def apply_distortion(self) -> bool:
+        """
+        False: the same scenes through the pinhole of camera.K
+        """
+    @apply_distortion.setter
+    def apply_distortion(self, arg0: bool) -> None:
+        ...
     @property
     def blur_sigma_max(self) -> float:
         ...
@@ -352,6 +360,14 @@ class SynthParams:
         ...
     @brightness_min.setter
     def brightness_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def camera(self) -> deck._deck.CameraModel:
+        """
+        CameraModel; K.width > 0: its intrinsics and frame size replace hfov_deg, and with apply_distortion frames go through its lens
+        """
+    @camera.setter
+    def camera(self, arg0: deck._deck.CameraModel) -> None:
         ...
     @property
     def close_range(self) -> bool:
@@ -500,7 +516,7 @@ class FrameTruth:
     Exact truth of one synthesized frame.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('has_target', 'annotated', 'ring_outer', 'annotation', 'center_valid', 'center_x_px', 'center_y_px', 'border_cut', 'occluded', 'thin_pattern', 'distance_m', 'H_img_deck')
+    _fields: typing.ClassVar[tuple] = ('has_target', 'annotated', 'ring_outer', 'ring_outer_undistorted', 'annotation', 'center_valid', 'center_x_px', 'center_y_px', 'border_cut', 'occluded', 'thin_pattern', 'distance_m', 'p_cam_deck_m', 'n_cam_deck', 'H_img_deck')
     annotated: bool
     border_cut: bool
     center_valid: bool
@@ -513,7 +529,7 @@ class FrameTruth:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, has_target: typing.Any = ..., annotated: typing.Any = ..., ring_outer: deck._deck.Ellipse = ..., annotation: deck._deck.AnnotatedEllipse = ..., center_valid: typing.Any = ..., center_x_px: float = ..., center_y_px: float = ..., border_cut: typing.Any = ..., occluded: typing.Any = ..., thin_pattern: typing.Any = ..., distance_m: float = ..., H_img_deck: typing.Annotated[list[float], "FixedSize(9)"] = ...) -> None:
+    def __init__(self, has_target: typing.Any = ..., annotated: typing.Any = ..., ring_outer: deck._deck.Ellipse = ..., ring_outer_undistorted: deck._deck.Ellipse = ..., annotation: deck._deck.AnnotatedEllipse = ..., center_valid: typing.Any = ..., center_x_px: float = ..., center_y_px: float = ..., border_cut: typing.Any = ..., occluded: typing.Any = ..., thin_pattern: typing.Any = ..., distance_m: float = ..., p_cam_deck_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam_deck: typing.Annotated[list[float], "FixedSize(3)"] = ..., H_img_deck: typing.Annotated[list[float], "FixedSize(9)"] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -560,12 +576,36 @@ class FrameTruth:
     def distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_cam_deck(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        deck normal towards the camera
+        """
+    @n_cam_deck.setter
+    def n_cam_deck(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def p_cam_deck_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        deck centre, camera frame, m
+        """
+    @p_cam_deck_m.setter
+    def p_cam_deck_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
     def ring_outer(self) -> deck._deck.Ellipse:
         """
-        Ellipse of the ring's outer edge, px
+        Ellipse of the ring's outer edge, frame px (through a lens: the least-squares ellipse of its distorted outline)
         """
     @ring_outer.setter
     def ring_outer(self, arg0: deck._deck.Ellipse) -> None:
+        ...
+    @property
+    def ring_outer_undistorted(self) -> deck._deck.Ellipse:
+        """
+        the exact ellipse in undistorted px
+        """
+    @ring_outer_undistorted.setter
+    def ring_outer_undistorted(self, arg0: deck._deck.Ellipse) -> None:
         ...
 class SynthFrame:
     """
