@@ -40,6 +40,8 @@ deck_test(detector LIBS deck::detector opencv_imgproc)
 deck_test(detector_data LIBS deck::detector opencv_imgcodecs LABELS data)
 # Accuracy floor on synthesized border-cut frames (exact truth; about 3 s).
 deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
+# Detection through a lens (issue 16): synthesized barrel and fisheye frames, exact truth.
+deck_test(detector_lens LIBS deck::detector deck::io deck::synth)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)

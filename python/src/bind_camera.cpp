@@ -35,8 +35,7 @@ void BindCamera(py::module_& m) {
                              "Lens distortion models (ROS camera_info names).")
       .value("NONE", DistortionModel::kNone, "ideal pinhole")
       .value("PLUMB_BOB", DistortionModel::kPlumbBob, "radial-tangential k1 k2 p1 p2 k3")
-      .value("RATIONAL_POLYNOMIAL", DistortionModel::kRationalPolynomial,
-             "k1 k2 p1 p2 k3 k4 k5 k6")
+      .value("RATIONAL_POLYNOMIAL", DistortionModel::kRationalPolynomial, "k1 k2 p1 p2 k3 k4 k5 k6")
       .value("EQUIDISTANT", DistortionModel::kEquidistant, "fisheye k1 k2 k3 k4");
 
   auto cam =
@@ -51,8 +50,7 @@ void BindCamera(py::module_& m) {
                  "8 coefficients in the model's order (unused ones 0)")
           .done();
   AddValidity(cam);
-  cam.def_static("pinhole", &CameraModel::Pinhole, py::arg("K"),
-                 "A camera without distortion.")
+  cam.def_static("pinhole", &CameraModel::Pinhole, py::arg("K"), "A camera without distortion.")
       .def("has_distortion", &CameraModel::HasDistortion)
       .def(
           "distort_pixel",
@@ -82,8 +80,8 @@ void BindCamera(py::module_& m) {
         const Status s = LoadCameraModel(p, &c);
         if (!s.ok()) {
           if (s.message().find(": cannot open calibration file") != std::string::npos) {
-            py::object err = py::reinterpret_borrow<py::object>(PyExc_FileNotFoundError)(
-                2, s.message(), p);
+            py::object err =
+                py::reinterpret_borrow<py::object>(PyExc_FileNotFoundError)(2, s.message(), p);
             PyErr_SetObject(PyExc_FileNotFoundError, err.ptr());
             throw py::error_already_set();
           }
@@ -103,8 +101,8 @@ void BindCamera(py::module_& m) {
         if (!s.ok()) RaiseStatus(s, false);
         return c;
       },
-      py::arg("width"), py::arg("height"), py::arg("distortion_model"), py::arg("K"),
-      py::arg("D"), py::arg("what") = "camera_info",
+      py::arg("width"), py::arg("height"), py::arg("distortion_model"), py::arg("K"), py::arg("D"),
+      py::arg("what") = "camera_info",
       "A CameraModel from the fields of a sensor_msgs/CameraInfo message (row-major 3x3 K, "
       "coefficients D). ValueError names `what` and the field.");
   m.def(
@@ -115,8 +113,7 @@ void BindCamera(py::module_& m) {
         if (!s.ok()) throw py::value_error(s.message());
       },
       py::arg("path"), py::arg("camera"), "Writes an OpenCV YAML/XML calibration file.");
-  m.def("camera_info_yaml", &CameraInfoYaml, py::arg("camera"),
-        py::arg("camera_name") = "camera",
+  m.def("camera_info_yaml", &CameraInfoYaml, py::arg("camera"), py::arg("camera_name") = "camera",
         "The camera as ROS camera_info YAML text (camera_calibration_parsers layout).");
 
   m.def(
@@ -158,29 +155,29 @@ void BindCamera(py::module_& m) {
         "Fraction of the ellipse's outline inside a width x height image.");
 
   // --- pose -----------------------------------------------------------------------------------
-  py::enum_<PoseAmbiguity>(m, "PoseAmbiguity", "How the circle pose's two-fold ambiguity was settled.")
+  py::enum_<PoseAmbiguity>(m, "PoseAmbiguity",
+                           "How the circle pose's two-fold ambiguity was settled.")
       .value("UNIQUE", PoseAmbiguity::kUnique, "the two solutions agree")
       .value("CROSS", PoseAmbiguity::kCross, "the cross's point symmetry")
       .value("GRAVITY", PoseAmbiguity::kGravity, "gravity (level deck)")
       .value("UNRESOLVED", PoseAmbiguity::kUnresolved, "no test was decisive");
-  auto sol = StructBinder<CirclePoseSolution>(m, "CirclePoseSolution",
-                                              "One plane solution of the circle pose.")
-                 .field("p_cam_m", &CirclePoseSolution::p_cam_m,
-                        "circle centre in the camera frame, m")
-                 .field("n_cam", &CirclePoseSolution::n_cam, "unit normal towards the camera")
-                 .done();
-  (void)sol;
-  auto pp =
-      StructBinder<DeckPoseParams>(m, "DeckPoseParams", "Parameters of the deck pose.")
-          .field("ring_outer_radius_m", &DeckPoseParams::ring_outer_radius_m,
-                 "outer radius of the black ring, m (MBZIRC 0.525)")
-          .field("ring_inner_ratio", &DeckPoseParams::ring_inner_ratio, "(0, 1)")
-          .field("edge_noise_px", &DeckPoseParams::edge_noise_px,
-                 "std of one edge position, frame px, for the covariance")
-          .field("unique_angle_deg", &DeckPoseParams::unique_angle_deg, "")
-          .field("cross_min_margin", &DeckPoseParams::cross_min_margin, "")
-          .field("cross_samples", &DeckPoseParams::cross_samples, "[8, 128]")
+  auto sol =
+      StructBinder<CirclePoseSolution>(m, "CirclePoseSolution",
+                                       "One plane solution of the circle pose.")
+          .field("p_cam_m", &CirclePoseSolution::p_cam_m, "circle centre in the camera frame, m")
+          .field("n_cam", &CirclePoseSolution::n_cam, "unit normal towards the camera")
           .done();
+  (void)sol;
+  auto pp = StructBinder<DeckPoseParams>(m, "DeckPoseParams", "Parameters of the deck pose.")
+                .field("ring_outer_radius_m", &DeckPoseParams::ring_outer_radius_m,
+                       "outer radius of the black ring, m (MBZIRC 0.525)")
+                .field("ring_inner_ratio", &DeckPoseParams::ring_inner_ratio, "(0, 1)")
+                .field("edge_noise_px", &DeckPoseParams::edge_noise_px,
+                       "std of one edge position, frame px, for the covariance")
+                .field("unique_angle_deg", &DeckPoseParams::unique_angle_deg, "")
+                .field("cross_min_margin", &DeckPoseParams::cross_min_margin, "")
+                .field("cross_samples", &DeckPoseParams::cross_samples, "[8, 128]")
+                .done();
   AddValidity(pp);
   auto pose =
       StructBinder<DeckPose>(
