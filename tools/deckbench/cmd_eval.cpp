@@ -22,6 +22,7 @@
 #include "deck/pose/deck_pose.hpp"
 #include "deck/track/deck_tracker.hpp"
 #include "pose_eval.hpp"
+#include "resize.hpp"
 #include "track_pictures.hpp"
 
 namespace deckbench {
@@ -39,6 +40,7 @@ struct EvalOptions {
   bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
   std::string camera;         // --camera: calibration file (distortion, metric pose)
   std::vector<double> pose_range{2.0, 8.0};  // --pose-range: ranges the pose block reports
+  double resize = 1.0;                       // --resize: frames and truth scaled by this factor
 };
 
 struct FrameResult {
@@ -176,6 +178,11 @@ int RunEval(const EvalOptions& opt) {
       std::cerr << "deckbench eval: --camera: " << cs.message() << "\n";
       return kExitUsage;
     }
+    if (opt.resize != 1.0) {
+      std::cerr << "deckbench eval: --camera with --resize: a calibration holds for the frame "
+                   "size it was made for\n";
+      return kExitUsage;
+    }
     if (opt.track) {
       std::cerr << "deckbench eval: --camera with --track is not supported yet (the tracker "
                    "works in frame px without the lens)\n";
@@ -189,7 +196,7 @@ int RunEval(const EvalOptions& opt) {
   auto worker = [&]() {
     deck::DeckDetector detector =
         use_camera ? deck::DeckDetector(params, camera) : deck::DeckDetector(params);
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     for (size_t k = next++; k < items.size(); k = next++) {
       const deck::Sequence& seq = data.sequences[items[k].seq];
       const deck::FrameEntry& f = seq.frames[items[k].frame];
@@ -202,6 +209,7 @@ int RunEval(const EvalOptions& opt) {
         ++done;
         continue;
       }
+      const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
       const auto t0 = std::chrono::steady_clock::now();
       r.detection = detector.Detect(deck::ViewOf(gray));
       r.outcome.latency_ms =
@@ -216,14 +224,14 @@ int RunEval(const EvalOptions& opt) {
                   std::to_string(camera.K.width) + "x" + std::to_string(camera.K.height);
       if (f.truth == deck::Truth::kPositive) {
         r.outcome.border_cut =
-            !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+            !deck::InsideImage(deck::FromAnnotation(truth), gray.cols, gray.rows);
         if (r.detection.found)
-          r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+          r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), truth);
       }
       if (!opt.overlays_dir.empty()) {
         cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
         if (f.truth == deck::Truth::kPositive)
-          DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+          DrawEllipse(&bgr, deck::FromAnnotation(truth), kTruthColor, 2);
         if (r.detection.found) DrawEllipse(&bgr, r.detection.ellipse, kDetectionColor, 1);
         const std::string label =
             f.name + "  " + deck::ToString(deck::Classify(r.outcome)) +
@@ -251,7 +259,7 @@ int RunEval(const EvalOptions& opt) {
     deck::DeckTrackerParams tparams;
     tparams.detector = params;
     tparams.refine = opt.track_refine;
-    cv::Mat gray, bgr;
+    cv::Mat gray, bgr, scratch;
     deck::DeckDetector alone(params);
     for (size_t si = next_seq++; si < data.sequences.size(); si = next_seq++) {
       deck::DeckTracker tracker(tparams);
@@ -270,6 +278,7 @@ int RunEval(const EvalOptions& opt) {
           ++done;
           continue;
         }
+        const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
         const deck::TrackedDeck t =
             tracker.Track(deck::ViewOf(gray), static_cast<double>(fi) * opt.track_dt_s);
         r.track_status = t.status;
@@ -287,12 +296,11 @@ int RunEval(const EvalOptions& opt) {
           ++tr.positives;
           tr.positives_covered += r.detection.found ? 1 : 0;
           r.outcome.border_cut =
-              !deck::InsideImage(deck::FromAnnotation(f.ellipse), gray.cols, gray.rows);
+              !deck::InsideImage(deck::FromAnnotation(truth), gray.cols, gray.rows);
           if (r.detection.found)
-            r.outcome.match =
-                deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), f.ellipse);
+            r.outcome.match = deck::MatchEllipses(deck::ToAnnotation(r.detection.ellipse), truth);
           pfo.border_cut = r.outcome.border_cut;
-          if (pf.found) pfo.match = deck::MatchEllipses(deck::ToAnnotation(pf.ellipse), f.ellipse);
+          if (pf.found) pfo.match = deck::MatchEllipses(deck::ToAnnotation(pf.ellipse), truth);
           tr.misses_per_frame += pf.found ? 0 : 1;
           tr.misses_track += r.detection.found ? 0 : 1;
           if (!pf.found && seen) {
@@ -317,7 +325,7 @@ int RunEval(const EvalOptions& opt) {
           tl.time_ms = t.time_ms;
           cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
           if (f.truth == deck::Truth::kPositive)
-            DrawEllipse(&bgr, deck::FromAnnotation(f.ellipse), kTruthColor, 2);
+            DrawEllipse(&bgr, deck::FromAnnotation(truth), kTruthColor, 2);
           const cv::Mat pic = DrawTrackOverlay(bgr, t, f.name + "  " + deck::ToString(tl.outcome));
           const std::string out =
               (fs::path(opt.overlays_dir) / seq.name / (fs::path(f.name).stem().string() + ".jpg"))
@@ -519,6 +527,7 @@ int RunEval(const EvalOptions& opt) {
     for (size_t i = 0; i < names.size(); ++i) j["sequences"][names[i]] = MetricsToJson(rows[i]);
     j["detector"] = ParamsToJson(params);
     j["jobs"] = jobs;
+    if (opt.resize != 1.0) j["resize"] = opt.resize;
     if (opt.track) j["track"] = track_json;
     if (use_camera) {
       j["camera"] = {{"file", opt.camera},      {"model", deck::DistortionModelName(camera.model)},
@@ -611,6 +620,12 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--track-refine", opt->track_refine,
                 "with --track: refine each accepted detection with the Ceres refiner (slower; "
                 "Ceres allocates per call)");
+  cmd->add_option("--resize", opt->resize,
+                  "evaluate at another size: every frame resized by FACTOR with ImageMagick's "
+                  "default filters (Mitchell-Netravali cubic to enlarge, Lanczos-3 to reduce: 2 "
+                  "gives what `convert -resize 200%` gives) and its truth moved alike "
+                  "(x' = (x + 0.5) FACTOR - 0.5, axes x FACTOR)")
+      ->check(CLI::Range(0.05, 8.0));
   cmd->add_option("--track-dt", opt->track_dt_s, "time between consecutive frames with --track, s")
       ->check(CLI::Range(1e-4, 10.0));
   cmd->add_option("--camera", opt->camera,

@@ -122,21 +122,25 @@ void UndistortEdgePoints(const UndistortMap& lens, const StageFrame& f,
   }
 }
 
-bool ToFrameEllipse(const CameraModel& cam, const StageFrame& f, const Ellipse& e,
+bool ToFrameEllipse(const CameraModel& cam, double max_r2, const StageFrame& f, const Ellipse& e,
                     Ellipse* frame) noexcept {
   const Ellipse full{f.off_x + f.scale * e.cx, f.off_y + f.scale * e.cy, f.scale * e.a,
                      f.scale * e.b, e.theta_rad};
-  // 32 outline points: the distorted outline is smooth, and a conic fit needs few.
+  // 32 outline points: the distorted outline is smooth, and a conic fit needs few. Points past
+  // the lens's fold have no image and are left out.
   constexpr int kN = 32;
   Point2f pts[kN];
+  int k = 0;
   for (int i = 0; i < kN; ++i) {
     const auto q = full.PointAt(2 * kPi * i / kN);
+    const double xn = (q[0] - cam.K.cx) / cam.K.fx, yn = (q[1] - cam.K.cy) / cam.K.fy;
+    if (xn * xn + yn * yn > max_r2) continue;
     double u, v;
     cam.DistortPixel(q[0], q[1], &u, &v);
-    pts[i] = {static_cast<float>((u - f.off_x) / f.scale),
-              static_cast<float>((v - f.off_y) / f.scale)};
+    pts[k++] = {static_cast<float>((u - f.off_x) / f.scale),
+                static_cast<float>((v - f.off_y) / f.scale)};
   }
-  return FitEllipse(pts, kN, frame);
+  return k >= 12 && FitEllipse(pts, k, frame);
 }
 
 bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* frame_ellipse,
@@ -209,7 +213,8 @@ bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* fr
     eu = em;
   *undistorted = eu.Canonical();
   Ellipse fr;
-  if (ToFrameEllipse(cam, StageFrame{}, *undistorted, &fr)) *frame_ellipse = fr.Canonical();
+  if (ToFrameEllipse(cam, lens.max_radius2(), StageFrame{}, *undistorted, &fr))
+    *frame_ellipse = fr.Canonical();
   return true;
 }
 

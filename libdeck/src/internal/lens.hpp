@@ -33,9 +33,10 @@ void UndistortEdgePoints(const UndistortMap& lens, const StageFrame& f,
                          std::vector<EdgePoint>* out, std::vector<EdgeChain>* out_chains) noexcept;
 
 /// An undistorted candidate (working px) -> the least-squares ellipse through its distorted
-/// outline (working px). False when that fit fails.
-bool ToFrameEllipse(const CameraModel& cam, const StageFrame& f, const Ellipse& undistorted,
-                    Ellipse* frame) noexcept;
+/// outline (working px), the outline cut where its squared normalised radius exceeds `max_r2`
+/// (the lens's fold, UndistortMap::max_radius2). False when that fit fails.
+bool ToFrameEllipse(const CameraModel& cam, double max_r2, const StageFrame& f,
+                    const Ellipse& undistorted, Ellipse* frame) noexcept;
 
 struct LensRefitBuffers {
   std::vector<Point2f> pts;

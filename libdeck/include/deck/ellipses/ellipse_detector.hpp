@@ -120,9 +120,11 @@ class EllipseDetector {
 
   /// Detection through a distorting lens (non-owning; nullptr = none; must outlive the
   /// detector's use). Edge points are undistorted before the arc stage, so arcs are grouped and
-  /// fitted as true ellipses; results stay in frame px (each as the least-squares ellipse of its
-  /// distorted outline). Frames must have the lens's size.
-  void SetLens(const UndistortMap* lens) noexcept;
+  /// fitted as true ellipses; results stay in input px (each as the least-squares ellipse of
+  /// its distorted outline). The input images are the lens's frames, or frames reduced from
+  /// them: frame px = input_off + input_scale * input px.
+  void SetLens(const UndistortMap* lens, double input_scale = 1.0, double input_off_x = 0.0,
+               double input_off_y = 0.0) noexcept;
 
   /// Support of an arbitrary ellipse against the current frame's edges (after Detect).
   ScoredEllipse Score(const Ellipse& e, int polarity) const noexcept;
