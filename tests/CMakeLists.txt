@@ -12,6 +12,12 @@ endif()
 set(DECK_DATASET_DIR "${_deck_dataset_default}" CACHE PATH "MBZIRC annotated frames")
 
 add_library(deck_test_support STATIC support/test_support.cpp)
+# The analytic truck pass (exact ring projection, quadrotor-like tilt, pitch-only gimbal) for the
+# estimator and guidance tests.
+add_library(deck_analytic_pass STATIC support/analytic_pass.cpp)
+target_include_directories(deck_analytic_pass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(deck_analytic_pass PUBLIC deck::estimate deck::servo Eigen3::Eigen)
+deck_set_warnings(deck_analytic_pass)
 target_include_directories(deck_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(deck_test_support PUBLIC GTest::gtest)
 target_compile_definitions(deck_test_support PRIVATE
@@ -25,6 +31,9 @@ deck_test(calibration LIBS deck::io)
 deck_test(deck_pose LIBS deck::pose deck::synth deck::detector Eigen3::Eigen)
 deck_test(natural_sort LIBS deck::io)
 deck_test(dataset LIBS deck::io)
+deck_test(image_io LIBS deck::io deck::synth opencv_imgcodecs opencv_imgproc opencv_videoio LABELS data)
+target_include_directories(image_io_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
+deck_test(results LIBS deck::io)
 deck_test(matching LIBS deck::io)
 deck_test(metrics LIBS deck::io)
 deck_test(annotation_convention LIBS deck::io opencv_imgproc LABELS data)
@@ -63,10 +72,14 @@ target_include_directories(ellipse_refiner_test PRIVATE ${PROJECT_SOURCE_DIR}/li
 
 # --- servo / mission -----------------------------------------------------------------------
 deck_test(frames LIBS deck::servo Eigen3::Eigen)
-deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_visual_features visp_core)
+deck_test(ibvs LIBS deck::servo Eigen3::Eigen visp_vs visp_visual_features visp_core)
 target_include_directories(ibvs_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})  # ViSP as a reference
 deck_test(gimbal LIBS deck::servo)
 deck_test(lasers LIBS deck::mission)
+deck_test(deck_estimator LIBS deck::estimate deck_analytic_pass)
+deck_test(guidance LIBS deck::guidance deck::estimate)
+deck_test(landing_closed_loop LIBS deck::guidance deck::estimate deck_analytic_pass)
+deck_test(servo_compare LIBS deck::guidance deck::estimate deck::servo deck::mission deck_analytic_pass)
 deck_test(mission LIBS deck::mission)
 
 # --- robustness: bad-input catalogue, control safety, determinism, zero allocation ---------
@@ -80,11 +93,14 @@ deck_test(robustness_memory LIBS deck::detector deck::track deck::io deck::synth
 # exported symbols make the allocation stacks they print readable.
 deck_test(alloc_detector LIBS deck::detector deck::io deck::synth)
 deck_test(alloc_tracker LIBS deck::track deck::io deck::synth)
+deck_test(alloc_servo LIBS deck::servo)
+deck_test(alloc_control LIBS deck::guidance deck::estimate deck_analytic_pass)
 foreach(_t robustness_inputs robustness_determinism robustness_memory alloc_detector
-           alloc_tracker)
+           alloc_tracker alloc_servo alloc_control)
   target_include_directories(${_t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
 endforeach()
-set_target_properties(alloc_detector_test alloc_tracker_test PROPERTIES ENABLE_EXPORTS ON)
+set_target_properties(alloc_detector_test alloc_tracker_test alloc_servo_test alloc_control_test
+                      PROPERTIES ENABLE_EXPORTS ON)
 if(TARGET deckbench)
   add_test(NAME robustness_deckbench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/deckbench_robustness.sh

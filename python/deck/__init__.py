@@ -22,11 +22,13 @@ Example::
         print(d.ellipse, d.to_annotation(), d.to_dict())
 
 Submodules: :mod:`deck.servo` (IBVS, gimbal law), :mod:`deck.mission` (laser trigger, landing
-state machine), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
-truck-pass simulation), :mod:`deck.datasets`
-(dataset location and evaluation helpers), :mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP
-through the optional ``rosbags``: image topics in, results out) and :mod:`deck.bagrun`
-(detection and evaluation over a bag topic).
+state machine), :mod:`deck.estimate` (the ring in a virtual level camera, the deck motion
+estimator), :mod:`deck.guidance` (rendezvous guidance, level-feature servo, the estimator-driven
+landing mission), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
+truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation helpers),
+:mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's),
+:mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP through the optional ``rosbags``: image topics
+in, results out) and :mod:`deck.bagrun` (detection and evaluation over a bag topic).
 
 Cameras with lens distortion: :class:`CameraModel` (plumb_bob, rational polynomial,
 equidistant fisheye), :func:`load_camera_model` (OpenCV YAML/XML, ROS camera_info YAML),
@@ -57,6 +59,7 @@ from ._deck import (  # noqa: F401
     DeckPoseParams,
     DeckVerification,
     DeckVerifier,
+    DecodeReport,
     DetectionStats,
     DistortionModel,
     EdgeParams,
@@ -67,8 +70,12 @@ from ._deck import (  # noqa: F401
     EllipseFilterParams,
     EllipseRefiner,
     EllipseRefinerParams,
+    EVAL_COLUMNS,
+    EvalRecord,
     FitParams,
     FrameEntry,
+    FrameError,
+    FrameInput,
     FrameOutcome,
     GroupParams,
     LatencySummary,
@@ -83,6 +90,9 @@ from ._deck import (  # noqa: F401
     RectI,
     RefineSummary,
     RobustLoss,
+    RUN_COLUMNS,
+    RunRecord,
+    RunSummary,
     ScoredEllipse,
     Sequence,
     TrackStatus,
@@ -96,15 +106,23 @@ from ._deck import (  # noqa: F401
     camera_info_yaml,
     camera_model_from_camera_info,
     classify,
+    csv_header,
+    csv_row,
     dataset_dir_from_env,
+    decode_gray,
     estimate_deck_pose,
+    explain_mismatch,
+    explain_outcome,
+    frame_error_name,
     from_annotation,
     imdecode,
     imread,
     inside_image,
     is_image_file,
+    json_fields,
     load_camera_model,
     load_dataset,
+    load_gray,
     load_sequence,
     looks_like_video,
     match_ellipses,
@@ -119,6 +137,6 @@ from ._deck import (  # noqa: F401
     to_gray,
     visible_fraction,
 )
-from . import bagrun, bags, datasets, mission, servo, sim, synth  # noqa: E402,F401
+from . import bagrun, bags, datasets, estimate, guidance, mission, results, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

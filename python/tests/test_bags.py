@@ -177,6 +177,42 @@ def test_deck_run_bag_equals_deckbench_run_folder(tmp_path, rb, frames, referenc
         found += g["found"] == "1"
     assert 10 < found < len(frames)  # decks and empty frames both present
     assert "deck found" in capsys.readouterr().out
+    # One schema: deckbench run's header, and the same cells but for the bag's own (file,
+    # sequence, time, stamp) and the time taken.
+    with open(out) as f, open(reference[0].parent / "ref.csv") as g:
+        assert f.readline() == g.readline()
+    for g, r in zip(got, ref):
+        for k in set(deck.RUN_COLUMNS) - {"file", "sequence", "t_s", "stamp_ns", "ms"}:
+            assert g[k] == r[k], k
+
+
+def test_deck_run_bag_through_a_lens_equals_deckbench_run_folder_with_camera(tmp_path, rb, deckbench):
+    """Synthesized frames through the barrel lens, as CompressedImage messages (the JPEG bytes):
+    `deck run BAG --camera` and `deckbench run FOLDER --camera` give the same rows, the deck in
+    metres included."""
+    root = Path(os.environ.get("DECK_REPO_ROOT", Path(__file__).resolve().parents[2]))
+    lens = root / "bench" / "cameras" / "plumb_bob_k1_-0.3.yaml"
+    folder = tmp_path / "lens"
+    subprocess.run([str(deckbench), "synth", "--out", str(folder), "--frames", "16", "--seed", "1613",
+                    "--camera", str(lens)], check=True, capture_output=True)
+    jpgs = sorted(folder.glob("frame*.jpg"))
+    ts = rb["ros2"]
+    msgs = [(TOPIC, "sensor_msgs/msg/CompressedImage", STAMP0 + i * PERIOD,
+             _compressed_msg(ts, "ros2", i, f.read_bytes())) for i, f in enumerate(jpgs)]
+    bag = write_bag(tmp_path / "lens_bag", "mcap", rb, msgs)
+    out, ref = tmp_path / "bag.csv", tmp_path / "ref.csv"
+    assert _deck("run", bag, "--topic", TOPIC, "--camera", lens, "--csv", out, "--quiet") == 0
+    subprocess.run([str(deckbench), "run", str(folder), "--camera", str(lens), "--csv", str(ref),
+                    "--quiet"], check=True, capture_output=True)
+    got, want = _rows(out), _rows(ref)
+    assert list(got[0]) == list(want[0]) == deck.RUN_COLUMNS
+    assert len(got) == len(want) == 16
+    metres = 0
+    for i, (g, r) in enumerate(zip(got, want)):
+        for k in set(deck.RUN_COLUMNS) - {"file", "sequence", "t_s", "stamp_ns", "ms"}:
+            assert g[k] == r[k], f"frame {i} {k}: {g[k]} vs {r[k]}"
+        metres += g["x_m"] != ""
+    assert metres >= 8  # the deck in metres on most frames
 
 
 def test_topics_lists_image_topics_with_counts_and_rates(tmp_path, rb, frames, capsys):
@@ -221,7 +257,9 @@ def test_bag_problems_are_reported_and_the_run_goes_on(tmp_path, rb, frames, cap
         assert f": {k}: " in err, k
     rows = _rows(out)
     assert len(rows) == len(msgs)  # every message is a row
-    assert rows[10]["error"] == "corrupt" and rows[11]["error"] == "unsupported"
+    # `error` has deckbench's values; the bag's kind leads the message.
+    assert rows[10]["error"] == "unreadable" and rows[10]["error_message"].startswith("corrupt")
+    assert rows[11]["error"] == "unsupported" and "mono16" in rows[11]["error_message"]
     assert rows[13]["found"] == rows[0]["found"]  # frames after the bad ones are still detected
 
 
@@ -333,7 +371,8 @@ def test_camera_info_gives_the_deck_in_metres(tmp_path, rb):
     small = tmp_path / "small.yaml"
     small.write_text(deck.camera_info_yaml(deck.CameraModel.pinhole(deck.CameraIntrinsics(300, 300, 160, 120, 320, 240))))
     assert _deck("run", bag, "--topic", TOPIC, "--camera", small, "--csv", out, "--quiet") == cli.Exit.OK
-    assert all(r["error"] == "camera_size" for r in _rows(out))
+    assert all(r["error"] == "unsupported" and r["error_message"].startswith("camera_size: ")
+               for r in _rows(out))
 
 
 def test_deck_eval_bag_scores_like_deckbench_eval(tmp_path, rb, frames, reference, deckbench, dataset_dir):
@@ -364,3 +403,13 @@ def test_deck_eval_bag_scores_like_deckbench_eval(tmp_path, rb, frames, referenc
     for k in ("frames", "tp", "fp", "fn", "tn", "precision", "recall", "f1", "frames_border_cut"):
         assert mine[k] == theirs[k], k
     assert set(theirs) <= set(mine)  # the same keys as deckbench eval
+    # ... and the same per-frame CSV columns and outcomes.
+    csv_mine, csv_ref = tmp_path / "e.csv", tmp_path / "ref_e.csv"
+    assert _deck("eval", bag, "--topic", TOPIC, "--truth", truth_csv, "--csv", csv_mine, "--quiet") == 0
+    subprocess.run([str(deckbench), "eval", str(folder), "--csv", str(csv_ref), "--quiet"], check=True,
+                   capture_output=True)
+    with open(csv_mine) as f, open(csv_ref) as g:
+        assert f.readline() == g.readline()
+    a, b = _rows(csv_mine), _rows(csv_ref)
+    assert [x["outcome"] for x in a] == [x["outcome"] for x in b]
+    assert [x["center_error_px"] for x in a] == [x["center_error_px"] for x in b]

@@ -117,9 +117,10 @@ PoseError ScorePose(const deck::DeckPose& pose, const deck::Ellipse& undistorted
   return e;
 }
 
-void PoseSummary::Print(double lo, double hi) const {
+void PoseSummary::Print(FILE* out, double lo, double hi) const {
   const Stats s = Compute(errors, lo, hi);
-  std::printf(
+  std::fprintf(
+      out,
       "\npose (true positives with exact truth, range %.1f-%.1f m): %d frames\n"
       "  undistorted centre error median %.3f px; position error median %.3f m = %.2f%% of the "
       "range; normal error median %.2f deg (p90 %.2f)\n"

@@ -2,6 +2,7 @@
 // synthesizer's exact truth (deck_pose.txt beside ground_truth.txt) when a sequence has it.
 #pragma once
 
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -42,7 +43,7 @@ struct PoseSummary {
   std::vector<PoseError> errors;
   void Add(const PoseError& e) { errors.push_back(e); }
   /// Prints the block for frames with range in [min_range_m, max_range_m].
-  void Print(double min_range_m, double max_range_m) const;
+  void Print(FILE* out, double min_range_m, double max_range_m) const;
   nlohmann::json ToJson(double min_range_m, double max_range_m) const;
 };
 

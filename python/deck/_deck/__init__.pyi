@@ -8,9 +8,11 @@ import numpy.typing
 import typing
 from . import servo
 from . import mission
+from . import estimate
+from . import guidance
 from . import synth
 from . import sim
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CameraModel', 'CenterCandidate', 'CenterSource', 'CirclePoseSolution', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckPose', 'DeckPoseParams', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DetectionStats', 'DistortionModel', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'FitParams', 'FrameEntry', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'PoseAmbiguity', 'Problem', 'RectI', 'RefineSummary', 'RobustLoss', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'camera_info_yaml', 'camera_model_from_camera_info', 'classify', 'dataset_dir_from_env', 'estimate_deck_pose', 'from_annotation', 'imdecode', 'imread', 'inside_image', 'is_image_file', 'load_camera_model', 'load_dataset', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'save_camera_model', 'servo', 'signed_distance_to_ellipse', 'sim', 'solve_circle_pose', 'summarize_latency', 'synth', 'to_annotation', 'to_gray', 'visible_fraction']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DecodeReport', 'DetectionStats', 'EVAL_COLUMNS', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'EvalRecord', 'FitParams', 'FrameEntry', 'FrameError', 'FrameInput', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RUN_COLUMNS', 'RectI', 'RefineSummary', 'RobustLoss', 'RunRecord', 'RunSummary', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'csv_header', 'csv_row', 'dataset_dir_from_env', 'decode_gray', 'estimate', 'explain_mismatch', 'explain_outcome', 'frame_error_name', 'from_annotation', 'guidance', 'imread', 'is_image_file', 'json_fields', 'load_dataset', 'load_gray', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -455,396 +457,6 @@ class CameraIntrinsics:
         """
     @width.setter
     def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-class DistortionModel:
-    """
-    Lens distortion models (ROS camera_info names).
-    
-    Members:
-    
-      NONE : ideal pinhole
-    
-      PLUMB_BOB : radial-tangential k1 k2 p1 p2 k3
-    
-      RATIONAL_POLYNOMIAL : k1 k2 p1 p2 k3 k4 k5 k6
-    
-      EQUIDISTANT : fisheye k1 k2 k3 k4
-    """
-    EQUIDISTANT: typing.ClassVar[DistortionModel]
-    NONE: typing.ClassVar[DistortionModel]
-    PLUMB_BOB: typing.ClassVar[DistortionModel]
-    RATIONAL_POLYNOMIAL: typing.ClassVar[DistortionModel]
-    __members__: typing.ClassVar[dict[str, DistortionModel]]
-    @typing.overload
-    def __eq__(self, other: DistortionModel) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: DistortionModel) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class CameraModel:
-    """
-    Intrinsics and lens distortion of one camera (OpenCV conventions: x right, y down, pixel centres at integers). 'Undistorted px' is the ideal pinhole image of the same K, where the ring is an exact ellipse; 'frame px' the original (distorted) frame.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('K', 'model', 'coeffs')
-    @staticmethod
-    def pinhole(K: CameraIntrinsics) -> CameraModel:
-        """
-        A camera without distortion.
-        """
-    def __copy__(self) -> CameraModel:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> CameraModel:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, K: CameraIntrinsics = ..., model: DistortionModel = ..., coeffs: typing.Annotated[list[float], "FixedSize(8)"] = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def distort_pixel(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
-        """
-        Undistorted px -> frame px, (u, v).
-        """
-    def has_distortion(self) -> bool:
-        ...
-    def is_valid(self) -> bool:
-        """
-        True when every field is in range.
-        """
-    def max_undistorted_radius(self) -> float:
-        """
-        Normalised radius where the radial distortion folds back (1e9: never).
-        """
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
-    def undistort_pixel(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
-        """
-        Frame px -> undistorted px, (u, v); None past the model's valid domain.
-        """
-    def why_invalid(self) -> str:
-        """
-        Empty when valid, else the field and the rule it breaks.
-        """
-    @property
-    def K(self) -> CameraIntrinsics:
-        """
-        CameraIntrinsics (fx, fy, cx, cy, width, height)
-        """
-    @K.setter
-    def K(self, arg0: CameraIntrinsics) -> None:
-        ...
-    @property
-    def coeffs(self) -> typing.Annotated[list[float], "FixedSize(8)"]:
-        """
-        8 coefficients in the model's order (unused ones 0)
-        """
-    @coeffs.setter
-    def coeffs(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(8)"]) -> None:
-        ...
-    @property
-    def model(self) -> DistortionModel:
-        """
-        DistortionModel
-        """
-    @model.setter
-    def model(self, arg0: DistortionModel) -> None:
-        ...
-class PoseAmbiguity:
-    """
-    How the circle pose's two-fold ambiguity was settled.
-    
-    Members:
-    
-      UNIQUE : the two solutions agree
-    
-      CROSS : the cross's point symmetry
-    
-      GRAVITY : gravity (level deck)
-    
-      UNRESOLVED : no test was decisive
-    """
-    CROSS: typing.ClassVar[PoseAmbiguity]
-    GRAVITY: typing.ClassVar[PoseAmbiguity]
-    UNIQUE: typing.ClassVar[PoseAmbiguity]
-    UNRESOLVED: typing.ClassVar[PoseAmbiguity]
-    __members__: typing.ClassVar[dict[str, PoseAmbiguity]]
-    @typing.overload
-    def __eq__(self, other: PoseAmbiguity) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: PoseAmbiguity) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class CirclePoseSolution:
-    """
-    One plane solution of the circle pose.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('p_cam_m', 'n_cam')
-    def __copy__(self) -> CirclePoseSolution:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> CirclePoseSolution:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, p_cam_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam: typing.Annotated[list[float], "FixedSize(3)"] = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
-    @property
-    def n_cam(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        """
-        unit normal towards the camera
-        """
-    @n_cam.setter
-    def n_cam(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-    @property
-    def p_cam_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        """
-        circle centre in the camera frame, m
-        """
-    @p_cam_m.setter
-    def p_cam_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-class DeckPoseParams:
-    """
-    Parameters of the deck pose.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('ring_outer_radius_m', 'ring_inner_ratio', 'edge_noise_px', 'unique_angle_deg', 'cross_min_margin', 'cross_samples')
-    def __copy__(self) -> DeckPoseParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> DeckPoseParams:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, ring_outer_radius_m: float = ..., ring_inner_ratio: float = ..., edge_noise_px: float = ..., unique_angle_deg: float = ..., cross_min_margin: float = ..., cross_samples: int = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def is_valid(self) -> bool:
-        """
-        True when every field is in range.
-        """
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
-    def why_invalid(self) -> str:
-        """
-        Empty when valid, else the field and the rule it breaks.
-        """
-    @property
-    def cross_min_margin(self) -> float:
-        ...
-    @cross_min_margin.setter
-    def cross_min_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def cross_samples(self) -> int:
-        """
-        [8, 128]
-        """
-    @cross_samples.setter
-    def cross_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def edge_noise_px(self) -> float:
-        """
-        std of one edge position, frame px, for the covariance
-        """
-    @edge_noise_px.setter
-    def edge_noise_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def ring_inner_ratio(self) -> float:
-        """
-        (0, 1)
-        """
-    @ring_inner_ratio.setter
-    def ring_inner_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def ring_outer_radius_m(self) -> float:
-        """
-        outer radius of the black ring, m (MBZIRC 0.525)
-        """
-    @ring_outer_radius_m.setter
-    def ring_outer_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def unique_angle_deg(self) -> float:
-        ...
-    @unique_angle_deg.setter
-    def unique_angle_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class DeckPose:
-    """
-    The deck in metres, camera frame (x right, y down, z forward): centre, normal towards the camera, covariances, the other solution and how the ambiguity was settled.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('valid', 'p_cam_deck_m', 'n_cam_deck', 'cov_p_m2', 'cov_n', 'other', 'resolved_by', 'cross_asymmetry', 'cross_asymmetry_other', 'range_m', 'position_std_m')
-    valid: bool
-    def __copy__(self) -> DeckPose:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> DeckPose:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, valid: typing.Any = ..., p_cam_deck_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam_deck: typing.Annotated[list[float], "FixedSize(3)"] = ..., cov_p_m2: typing.Annotated[list[float], "FixedSize(9)"] = ..., cov_n: typing.Annotated[list[float], "FixedSize(9)"] = ..., other: CirclePoseSolution = ..., resolved_by: PoseAmbiguity = ..., cross_asymmetry: float = ..., cross_asymmetry_other: float = ..., range_m: float = ..., position_std_m: float = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
-    @property
-    def cov_n(self) -> typing.Annotated[list[float], "FixedSize(9)"]:
-        """
-        covariance of the normal, row-major 3x3
-        """
-    @cov_n.setter
-    def cov_n(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> None:
-        ...
-    @property
-    def cov_p_m2(self) -> typing.Annotated[list[float], "FixedSize(9)"]:
-        """
-        covariance of the centre, row-major 3x3, m^2
-        """
-    @cov_p_m2.setter
-    def cov_p_m2(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> None:
-        ...
-    @property
-    def cross_asymmetry(self) -> float:
-        """
-        -1 when not tested
-        """
-    @cross_asymmetry.setter
-    def cross_asymmetry(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def cross_asymmetry_other(self) -> float:
-        ...
-    @cross_asymmetry_other.setter
-    def cross_asymmetry_other(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def n_cam_deck(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        """
-        unit deck normal towards the camera
-        """
-    @n_cam_deck.setter
-    def n_cam_deck(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-    @property
-    def other(self) -> CirclePoseSolution:
-        """
-        CirclePoseSolution not chosen
-        """
-    @other.setter
-    def other(self, arg0: CirclePoseSolution) -> None:
-        ...
-    @property
-    def p_cam_deck_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
-        """
-        deck centre [x, y, z], m
-        """
-    @p_cam_deck_m.setter
-    def p_cam_deck_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
-        ...
-    @property
-    def position_std_m(self) -> float:
-        """
-        sqrt of the largest eigenvalue of cov_p_m2
-        """
-    @position_std_m.setter
-    def position_std_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def range_m(self) -> float:
-        ...
-    @range_m.setter
-    def range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def resolved_by(self) -> PoseAmbiguity:
-        """
-        PoseAmbiguity
-        """
-    @resolved_by.setter
-    def resolved_by(self, arg0: PoseAmbiguity) -> None:
         ...
 class Polarity:
     """
@@ -1671,14 +1283,14 @@ class DeckDetection:
     One deck found in a frame.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'ellipse_undistorted', 'confidence', 'support', 'border_cut')
+    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'confidence', 'support', 'border_cut')
     def __copy__(self) -> DeckDetection:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckDetection:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., ellipse_undistorted: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
+    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1711,18 +1323,10 @@ class DeckDetection:
     @property
     def ellipse(self) -> Ellipse:
         """
-        outer edge of the black ring, frame px (the edge the annotations use; through a lens the least-squares ellipse of its distorted outline)
+        outer edge of the black ring, px (the edge the annotations use)
         """
     @ellipse.setter
     def ellipse(self, arg0: Ellipse) -> None:
-        ...
-    @property
-    def ellipse_undistorted(self) -> Ellipse:
-        """
-        the same edge in undistorted px (exact ellipse; equal to ellipse without a camera or distortion): the input of estimate_deck_pose
-        """
-    @ellipse_undistorted.setter
-    def ellipse_undistorted(self, arg0: Ellipse) -> None:
         ...
     @property
     def found(self) -> bool:
@@ -1745,14 +1349,14 @@ class DetectionStats:
     Per-frame counts and times (ms) of each stage.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified', 'frame_size_mismatch')
+    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified')
     def __copy__(self) -> DetectionStats:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DetectionStats:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ..., frame_size_mismatch: bool = ...) -> None:
+    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1803,14 +1407,6 @@ class DetectionStats:
         ...
     @fitting_ms.setter
     def fitting_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def frame_size_mismatch(self) -> bool:
-        """
-        the frame's size differs from the camera's: not searched
-        """
-    @frame_size_mismatch.setter
-    def frame_size_mismatch(self, arg0: bool) -> None:
         ...
     @property
     def grouping_ms(self) -> float:
@@ -1870,24 +1466,19 @@ class DeckDetector:
     """
     Finds the MBZIRC landing deck in one grayscale frame. Images are numpy uint8 arrays: (H, W) grayscale are used in place (no copy) when each row is contiguous; (H, W, 3) colour is taken as BGR and converted with OpenCV's luma weights (use deck.to_gray(img, 'rgb') for RGB). The GIL is released while detecting; one detector may be shared by threads (calls are serialised), use one per thread for parallelism.
     """
-    def __init__(self, params: DeckDetectorParams | None = None, camera: CameraModel | None = None) -> None:
+    def __init__(self, params: DeckDetectorParams | None = None) -> None:
         """
-        Raises ValueError naming the field when the params (or the camera) are invalid. With `camera` (a CameraModel) detection works through its distortion: frames must have its size, and detections carry ellipse (frame px) and ellipse_undistorted.
+        Raises ValueError naming the field when the params are invalid.
         """
     def __repr__(self) -> str:
         ...
-    def detect(self, image: typing.Any, roi: RectI | None = None) -> typing.Any:
+    def detect(self, image: typing.Any, roi: RectI | None = None) -> DeckDetection | None:
         """
         The deck in `image` (optionally only in `roi`, a RectI, full-image coordinates kept), or None when no deck is found.
         """
-    def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[typing.Any, DetectionStats]:
+    def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[DeckDetection | None, DetectionStats]:
         """
         (detection or None, DetectionStats).
-        """
-    @property
-    def camera(self) -> typing.Any:
-        """
-        The CameraModel given at construction, or None.
         """
     @property
     def last_stats(self) -> DetectionStats:
@@ -2075,9 +1666,111 @@ class DeckVerifier:
     @property
     def pattern(self) -> DeckPattern:
         ...
+class FrameError:
+    """
+    What reading a frame met; the `error` column of run/eval results.
+    
+    Members:
+    
+      NONE : read cleanly
+    
+      UNREADABLE : missing, empty or not decodable: no pixels
+    
+      UNSUPPORTED : a pixel format the rule rejects
+    
+      TRUNCATED : data ends early; the rest filled with grey
+    
+      CORRUPT : corrupt data the decoder recovered from
+    """
+    CORRUPT: typing.ClassVar[FrameError]
+    NONE: typing.ClassVar[FrameError]
+    TRUNCATED: typing.ClassVar[FrameError]
+    UNREADABLE: typing.ClassVar[FrameError]
+    UNSUPPORTED: typing.ClassVar[FrameError]
+    __members__: typing.ClassVar[dict[str, FrameError]]
+    @typing.overload
+    def __eq__(self, other: FrameError) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrameError) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DecodeReport:
+    """
+    How one frame was decoded.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('error', 'warnings', 'message')
+    def __copy__(self) -> DecodeReport:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DecodeReport:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, error: FrameError = ..., warnings: int = ..., message: str = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def message(self) -> str:
+        """
+        the error, or the first warning, naming the file; empty if none
+        """
+    @message.setter
+    def message(self, arg0: str) -> None:
+        ...
+    @property
+    def warnings(self) -> int:
+        """
+        decoder warnings met on this frame
+        """
+    @warnings.setter
+    def warnings(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class VideoReader:
     """
-    Frames of a video file as grayscale (H, W) uint8 arrays; iterable.
+    Frames of a video file as grayscale (H, W) uint8 arrays; iterable. Read with FFmpeg; damaged packets are skipped and listed in `warnings`; a frame whose size differs from the declared one stops the stream (OSError).
     """
     def __init__(self, path: typing.Any) -> None:
         ...
@@ -2093,6 +1786,27 @@ class VideoReader:
         ...
     @property
     def frame_index(self) -> int:
+        ...
+    @property
+    def frame_time_s(self) -> float:
+        """
+        presentation time of the last frame, s (nan when the stream gives none)
+        """
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def last_report(self) -> DecodeReport:
+        """
+        DecodeReport of the last frame returned
+        """
+    @property
+    def warnings(self) -> list[str]:
+        """
+        decoder problems met so far (skipped packets, FFmpeg warnings), naming the file
+        """
+    @property
+    def width(self) -> int:
         ...
 class Truth:
     """
@@ -2209,19 +1923,53 @@ class FrameEntry:
     @truth.setter
     def truth(self, arg0: Truth) -> None:
         ...
+class Problem:
+    """
+    A problem found while reading.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('file', 'line', 'message')
+    file: str
+    message: str
+    def __copy__(self) -> Problem:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Problem:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, file: typing.Any = ..., line: int = ..., message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __str__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def line(self) -> int:
+        """
+        1-based, 0 when not a line
+        """
+    @line.setter
+    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Sequence:
     """
     A folder of frames.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('name', 'dir', 'annotated', 'frames')
+    _fields: typing.ClassVar[tuple] = ('name', 'dir', 'annotated', 'frames', 'problems')
     def __copy__(self) -> Sequence:
         ...
     def __deepcopy__(self, memo: typing.Any) -> Sequence:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, name: str = ..., dir: str = ..., annotated: bool = ..., frames: list[FrameEntry] = ...) -> None:
+    def __init__(self, name: str = ..., dir: str = ..., annotated: bool = ..., frames: list[FrameEntry] = ..., problems: list[Problem] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2265,39 +2013,13 @@ class Sequence:
     @name.setter
     def name(self, arg0: str) -> None:
         ...
-class Problem:
-    """
-    A problem found while reading.
-    """
-    __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('file', 'line', 'message')
-    file: str
-    message: str
-    def __copy__(self) -> Problem:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> Problem:
-        ...
-    def __eq__(self, other: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, file: typing.Any = ..., line: int = ..., message: typing.Any = ...) -> None:
-        """
-        Fields by position (declaration order) or keyword; the others keep their documented defaults.
-        """
-    def __repr__(self) -> str:
-        ...
-    def __str__(self) -> str:
-        ...
-    def to_dict(self) -> dict:
-        """
-        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
-        """
     @property
-    def line(self) -> int:
+    def problems(self) -> list[Problem]:
         """
-        1-based, 0 when not a line
+        list of Problem met reading this folder and its annotations
         """
-    @line.setter
-    def line(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    @problems.setter
+    def problems(self, arg0: collections.abc.Sequence[Problem]) -> None:
         ...
 class Dataset:
     """
@@ -2380,7 +2102,7 @@ class MatchResult:
     Outcome of the matching rule.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('match', 'center_error_px', 'width_error_pct', 'height_error_pct', 'axis_error_pct')
+    _fields: typing.ClassVar[tuple] = ('match', 'center_error_px', 'width_error_pct', 'height_error_pct', 'axis_error_pct', 'center_tolerance_px', 'axis_tolerance_pct')
     match: bool
     def __copy__(self) -> MatchResult:
         ...
@@ -2388,7 +2110,7 @@ class MatchResult:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, match: typing.Any = ..., center_error_px: float = ..., width_error_pct: float = ..., height_error_pct: float = ..., axis_error_pct: float = ...) -> None:
+    def __init__(self, match: typing.Any = ..., center_error_px: float = ..., width_error_pct: float = ..., height_error_pct: float = ..., axis_error_pct: float = ..., center_tolerance_px: float = ..., axis_tolerance_pct: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2407,12 +2129,28 @@ class MatchResult:
     def axis_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def axis_tolerance_pct(self) -> float:
+        """
+        the rule's width and height tolerance, %
+        """
+    @axis_tolerance_pct.setter
+    def axis_tolerance_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def center_error_px(self) -> float:
         """
         distance of centres, px
         """
     @center_error_px.setter
     def center_error_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_tolerance_px(self) -> float:
+        """
+        the rule's centre tolerance for this truth, px
+        """
+    @center_tolerance_px.setter
+    def center_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def height_error_pct(self) -> float:
@@ -2560,14 +2298,14 @@ class LatencySummary:
     Latency percentiles, ms.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('median', 'p95', 'p99', 'max')
+    _fields: typing.ClassVar[tuple] = ('median', 'p95', 'p99', 'max', 'samples')
     def __copy__(self) -> LatencySummary:
         ...
     def __deepcopy__(self, memo: typing.Any) -> LatencySummary:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, median: float = ..., p95: float = ..., p99: float = ..., max: float = ...) -> None:
+    def __init__(self, median: float = ..., p95: float = ..., p99: float = ..., max: float = ..., samples: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2601,9 +2339,17 @@ class LatencySummary:
     @p99.setter
     def p99(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def samples(self) -> int:
+        """
+        frames timed (0: the figures are n/a)
+        """
+    @samples.setter
+    def samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Metrics:
     """
-    Detection metrics over frames.
+    Detection metrics over frames. A ratio whose denominator is zero (precision without detections, recall without positives, F1 without TP/FP/FN, border-cut recall without border-cut frames, the medians without a TP) is None, never 0 or 1.
     """
     __hash__: typing.ClassVar[None] = None
     _fields: typing.ClassVar[tuple] = ('frames', 'tp', 'fp', 'fn', 'tn', 'positives', 'negatives', 'precision', 'recall', 'f1', 'fp_rate_no_target', 'center_error_px_median', 'axis_error_pct_median', 'frames_border_cut', 'tp_border_cut', 'recall_border_cut', 'frames_unannotated', 'detected_unannotated', 'frames_failed', 'latency_ms')
@@ -2613,7 +2359,7 @@ class Metrics:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., tp: int = ..., fp: int = ..., fn: int = ..., tn: int = ..., positives: int = ..., negatives: int = ..., precision: float = ..., recall: float = ..., f1: float = ..., fp_rate_no_target: float = ..., center_error_px_median: float = ..., axis_error_pct_median: float = ..., frames_border_cut: int = ..., tp_border_cut: int = ..., recall_border_cut: float = ..., frames_unannotated: int = ..., detected_unannotated: int = ..., frames_failed: int = ..., latency_ms: LatencySummary = ...) -> None:
+    def __init__(self, frames: int = ..., tp: int = ..., fp: int = ..., fn: int = ..., tn: int = ..., positives: int = ..., negatives: int = ..., precision: float | None = ..., recall: float | None = ..., f1: float | None = ..., fp_rate_no_target: float | None = ..., center_error_px_median: float | None = ..., axis_error_pct_median: float | None = ..., frames_border_cut: int = ..., tp_border_cut: int = ..., recall_border_cut: float | None = ..., frames_unannotated: int = ..., detected_unannotated: int = ..., frames_failed: int = ..., latency_ms: LatencySummary = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2624,20 +2370,20 @@ class Metrics:
         The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
         """
     @property
-    def axis_error_pct_median(self) -> float:
+    def axis_error_pct_median(self) -> float | None:
         """
         over TPs
         """
     @axis_error_pct_median.setter
-    def axis_error_pct_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def axis_error_pct_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def center_error_px_median(self) -> float:
+    def center_error_px_median(self) -> float | None:
         """
         over TPs
         """
     @center_error_px_median.setter
-    def center_error_px_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def center_error_px_median(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def detected_unannotated(self) -> int:
@@ -2646,10 +2392,12 @@ class Metrics:
     def detected_unannotated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def f1(self) -> float:
-        ...
+    def f1(self) -> float | None:
+        """
+        2 tp / (2 tp + fp + fn), or None
+        """
     @f1.setter
-    def f1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def f1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def fn(self) -> int:
@@ -2664,12 +2412,12 @@ class Metrics:
     def fp(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def fp_rate_no_target(self) -> float:
+    def fp_rate_no_target(self) -> float | None:
         """
         FP on negatives / negatives
         """
     @fp_rate_no_target.setter
-    def fp_rate_no_target(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def fp_rate_no_target(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def frames(self) -> int:
@@ -2720,22 +2468,28 @@ class Metrics:
     def positives(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def precision(self) -> float:
-        ...
+    def precision(self) -> float | None:
+        """
+        tp / (tp + fp), or None
+        """
     @precision.setter
-    def precision(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def precision(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def recall(self) -> float:
-        ...
+    def recall(self) -> float | None:
+        """
+        tp / (tp + fn), or None
+        """
     @recall.setter
-    def recall(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def recall(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
-    def recall_border_cut(self) -> float:
-        ...
+    def recall_border_cut(self) -> float | None:
+        """
+        tp_border_cut / frames_border_cut, or None
+        """
     @recall_border_cut.setter
-    def recall_border_cut(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def recall_border_cut(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def tn(self) -> int:
@@ -2771,6 +2525,307 @@ class MetricsAccumulator:
         ...
     @property
     def outcomes(self) -> list[FrameOutcome]:
+        ...
+class RunRecord:
+    """
+    One frame of `deckbench run` / `deck run` (README: Results files); write it with csv_row / json_fields.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('file', 'found', 'ellipse', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message')
+    found: bool
+    def __copy__(self) -> RunRecord:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RunRecord:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, file: str = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., ms: float = ..., error: FrameError = ..., sequence: str = ..., frame: int = ..., t_s: float = ..., track_status: str = ..., error_message: str = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def confidence(self) -> float:
+        """
+        when found, [0, 1]
+        """
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> AnnotatedEllipse:
+        """
+        AnnotatedEllipse, when found
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def error_message(self) -> str:
+        """
+        naming the file
+        """
+    @error_message.setter
+    def error_message(self, arg0: str) -> None:
+        ...
+    @property
+    def file(self) -> str:
+        """
+        image path, or '<video>#<index>'
+        """
+    @file.setter
+    def file(self, arg0: str) -> None:
+        ...
+    @property
+    def frame(self) -> int:
+        """
+        0-based index in the sequence or video
+        """
+    @frame.setter
+    def frame(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ms(self) -> float:
+        """
+        time of the detection or tracking call, ms
+        """
+    @ms.setter
+    def ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sequence(self) -> str:
+        """
+        the input's unique name
+        """
+    @sequence.setter
+    def sequence(self, arg0: str) -> None:
+        ...
+    @property
+    def t_s(self) -> float:
+        """
+        frame time, s (nan: none)
+        """
+    @t_s.setter
+    def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_status(self) -> str:
+        """
+        with tracking: 'detected', 'predicted' or 'lost'
+        """
+    @track_status.setter
+    def track_status(self, arg0: str) -> None:
+        ...
+class EvalRecord:
+    """
+    One frame of `deckbench eval` / `deck eval`.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('sequence', 'file', 'truth', 'border_cut', 'found', 'ellipse', 'confidence', 'outcome', 'scored_match', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message')
+    border_cut: bool
+    error_message: str
+    file: str
+    found: bool
+    sequence: str
+    track_status: str
+    def __copy__(self) -> EvalRecord:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EvalRecord:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, sequence: typing.Any = ..., file: typing.Any = ..., truth: Truth = ..., border_cut: typing.Any = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., outcome: OutcomeKind = ..., scored_match: bool = ..., center_error_px: float = ..., axis_error_pct: float = ..., ms: float = ..., track_status: typing.Any = ..., reason: str = ..., error: FrameError = ..., error_message: typing.Any = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def axis_error_pct(self) -> float:
+        ...
+    @axis_error_pct.setter
+    def axis_error_pct(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def center_error_px(self) -> float:
+        ...
+    @center_error_px.setter
+    def center_error_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confidence(self) -> float:
+        ...
+    @confidence.setter
+    def confidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ellipse(self) -> AnnotatedEllipse:
+        """
+        AnnotatedEllipse, when found
+        """
+    @ellipse.setter
+    def ellipse(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def error(self) -> FrameError:
+        """
+        FrameError
+        """
+    @error.setter
+    def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def ms(self) -> float:
+        ...
+    @ms.setter
+    def ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def outcome(self) -> OutcomeKind:
+        """
+        OutcomeKind
+        """
+    @outcome.setter
+    def outcome(self, arg0: OutcomeKind) -> None:
+        ...
+    @property
+    def reason(self) -> str:
+        """
+        why a wrong frame is wrong (explain_outcome)
+        """
+    @reason.setter
+    def reason(self, arg0: str) -> None:
+        ...
+    @property
+    def scored_match(self) -> bool:
+        """
+        found on a positive frame: the two errors are set
+        """
+    @scored_match.setter
+    def scored_match(self, arg0: bool) -> None:
+        ...
+    @property
+    def truth(self) -> Truth:
+        """
+        Truth
+        """
+    @truth.setter
+    def truth(self, arg0: Truth) -> None:
+        ...
+class RunSummary:
+    """
+    Counts over the frames of a run.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('inputs', 'inputs_unusable', 'frames', 'found', 'unreadable', 'unsupported', 'truncated', 'corrupt', 'decoder_warnings', 'ms')
+    def __copy__(self) -> RunSummary:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> RunSummary:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, inputs: int = ..., inputs_unusable: int = ..., frames: int = ..., found: int = ..., unreadable: int = ..., unsupported: int = ..., truncated: int = ..., corrupt: int = ..., decoder_warnings: int = ..., ms: list[float] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def add(self, record: RunRecord, warnings: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        Counts one record (and its decoder warnings).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def usable(self) -> int:
+        """
+        frames that had pixels
+        """
+    @property
+    def corrupt(self) -> int:
+        ...
+    @corrupt.setter
+    def corrupt(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def decoder_warnings(self) -> int:
+        ...
+    @decoder_warnings.setter
+    def decoder_warnings(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def found(self) -> int:
+        ...
+    @found.setter
+    def found(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frames(self) -> int:
+        """
+        records
+        """
+    @frames.setter
+    def frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inputs(self) -> int:
+        """
+        paths given
+        """
+    @inputs.setter
+    def inputs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inputs_unusable(self) -> int:
+        """
+        paths that gave no frame at all
+        """
+    @inputs_unusable.setter
+    def inputs_unusable(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ms(self) -> list[float]:
+        """
+        per frame with pixels
+        """
+    @ms.setter
+    def ms(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def truncated(self) -> int:
+        ...
+    @truncated.setter
+    def truncated(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unreadable(self) -> int:
+        ...
+    @unreadable.setter
+    def unreadable(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unsupported(self) -> int:
+        ...
+    @unsupported.setter
+    def unsupported(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class RobustLoss:
     """
@@ -3386,6 +3441,56 @@ class DeckTrackerParams:
     @roi_sigmas.setter
     def roi_sigmas(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class FrameInput:
+    """
+    Whether DeckTracker processed a frame.
+    
+    Members:
+    
+      ACCEPTED : processed
+    
+      TIME_NOT_FINITE : t_s is NaN or infinite
+    
+      TIME_NOT_INCREASING : t_s is not after the last accepted frame's
+    """
+    ACCEPTED: typing.ClassVar[FrameInput]
+    TIME_NOT_FINITE: typing.ClassVar[FrameInput]
+    TIME_NOT_INCREASING: typing.ClassVar[FrameInput]
+    __members__: typing.ClassVar[dict[str, FrameInput]]
+    @typing.overload
+    def __eq__(self, other: FrameInput) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrameInput) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class TrackStatus:
     """
     Members:
@@ -3648,7 +3753,7 @@ class TrackedDeck:
     Per-frame tracker output.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
+    _fields: typing.ClassVar[tuple] = ('input', 'status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
     close_range_ran: bool
     fast_path: bool
     full_frame_searched: bool
@@ -3661,7 +3766,7 @@ class TrackedDeck:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
+    def __init__(self, input: FrameInput = ..., status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3756,6 +3861,14 @@ class TrackedDeck:
     def innovation_mahalanobis_sq(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def input(self) -> FrameInput:
+        """
+        FrameInput: ACCEPTED, or why the frame was not processed
+        """
+    @input.setter
+    def input(self, arg0: FrameInput) -> None:
+        ...
+    @property
     def missed_frames(self) -> int:
         ...
     @missed_frames.setter
@@ -3798,14 +3911,14 @@ class TrackerCounters:
     Counters since reset.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_runs', 'close_range_updates')
+    _fields: typing.ClassVar[tuple] = ('frames', 'detected', 'predicted', 'lost', 'fast_hits', 'roi_searches', 'full_searches', 'gate_rejections', 'track_losses', 'acquisitions', 'close_range_runs', 'close_range_updates', 'rejected')
     def __copy__(self) -> TrackerCounters:
         ...
     def __deepcopy__(self, memo: typing.Any) -> TrackerCounters:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_runs: int = ..., close_range_updates: int = ...) -> None:
+    def __init__(self, frames: int = ..., detected: int = ..., predicted: int = ..., lost: int = ..., fast_hits: int = ..., roi_searches: int = ..., full_searches: int = ..., gate_rejections: int = ..., track_losses: int = ..., acquisitions: int = ..., close_range_runs: int = ..., close_range_updates: int = ..., rejected: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -3876,6 +3989,14 @@ class TrackerCounters:
     def predicted(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def rejected(self) -> int:
+        """
+        frames not processed for their time stamp (C++ callers)
+        """
+    @rejected.setter
+    def rejected(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def roi_searches(self) -> int:
         ...
     @roi_searches.setter
@@ -3894,14 +4015,21 @@ class DeckTracker:
     def __init__(self, params: DeckTrackerParams | None = None) -> None:
         ...
     def reset(self) -> None:
-        ...
+        """
+        Forgets the track, the counters and the last time stamp.
+        """
     def track(self, image: typing.Any, t_s: typing.SupportsFloat | typing.SupportsIndex) -> TrackedDeck:
         """
-        Next frame, taken at t_s (seconds, increasing).
+        Next frame, taken at t_s (seconds, strictly increasing). Raises ValueError for a NaN/infinite t_s or one not after the previous frame's; the track is then unchanged.
         """
     @property
     def counters(self) -> TrackerCounters:
         ...
+    @property
+    def last_time_s(self) -> float:
+        """
+        time of the last accepted frame, s (nan before the first)
+        """
     @property
     def params(self) -> DeckTrackerParams:
         ...
@@ -3909,57 +4037,87 @@ def _image_view_info(image: typing.Any) -> tuple[int, int, int, int, bool]:
     """
     Debug helper: (data address, width, height, row stride, copied) of the grayscale view the C++ side would see for `image`.
     """
-def camera_info_yaml(camera: CameraModel, camera_name: str = 'camera') -> str:
-    """
-    The camera as ROS camera_info YAML text (camera_calibration_parsers layout).
-    """
-def camera_model_from_camera_info(width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, distortion_model: str, K: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], D: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], what: str = 'camera_info') -> CameraModel:
-    """
-    A CameraModel from the fields of a sensor_msgs/CameraInfo message (row-major 3x3 K, coefficients D). ValueError names `what` and the field.
-    """
 def classify(outcome: FrameOutcome) -> OutcomeKind:
     """
     OutcomeKind of a FrameOutcome.
+    """
+def csv_header(columns: collections.abc.Sequence[str]) -> str:
+    """
+    One CSV line (with newline) of column names, e.g. csv_header(RUN_COLUMNS).
+    """
+@typing.overload
+def csv_row(record: RunRecord) -> str:
+    """
+    One CSV line (with newline) of a RunRecord, in RUN_COLUMNS order.
+    """
+@typing.overload
+def csv_row(record: EvalRecord) -> str:
+    """
+    One CSV line (with newline) of an EvalRecord, in EVAL_COLUMNS order.
     """
 def dataset_dir_from_env(fallback: str) -> str:
     """
     $DECK_DATASET_DIR when set, else `fallback`.
     """
-def estimate_deck_pose(image: typing.Any, ring_undistorted: Ellipse, camera: CameraModel, params: DeckPoseParams | None = None, gravity_cam: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"] | None = None) -> DeckPose:
+def decode_gray(data: bytes, name: str = '<bytes>') -> tuple:
     """
-    The deck's pose from the ring's undistorted ellipse (DeckDetection.ellipse_undistorted). `image` is the frame (for the cross test; None skips it), `gravity_cam` the gravity direction in the camera frame when known (gimbal or IMU).
+    (image or None, DecodeReport) of an encoded image in memory (e.g. a compressed image message); `name` names it in messages.
+    """
+def explain_mismatch(match: MatchResult) -> str:
+    """
+    Why a detection does not match, in words (centre off by N px, width/height off by N%); empty when it matches.
+    """
+def explain_outcome(outcome: FrameOutcome) -> str:
+    """
+    Why a frame was scored wrong, in words ('not found', the mismatch, ...); empty when it was right.
+    """
+def frame_error_name(error: FrameError) -> str:
+    """
+    The name written in the `error` column: '', 'unreadable', 'unsupported', 'truncated', 'corrupt'.
     """
 def from_annotation(annotation: AnnotatedEllipse) -> Ellipse:
     """
     Annotation convention -> Ellipse (semi-axes, radians).
     """
-def imdecode(data: bytes, what: str = 'image') -> numpy.ndarray:
-    """
-    Decodes compressed image bytes (JPEG, PNG, ...) to an 8-bit grayscale (H, W) array by the same rule as imread (the file reader of deckbench). ValueError names `what`.
-    """
 def imread(path: typing.Any) -> numpy.ndarray:
     """
     Reads an image file as an 8-bit grayscale (H, W) numpy array with deck::LoadGray: grayscale is taken as is, 8-bit BGR/BGRA is converted with OpenCV's luma weights, other depths are rejected. Raises FileNotFoundError / OSError whose message names the file.
-    """
-def inside_image(ellipse: Ellipse, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex) -> bool:
-    """
-    True when the ellipse lies wholly inside a width x height image (the border-cut rule of deckbench eval).
     """
 def is_image_file(path: str) -> bool:
     """
     True for the image extensions read.
     """
-def load_camera_model(path: typing.Any) -> CameraModel:
+@typing.overload
+def json_fields(record: RunRecord) -> dict:
     """
-    Reads an OpenCV YAML/XML (cv::FileStorage) or ROS camera_info YAML calibration file. Raises FileNotFoundError, or ValueError whose message names the file and the field.
+    A RunRecord as its JSON object (the `frames` entries of run JSON).
     """
-def load_dataset(paths: typing.Any) -> Dataset:
+@typing.overload
+def json_fields(record: EvalRecord) -> dict:
     """
-    Loads a path (or a list of paths), each one sequence folder or a folder of sequences. Raises FileNotFoundError / OSError naming the path; problems inside files are listed in Dataset.problems and the rest is loaded.
+    An EvalRecord as its JSON object.
     """
-def load_sequence(dir: typing.Any) -> tuple[Sequence, list[Problem]]:
+@typing.overload
+def json_fields(record: RunSummary) -> dict:
     """
-    (Sequence, problems) of one sequence folder.
+    A RunSummary as the `summary` object of run JSON.
+    """
+@typing.overload
+def json_fields(record: Metrics) -> dict:
+    """
+    Metrics as the `overall` / `sequences` objects of eval JSON.
+    """
+def load_dataset(paths: typing.Any, annotations: bool = True) -> Dataset:
+    """
+    Loads a path (or a list of paths), each one sequence folder or a folder of sequences. Raises FileNotFoundError / OSError naming the path; problems inside files are listed in Dataset.problems (and each Sequence.problems) and the rest is loaded. annotations=False: every image is a frame and ground_truth.txt is not read (what `run` does).
+    """
+def load_gray(path: typing.Any) -> tuple:
+    """
+    (image or None, DecodeReport): like imread, but never raises for a bad file; the report says what the decoder met (truncated, corrupt, ...), naming the file.
+    """
+def load_sequence(dir: typing.Any, annotations: bool = True) -> Sequence:
+    """
+    One sequence folder as a Sequence; the problems met are in Sequence.problems (as load_dataset gives Dataset.problems). Raises FileNotFoundError / OSError naming it.
     """
 def looks_like_video(path: str) -> bool:
     """
@@ -3981,17 +4139,9 @@ def read_annotations(path: typing.Any) -> tuple[list[FrameEntry], list[Problem]]
     """
     (rows, problems) of an annotation file.
     """
-def save_camera_model(path: typing.Any, camera: CameraModel) -> None:
-    """
-    Writes an OpenCV YAML/XML calibration file.
-    """
 def signed_distance_to_ellipse(ellipse: Ellipse, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     (signed orthogonal distance px, positive outside; ellipse parameter of the foot point).
-    """
-def solve_circle_pose(undistorted: Ellipse, K: CameraIntrinsics, radius_m: typing.SupportsFloat | typing.SupportsIndex) -> list[CirclePoseSolution]:
-    """
-    Both plane solutions for the image (undistorted px) of a circle of known radius.
     """
 def summarize_latency(samples_ms: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> LatencySummary:
     """
@@ -4005,9 +4155,7 @@ def to_gray(image: typing.Any, order: str = 'bgr') -> numpy.typing.NDArray[numpy
     """
     8-bit grayscale copy of `image`: a (H, W) or (H, W, 1) uint8 array is copied as is; an (H, W, 3) or (H, W, 4) uint8 array is converted with OpenCV's BGR2GRAY luma weights (Y = 0.299 R + 0.587 G + 0.114 B, fixed point), its channels read in `order` ('bgr' as cv2.imread gives, or 'rgb' as matplotlib / PIL give); alpha is ignored.
     """
-def visible_fraction(ellipse: Ellipse, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, samples: typing.SupportsInt | typing.SupportsIndex = 72) -> float:
-    """
-    Fraction of the ellipse's outline inside a width x height image.
-    """
 ANNOTATION_FILE: str = 'ground_truth.txt'
+EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message']
+RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message']
 __version__: str = '0.1.0'

@@ -1,153 +1,176 @@
-"""Rows and documents of ``deck run`` / ``deck eval`` on bags."""
+"""Rows and documents of ``deck run`` / ``deck eval`` on bags, through :mod:`deck.results`.
+
+The columns and JSON keys are not defined here: a bag frame becomes a :class:`deck.RunRecord`
+/ :class:`deck.EvalRecord` (the C++ records of ``deck/io/results.hpp``) and is written by the
+same functions as ``deckbench run`` / ``deckbench eval``'s files. What is a bag's own goes into
+the fields those records have for it: the message's header stamp (``stamp_ns``), the ring in
+undistorted px and the deck in metres (``metric``), and a bag problem's kind at the head of
+``error_message`` when it is not one of the ``error`` names.
+"""
 
 from __future__ import annotations
 
-import csv
-import io
-import math
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence
 
-from .. import __version__
+from .. import results
+from .._deck import __version__
+from .._deck import (
+    DeckDetectorParams,
+    EvalRecord,
+    FrameError,
+    MetricRecord,
+    RunRecord,
+    Truth,
+    explain_outcome,
+    json_fields,
+)
 
-RUN_COLUMNS = [
-    "file", "found", "cx", "cy", "width", "height", "angle_deg", "confidence", "ms", "error",
-    "sequence", "frame", "t_s", "track_status", "error_message", "stamp_ns",
-    "cx_undist", "cy_undist", "width_undist", "height_undist", "angle_deg_undist",
-    "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "position_std_m", "pose_ambiguity",
-]
-
-
-def _f(v: Optional[float], digits: int = 3) -> str:
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    return f"{v:.{digits}f}"
-
-
-def run_fields(rec: Any, sequence: str) -> List[Tuple[str, Any]]:
-    e, u, p = rec.ellipse, rec.ellipse_undistorted, rec.pose
-    pose = p is not None and p.valid
-    return [
-        ("file", rec.file), ("found", rec.found),
-        ("cx", e.cx if e else None), ("cy", e.cy if e else None),
-        ("width", e.width if e else None), ("height", e.height if e else None),
-        ("angle_deg", e.angle_deg if e else None),
-        ("confidence", rec.confidence if rec.found else None), ("ms", rec.ms),
-        ("error", rec.error), ("sequence", sequence), ("frame", rec.index), ("t_s", rec.t_s),
-        ("track_status", rec.track_status), ("error_message", rec.error_message),
-        ("stamp_ns", rec.stamp_ns),
-        ("cx_undist", u.cx if u else None), ("cy_undist", u.cy if u else None),
-        ("width_undist", u.width if u else None), ("height_undist", u.height if u else None),
-        ("angle_deg_undist", u.angle_deg if u else None),
-        ("x_m", p.p_cam_deck_m[0] if pose else None), ("y_m", p.p_cam_deck_m[1] if pose else None),
-        ("z_m", p.p_cam_deck_m[2] if pose else None),
-        ("normal_x", p.n_cam_deck[0] if pose else None), ("normal_y", p.n_cam_deck[1] if pose else None),
-        ("normal_z", p.n_cam_deck[2] if pose else None),
-        ("position_std_m", p.position_std_m if pose else None),
-        ("pose_ambiguity", p.resolved_by.name.lower() if pose else None),
-    ]
+#: A bag problem that makes a frame unusable -> the `error` value deckbench uses for it.
+_ERROR_OF_KIND = {
+    "corrupt": FrameError.UNREADABLE,  # the message cannot be deserialized: no pixels
+    "undecodable": FrameError.UNREADABLE,  # the image bytes do not decode
+    "unsupported": FrameError.UNSUPPORTED,  # 16-bit, float, Bayer, compressedDepth
+    "camera_size": FrameError.UNSUPPORTED,  # not searched: the calibration is for another size
+}
 
 
-def _cell(name: str, v: Any) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return "1" if v else "0"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        digits = 6 if name in ("t_s",) else 4 if name.startswith(("x_m", "y_m", "z_m", "normal", "position")) else 3
-        return _f(v, digits)
-    return str(v)
+def frame_error(kind: str) -> FrameError:
+    """The `error` value of a bag problem kind that made a frame unusable ("" -> NONE)."""
+    if not kind:
+        return FrameError.NONE
+    return _ERROR_OF_KIND.get(kind, FrameError.UNREADABLE)
 
 
-def run_csv(records: Sequence[Any], sequence: str = "") -> str:
-    out = io.StringIO()
-    w = csv.writer(out, lineterminator="\n")
-    w.writerow(RUN_COLUMNS)
-    for r in records:
-        w.writerow([_cell(n, v) for n, v in run_fields(r, sequence)])
-    return out.getvalue()
+def _message(rec: Any) -> str:
+    if not rec.error:
+        return rec.error_message
+    # The bag's kind first when deckbench has no name for it (e.g. "camera_size: frame is ...").
+    if rec.error in ("unsupported",):
+        return rec.error_message
+    return f"{rec.error}: {rec.error_message}" if rec.error_message else rec.error
 
 
-def _json_value(v: Any) -> Any:
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    if v == "":
-        return None
-    return v
+def metric_of(rec: Any) -> MetricRecord:
+    """The metric columns of a bag frame: its stamp, and with a camera the undistorted ellipse
+    and the pose."""
+    m = MetricRecord(stamp_ns=rec.stamp_ns)
+    if rec.found and rec.ellipse_undistorted is not None:
+        m.undistorted = True
+        m.ellipse_undistorted = rec.ellipse_undistorted
+    p = rec.pose
+    if rec.found and p is not None and p.valid:
+        m.pose = True
+        m.p_cam_deck_m = list(p.p_cam_deck_m)
+        m.n_cam_deck = list(p.n_cam_deck)
+        m.position_std_m = p.position_std_m
+        m.pose_ambiguity = p.resolved_by.name.lower()
+    return m
 
 
-def run_document(res: Any, counts: Dict[str, int]) -> Dict[str, Any]:
+def sequence_name(bag: str, topic: str) -> str:
+    return f"{Path(bag).name}:{topic}"
+
+
+def run_record(rec: Any, sequence: str) -> RunRecord:
+    """A bag frame (deck.bagrun.FrameRecord) as the record `deckbench run` writes."""
+    r = RunRecord(file=rec.file, found=rec.found, ms=rec.ms, error=frame_error(rec.error),
+                  sequence=sequence, frame=rec.index, t_s=rec.t_s,
+                  track_status=rec.track_status, error_message=_message(rec))
+    if rec.found and rec.ellipse is not None:
+        r.ellipse = rec.ellipse
+        r.confidence = rec.confidence
+    r.metric = metric_of(rec)
+    return r
+
+
+def run_records(res: Any) -> List[RunRecord]:
+    seq = sequence_name(res.bag, res.topic)
+    return [run_record(r, seq) for r in res.records]
+
+
+def run_csv(res: Any) -> str:
+    return results.run_csv(run_records(res))
+
+
+def run_document(res: Any, counts: Dict[str, int], track: bool = False) -> Dict[str, Any]:
+    """``deckbench run``'s JSON document for a bag topic, plus the bag's own keys: the camera
+    used, every problem met and their counts."""
     from ._bagcommon import camera_json
 
-    frames = [{n: _json_value(v) for n, v in run_fields(r, res.topic)} for r in res.records]
-    for f, r in zip(frames, res.records):
-        if r.pose is not None and r.pose.valid:
-            f["position_cov_m2"] = list(r.pose.cov_p_m2)
+    recs = run_records(res)
+    doc = results.run_document(
+        recs,
+        inputs=[{"path": res.bag, "name": sequence_name(res.bag, res.topic), "kind": "bag",
+                 "topic": res.topic, "frames": len(recs), "error": None}],
+        warnings=[str(p) for p in res.problems],
+        track={"dt_s": "bag header stamps"} if track else None,
+    )
+    doc["camera"] = camera_json(res.camera, res.camera_source)
+    doc["problems"] = [p.to_dict() for p in res.problems]
+    doc["problem_counts"] = counts
+    doc["seconds"] = res.seconds
+    return doc
+
+
+_TRUTH = {"positive": Truth.POSITIVE, "negative": Truth.NEGATIVE, "unannotated": Truth.UNANNOTATED,
+          "none": Truth.NONE}
+
+
+def eval_records(res: Any) -> List[EvalRecord]:
+    """One bag sequence of ``deck eval`` (deck.bagrun.EvalSequenceResult) as `deckbench eval`'s
+    records."""
+    from ..bagrun import _to_outcome
+    from .._deck import classify
+
+    out = []
+    for rec, o in zip(res.records, res.outcomes):
+        fo = _to_outcome(o)
+        e = EvalRecord(sequence=res.name, file=rec.file, truth=_TRUTH[o.truth],
+                       border_cut=o.border_cut, found=rec.found, outcome=classify(fo),
+                       ms=rec.ms, track_status=rec.track_status, reason=explain_outcome(fo),
+                       error=frame_error(rec.error), error_message=_message(rec))
+        if rec.found and rec.ellipse is not None:
+            e.ellipse = rec.ellipse
+            e.confidence = rec.confidence
+        if rec.found and o.truth == "positive":
+            e.scored_match = True
+            e.center_error_px = o.match[1]
+            e.axis_error_pct = o.match[4]
+        e.metric = metric_of(rec)
+        out.append(e)
+    return out
+
+
+def eval_csv(seqs: Sequence[Any]) -> str:
+    return results.eval_csv([r for s in seqs for r in eval_records(s)])
+
+
+def eval_document(seqs, overall, per, counts) -> Dict[str, Any]:
+    """``deckbench eval``'s JSON document (the same keys: version, command, overall,
+    sequences, detector, jobs, decoding, frames), plus the bags' inputs and problems."""
+    recs = [r for s in seqs for r in eval_records(s)]
+    decoding = {"unreadable": 0, "unsupported": 0, "truncated": 0, "corrupt": 0, "decoder_warnings": 0}
+    for r in recs:
+        if r.error != FrameError.NONE:
+            decoding[r.error.name.lower()] += 1
     return {
         "version": __version__,
-        "inputs": [{"bag": res.bag, "topic": res.topic}],
-        "camera": camera_json(res.camera, res.camera_source),
-        "frames": frames,
-        "problems": [p.to_dict() for p in res.problems],
-        "problem_counts": counts,
-        "summary": {
-            "frames": len(res.records),
-            "found": sum(r.found for r in res.records),
-            "seconds": res.seconds,
-        },
-    }
-
-
-EVAL_COLUMNS = [
-    "sequence", "file", "truth", "border_cut", "found", "cx", "cy", "width", "height",
-    "angle_deg", "confidence", "outcome", "center_error_px", "axis_error_pct", "ms",
-    "track_status", "stamp_ns", "error", "x_m", "y_m", "z_m", "pose_ambiguity",
-]
-
-
-def eval_csv(results: Sequence[Any]) -> str:
-    out = io.StringIO()
-    w = csv.writer(out, lineterminator="\n")
-    w.writerow(EVAL_COLUMNS)
-    for res in results:
-        names = res.outcome_names()
-        for rec, truth, o, outcome in zip(res.records, res.truths, res.outcomes, names):
-            e, p = rec.ellipse, rec.pose
-            pose = p is not None and p.valid
-            matched = rec.found and o.truth == "positive"
-            row = [
-                res.name, rec.file, o.truth, o.border_cut, rec.found,
-                e.cx if e else None, e.cy if e else None, e.width if e else None,
-                e.height if e else None, e.angle_deg if e else None,
-                rec.confidence if rec.found else None, outcome,
-                o.match[1] if matched else None, o.match[4] if matched else None, rec.ms,
-                rec.track_status, rec.stamp_ns, rec.error,
-                p.p_cam_deck_m[0] if pose else None, p.p_cam_deck_m[1] if pose else None,
-                p.p_cam_deck_m[2] if pose else None,
-                p.resolved_by.name.lower() if pose else None,
-            ]
-            w.writerow([_cell(n, v) for n, v in zip(EVAL_COLUMNS, row)])
-    return out.getvalue()
-
-
-def metrics_json(m: Any) -> Dict[str, Any]:
-    d = m.to_dict()
-    return {k: _json_value(v) if not isinstance(v, dict) else v for k, v in d.items()}
-
-
-def eval_document(results, overall, per, counts) -> Dict[str, Any]:
-    from .._deck import DeckDetectorParams
-
-    return {
-        "overall": metrics_json(overall),
-        "sequences": {name: metrics_json(m) for name, m in per.items()},
+        "command": "eval",
+        "overall": json_fields(overall),
+        "sequences": {name: json_fields(m) for name, m in per.items()},
         "detector": {name: value for name, value in DeckDetectorParams().to_list()},
-        "version": __version__,
-        "inputs": [{"sequence": r.name, "frames": len(r.records)} for r in results],
-        "problems": [p.to_dict() for r in results for p in r.problems],
+        "jobs": 1,
+        "decoding": decoding,
+        "frames": [json_fields(r) for r in recs],
+        "inputs": [{"sequence": s.name, "frames": len(s.records)} for s in seqs],
+        "problems": [p.to_dict() for s in seqs for p in s.problems],
         "problem_counts": counts,
     }
+
+
+def _ratio(v: Optional[float], digits: int = 3) -> str:
+    return "n/a" if v is None else f"{v:.{digits}f}"
 
 
 def print_eval_table(per: Dict[str, Any], overall: Any) -> None:
@@ -157,8 +180,8 @@ def print_eval_table(per: Dict[str, Any], overall: Any) -> None:
 
     def line(name, m):
         print(f"{name[:30]:<30} {m.frames:>6} {m.tp:>5} {m.fp:>4} {m.fn:>4} {m.tn:>4} "
-              f"{m.precision:>6.3f} {m.recall:>6.3f} {m.f1:>6.3f} {m.center_error_px_median:>7.2f} "
-              f"{m.latency_ms.median:>7.2f}")
+              f"{_ratio(m.precision):>6} {_ratio(m.recall):>6} {_ratio(m.f1):>6} "
+              f"{_ratio(m.center_error_px_median, 2):>7} {m.latency_ms.median:>7.2f}")
 
     for name, m in per.items():
         line(name, m)

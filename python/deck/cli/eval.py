@@ -87,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
     if overall.frames == 0:
         print("deck eval: no frame was scored (truth rows match no frame?)", file=sys.stderr)
         return Exit.INPUT
-    if args.min_f1 is not None and not overall.f1 >= args.min_f1:
-        print(f"deck eval: overall F1 {overall.f1:.4f} is below the required {args.min_f1:.4f}", file=sys.stderr)
+    if args.min_f1 is not None and (overall.f1 is None or not overall.f1 >= args.min_f1):
+        f1 = "n/a" if overall.f1 is None else f"{overall.f1:.4f}"
+        print(f"deck eval: overall F1 {f1} is below the required {args.min_f1:.4f}", file=sys.stderr)
         return Exit.THRESHOLD
     return Exit.OK

@@ -82,9 +82,9 @@ def run(args: argparse.Namespace) -> int:
     if counts:
         print("problems: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
     if args.csv:
-        bc.write_output(args.csv, _rows.run_csv(res.records))
+        bc.write_output(args.csv, _rows.run_csv(res))
     if args.json:
-        bc.write_output(args.json, bc.dumps(_rows.run_document(res, counts)))
+        bc.write_output(args.json, bc.dumps(_rows.run_document(res, counts, args.track)))
     if args.out:
         print(f"results: {args.out} (topics {', '.join(t for t in writer.topics.values() if t)})")
     if n == 0 or n == unusable:
