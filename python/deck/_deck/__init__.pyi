@@ -12,7 +12,7 @@ from . import estimate
 from . import guidance
 from . import synth
 from . import sim
-__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CenterCandidate', 'CenterSource', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DecodeReport', 'DetectionStats', 'EVAL_COLUMNS', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'EvalRecord', 'FitParams', 'FrameEntry', 'FrameError', 'FrameInput', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'Problem', 'RUN_COLUMNS', 'RectI', 'RefineSummary', 'RobustLoss', 'RunRecord', 'RunSummary', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'classify', 'csv_header', 'csv_row', 'dataset_dir_from_env', 'decode_gray', 'estimate', 'explain_mismatch', 'explain_outcome', 'frame_error_name', 'from_annotation', 'guidance', 'imread', 'is_image_file', 'json_fields', 'load_dataset', 'load_gray', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'servo', 'signed_distance_to_ellipse', 'sim', 'summarize_latency', 'synth', 'to_annotation', 'to_gray']
+__all__: list[str] = ['ANNOTATION_FILE', 'AnnotatedEllipse', 'ArcParams', 'Box', 'CameraIntrinsics', 'CameraModel', 'CenterCandidate', 'CenterSource', 'CirclePoseSolution', 'CloseRangeEstimate', 'Conic', 'Dataset', 'DeckDetection', 'DeckDetector', 'DeckDetectorParams', 'DeckPattern', 'DeckPose', 'DeckPoseParams', 'DeckTracker', 'DeckTrackerParams', 'DeckVerification', 'DeckVerifier', 'DecodeReport', 'DetectionStats', 'DistortionModel', 'EVAL_COLUMNS', 'EdgeParams', 'EdgePolarity', 'Ellipse', 'EllipseDetector', 'EllipseDetectorParams', 'EllipseFilterParams', 'EllipseRefiner', 'EllipseRefinerParams', 'EvalRecord', 'FitParams', 'FrameEntry', 'FrameError', 'FrameInput', 'FrameOutcome', 'GroupParams', 'LatencySummary', 'MatchResult', 'MatchRule', 'MetricRecord', 'Metrics', 'MetricsAccumulator', 'OutcomeKind', 'Polarity', 'PoseAmbiguity', 'Problem', 'RUN_COLUMNS', 'RectI', 'RefineSummary', 'RobustLoss', 'RunRecord', 'RunSummary', 'ScoredEllipse', 'Sequence', 'TrackStatus', 'TrackedDeck', 'TrackerCounters', 'Truth', 'ValidationParams', 'VerifyParams', 'VideoReader', 'camera_info_yaml', 'camera_model_from_camera_info', 'classify', 'csv_header', 'csv_row', 'dataset_dir_from_env', 'decode_gray', 'estimate', 'estimate_deck_pose', 'explain_mismatch', 'explain_outcome', 'frame_error_name', 'from_annotation', 'guidance', 'imdecode', 'imread', 'inside_image', 'is_image_file', 'json_fields', 'load_camera_model', 'load_dataset', 'load_gray', 'load_sequence', 'looks_like_video', 'match_ellipses', 'mission', 'natural_sort', 'parse_annotations', 'read_annotations', 'save_camera_model', 'servo', 'signed_distance_to_ellipse', 'sim', 'solve_circle_pose', 'summarize_latency', 'synth', 'to_annotation', 'to_gray', 'visible_fraction']
 class Ellipse:
     """
     An ellipse in image pixels (x right, y down). `a` is the semi-axis along `theta_rad` (from +x towards +y, clockwise on screen), `b` the one across it. No ordering of a and b is implied.
@@ -457,6 +457,396 @@ class CameraIntrinsics:
         """
     @width.setter
     def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class DistortionModel:
+    """
+    Lens distortion models (ROS camera_info names).
+    
+    Members:
+    
+      NONE : ideal pinhole
+    
+      PLUMB_BOB : radial-tangential k1 k2 p1 p2 k3
+    
+      RATIONAL_POLYNOMIAL : k1 k2 p1 p2 k3 k4 k5 k6
+    
+      EQUIDISTANT : fisheye k1 k2 k3 k4
+    """
+    EQUIDISTANT: typing.ClassVar[DistortionModel]
+    NONE: typing.ClassVar[DistortionModel]
+    PLUMB_BOB: typing.ClassVar[DistortionModel]
+    RATIONAL_POLYNOMIAL: typing.ClassVar[DistortionModel]
+    __members__: typing.ClassVar[dict[str, DistortionModel]]
+    @typing.overload
+    def __eq__(self, other: DistortionModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: DistortionModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CameraModel:
+    """
+    Intrinsics and lens distortion of one camera (OpenCV conventions: x right, y down, pixel centres at integers). 'Undistorted px' is the ideal pinhole image of the same K, where the ring is an exact ellipse; 'frame px' the original (distorted) frame.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('K', 'model', 'coeffs')
+    @staticmethod
+    def pinhole(K: CameraIntrinsics) -> CameraModel:
+        """
+        A camera without distortion.
+        """
+    def __copy__(self) -> CameraModel:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CameraModel:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, K: CameraIntrinsics = ..., model: DistortionModel = ..., coeffs: typing.Annotated[list[float], "FixedSize(8)"] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def distort_pixel(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        Undistorted px -> frame px, (u, v).
+        """
+    def has_distortion(self) -> bool:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def max_undistorted_radius(self) -> float:
+        """
+        Normalised radius where the radial distortion folds back (1e9: never).
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def undistort_pixel(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
+        """
+        Frame px -> undistorted px, (u, v); None past the model's valid domain.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def K(self) -> CameraIntrinsics:
+        """
+        CameraIntrinsics (fx, fy, cx, cy, width, height)
+        """
+    @K.setter
+    def K(self, arg0: CameraIntrinsics) -> None:
+        ...
+    @property
+    def coeffs(self) -> typing.Annotated[list[float], "FixedSize(8)"]:
+        """
+        8 coefficients in the model's order (unused ones 0)
+        """
+    @coeffs.setter
+    def coeffs(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(8)"]) -> None:
+        ...
+    @property
+    def model(self) -> DistortionModel:
+        """
+        DistortionModel
+        """
+    @model.setter
+    def model(self, arg0: DistortionModel) -> None:
+        ...
+class PoseAmbiguity:
+    """
+    How the circle pose's two-fold ambiguity was settled.
+    
+    Members:
+    
+      UNIQUE : the two solutions agree
+    
+      CROSS : the cross's point symmetry
+    
+      GRAVITY : gravity (level deck)
+    
+      UNRESOLVED : no test was decisive
+    """
+    CROSS: typing.ClassVar[PoseAmbiguity]
+    GRAVITY: typing.ClassVar[PoseAmbiguity]
+    UNIQUE: typing.ClassVar[PoseAmbiguity]
+    UNRESOLVED: typing.ClassVar[PoseAmbiguity]
+    __members__: typing.ClassVar[dict[str, PoseAmbiguity]]
+    @typing.overload
+    def __eq__(self, other: PoseAmbiguity) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PoseAmbiguity) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CirclePoseSolution:
+    """
+    One plane solution of the circle pose.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('p_cam_m', 'n_cam')
+    def __copy__(self) -> CirclePoseSolution:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CirclePoseSolution:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, p_cam_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam: typing.Annotated[list[float], "FixedSize(3)"] = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def n_cam(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        unit normal towards the camera
+        """
+    @n_cam.setter
+    def n_cam(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def p_cam_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        circle centre in the camera frame, m
+        """
+    @p_cam_m.setter
+    def p_cam_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+class DeckPoseParams:
+    """
+    Parameters of the deck pose.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('ring_outer_radius_m', 'ring_inner_ratio', 'edge_noise_px', 'unique_angle_deg', 'cross_min_margin', 'cross_samples')
+    def __copy__(self) -> DeckPoseParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckPoseParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, ring_outer_radius_m: float = ..., ring_inner_ratio: float = ..., edge_noise_px: float = ..., unique_angle_deg: float = ..., cross_min_margin: float = ..., cross_samples: int = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def cross_min_margin(self) -> float:
+        ...
+    @cross_min_margin.setter
+    def cross_min_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_samples(self) -> int:
+        """
+        [8, 128]
+        """
+    @cross_samples.setter
+    def cross_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_noise_px(self) -> float:
+        """
+        std of one edge position, frame px, for the covariance
+        """
+    @edge_noise_px.setter
+    def edge_noise_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_inner_ratio(self) -> float:
+        """
+        (0, 1)
+        """
+    @ring_inner_ratio.setter
+    def ring_inner_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_outer_radius_m(self) -> float:
+        """
+        outer radius of the black ring, m (MBZIRC 0.525)
+        """
+    @ring_outer_radius_m.setter
+    def ring_outer_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unique_angle_deg(self) -> float:
+        ...
+    @unique_angle_deg.setter
+    def unique_angle_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DeckPose:
+    """
+    The deck in metres, camera frame (x right, y down, z forward): centre, normal towards the camera, covariances, the other solution and how the ambiguity was settled.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('valid', 'p_cam_deck_m', 'n_cam_deck', 'cov_p_m2', 'cov_n', 'other', 'resolved_by', 'cross_asymmetry', 'cross_asymmetry_other', 'range_m', 'position_std_m')
+    valid: bool
+    def __copy__(self) -> DeckPose:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DeckPose:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, valid: typing.Any = ..., p_cam_deck_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam_deck: typing.Annotated[list[float], "FixedSize(3)"] = ..., cov_p_m2: typing.Annotated[list[float], "FixedSize(9)"] = ..., cov_n: typing.Annotated[list[float], "FixedSize(9)"] = ..., other: CirclePoseSolution = ..., resolved_by: PoseAmbiguity = ..., cross_asymmetry: float = ..., cross_asymmetry_other: float = ..., range_m: float = ..., position_std_m: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def cov_n(self) -> typing.Annotated[list[float], "FixedSize(9)"]:
+        """
+        covariance of the normal, row-major 3x3
+        """
+    @cov_n.setter
+    def cov_n(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> None:
+        ...
+    @property
+    def cov_p_m2(self) -> typing.Annotated[list[float], "FixedSize(9)"]:
+        """
+        covariance of the centre, row-major 3x3, m^2
+        """
+    @cov_p_m2.setter
+    def cov_p_m2(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> None:
+        ...
+    @property
+    def cross_asymmetry(self) -> float:
+        """
+        -1 when not tested
+        """
+    @cross_asymmetry.setter
+    def cross_asymmetry(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cross_asymmetry_other(self) -> float:
+        ...
+    @cross_asymmetry_other.setter
+    def cross_asymmetry_other(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n_cam_deck(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        unit deck normal towards the camera
+        """
+    @n_cam_deck.setter
+    def n_cam_deck(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def other(self) -> CirclePoseSolution:
+        """
+        CirclePoseSolution not chosen
+        """
+    @other.setter
+    def other(self, arg0: CirclePoseSolution) -> None:
+        ...
+    @property
+    def p_cam_deck_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        deck centre [x, y, z], m
+        """
+    @p_cam_deck_m.setter
+    def p_cam_deck_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def position_std_m(self) -> float:
+        """
+        sqrt of the largest eigenvalue of cov_p_m2
+        """
+    @position_std_m.setter
+    def position_std_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range_m(self) -> float:
+        ...
+    @range_m.setter
+    def range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def resolved_by(self) -> PoseAmbiguity:
+        """
+        PoseAmbiguity
+        """
+    @resolved_by.setter
+    def resolved_by(self, arg0: PoseAmbiguity) -> None:
         ...
 class Polarity:
     """
@@ -1283,14 +1673,14 @@ class DeckDetection:
     One deck found in a frame.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'confidence', 'support', 'border_cut')
+    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'ellipse_undistorted', 'confidence', 'support', 'border_cut')
     def __copy__(self) -> DeckDetection:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckDetection:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
+    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., ellipse_undistorted: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1323,10 +1713,18 @@ class DeckDetection:
     @property
     def ellipse(self) -> Ellipse:
         """
-        outer edge of the black ring, px (the edge the annotations use)
+        outer edge of the black ring, frame px (the edge the annotations use; through a lens the least-squares ellipse of its distorted outline)
         """
     @ellipse.setter
     def ellipse(self, arg0: Ellipse) -> None:
+        ...
+    @property
+    def ellipse_undistorted(self) -> Ellipse:
+        """
+        the same edge in undistorted px (exact ellipse; equal to ellipse without a camera or distortion): the input of estimate_deck_pose
+        """
+    @ellipse_undistorted.setter
+    def ellipse_undistorted(self, arg0: Ellipse) -> None:
         ...
     @property
     def found(self) -> bool:
@@ -1349,14 +1747,14 @@ class DetectionStats:
     Per-frame counts and times (ms) of each stage.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified')
+    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified', 'frame_size_mismatch')
     def __copy__(self) -> DetectionStats:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DetectionStats:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ...) -> None:
+    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ..., frame_size_mismatch: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1407,6 +1805,14 @@ class DetectionStats:
         ...
     @fitting_ms.setter
     def fitting_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frame_size_mismatch(self) -> bool:
+        """
+        the frame's size differs from the camera's: not searched
+        """
+    @frame_size_mismatch.setter
+    def frame_size_mismatch(self, arg0: bool) -> None:
         ...
     @property
     def grouping_ms(self) -> float:
@@ -1466,9 +1872,9 @@ class DeckDetector:
     """
     Finds the MBZIRC landing deck in one grayscale frame. Images are numpy uint8 arrays: (H, W) grayscale are used in place (no copy) when each row is contiguous; (H, W, 3) colour is taken as BGR and converted with OpenCV's luma weights (use deck.to_gray(img, 'rgb') for RGB). The GIL is released while detecting; one detector may be shared by threads (calls are serialised), use one per thread for parallelism.
     """
-    def __init__(self, params: DeckDetectorParams | None = None) -> None:
+    def __init__(self, params: DeckDetectorParams | None = None, camera: CameraModel | None = None) -> None:
         """
-        Raises ValueError naming the field when the params are invalid.
+        Raises ValueError naming the field when the params (or the camera) are invalid. With `camera` (a CameraModel) detection works through its distortion: frames must have its size, and detections carry ellipse (frame px) and ellipse_undistorted.
         """
     def __repr__(self) -> str:
         ...
@@ -1479,6 +1885,11 @@ class DeckDetector:
     def detect_with_stats(self, image: typing.Any, roi: RectI | None = None) -> tuple[DeckDetection | None, DetectionStats]:
         """
         (detection or None, DetectionStats).
+        """
+    @property
+    def camera(self) -> typing.Any:
+        """
+        The CameraModel given at construction, or None.
         """
     @property
     def last_stats(self) -> DetectionStats:
@@ -2526,12 +2937,98 @@ class MetricsAccumulator:
     @property
     def outcomes(self) -> list[FrameOutcome]:
         ...
+class MetricRecord:
+    """
+    The metric columns of a run/eval record (with a camera): a bag message's header stamp, the ring in undistorted px and the deck in metres, camera frame (x right, y down, z forward; docs/camera.md).
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('stamp_ns', 'undistorted', 'ellipse_undistorted', 'pose', 'p_cam_deck_m', 'n_cam_deck', 'position_std_m', 'pose_ambiguity')
+    def __copy__(self) -> MetricRecord:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> MetricRecord:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, stamp_ns: int = ..., undistorted: bool = ..., ellipse_undistorted: AnnotatedEllipse = ..., pose: bool = ..., p_cam_deck_m: typing.Annotated[list[float], "FixedSize(3)"] = ..., n_cam_deck: typing.Annotated[list[float], "FixedSize(3)"] = ..., position_std_m: float = ..., pose_ambiguity: str = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    @property
+    def ellipse_undistorted(self) -> AnnotatedEllipse:
+        """
+        AnnotatedEllipse, undistorted px
+        """
+    @ellipse_undistorted.setter
+    def ellipse_undistorted(self, arg0: AnnotatedEllipse) -> None:
+        ...
+    @property
+    def n_cam_deck(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        unit deck normal towards the camera
+        """
+    @n_cam_deck.setter
+    def n_cam_deck(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def p_cam_deck_m(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        deck centre (x, y, z), m
+        """
+    @p_cam_deck_m.setter
+    def p_cam_deck_m(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def pose(self) -> bool:
+        """
+        the pose fields are set
+        """
+    @pose.setter
+    def pose(self, arg0: bool) -> None:
+        ...
+    @property
+    def pose_ambiguity(self) -> str:
+        """
+        how the two-fold ambiguity was settled: unique | cross | gravity | unresolved
+        """
+    @pose_ambiguity.setter
+    def pose_ambiguity(self, arg0: str) -> None:
+        ...
+    @property
+    def position_std_m(self) -> float:
+        """
+        sqrt of the largest eigenvalue of the position covariance, m
+        """
+    @position_std_m.setter
+    def position_std_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stamp_ns(self) -> int:
+        """
+        a bag message's header stamp, ns; -1: none
+        """
+    @stamp_ns.setter
+    def stamp_ns(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def undistorted(self) -> bool:
+        """
+        ellipse_undistorted is set
+        """
+    @undistorted.setter
+    def undistorted(self, arg0: bool) -> None:
+        ...
 class RunRecord:
     """
     One frame of `deckbench run` / `deck run` (README: Results files); write it with csv_row / json_fields.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('file', 'found', 'ellipse', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message')
+    _fields: typing.ClassVar[tuple] = ('file', 'found', 'ellipse', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message', 'metric')
     found: bool
     def __copy__(self) -> RunRecord:
         ...
@@ -2539,7 +3036,7 @@ class RunRecord:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, file: str = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., ms: float = ..., error: FrameError = ..., sequence: str = ..., frame: int = ..., t_s: float = ..., track_status: str = ..., error_message: str = ...) -> None:
+    def __init__(self, file: str = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., ms: float = ..., error: FrameError = ..., sequence: str = ..., frame: int = ..., t_s: float = ..., track_status: str = ..., error_message: str = ..., metric: MetricRecord = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2598,6 +3095,14 @@ class RunRecord:
     def frame(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def metric(self) -> MetricRecord:
+        """
+        MetricRecord: with a camera, and a bag message's stamp
+        """
+    @metric.setter
+    def metric(self, arg0: MetricRecord) -> None:
+        ...
+    @property
     def ms(self) -> float:
         """
         time of the detection or tracking call, ms
@@ -2634,7 +3139,7 @@ class EvalRecord:
     One frame of `deckbench eval` / `deck eval`.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('sequence', 'file', 'truth', 'border_cut', 'found', 'ellipse', 'confidence', 'outcome', 'scored_match', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message')
+    _fields: typing.ClassVar[tuple] = ('sequence', 'file', 'truth', 'border_cut', 'found', 'ellipse', 'confidence', 'outcome', 'scored_match', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message', 'metric')
     border_cut: bool
     error_message: str
     file: str
@@ -2647,7 +3152,7 @@ class EvalRecord:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, sequence: typing.Any = ..., file: typing.Any = ..., truth: Truth = ..., border_cut: typing.Any = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., outcome: OutcomeKind = ..., scored_match: bool = ..., center_error_px: float = ..., axis_error_pct: float = ..., ms: float = ..., track_status: typing.Any = ..., reason: str = ..., error: FrameError = ..., error_message: typing.Any = ...) -> None:
+    def __init__(self, sequence: typing.Any = ..., file: typing.Any = ..., truth: Truth = ..., border_cut: typing.Any = ..., found: typing.Any = ..., ellipse: AnnotatedEllipse = ..., confidence: float = ..., outcome: OutcomeKind = ..., scored_match: bool = ..., center_error_px: float = ..., axis_error_pct: float = ..., ms: float = ..., track_status: typing.Any = ..., reason: str = ..., error: FrameError = ..., error_message: typing.Any = ..., metric: MetricRecord = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2690,6 +3195,14 @@ class EvalRecord:
         """
     @error.setter
     def error(self, arg0: FrameError) -> None:
+        ...
+    @property
+    def metric(self) -> MetricRecord:
+        """
+        MetricRecord: with a camera, and a bag message's stamp
+        """
+    @metric.setter
+    def metric(self, arg0: MetricRecord) -> None:
         ...
     @property
     def ms(self) -> float:
@@ -4037,6 +4550,14 @@ def _image_view_info(image: typing.Any) -> tuple[int, int, int, int, bool]:
     """
     Debug helper: (data address, width, height, row stride, copied) of the grayscale view the C++ side would see for `image`.
     """
+def camera_info_yaml(camera: CameraModel, camera_name: str = 'camera') -> str:
+    """
+    The camera as ROS camera_info YAML text (camera_calibration_parsers layout).
+    """
+def camera_model_from_camera_info(width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, distortion_model: str, K: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], D: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], what: str = 'camera_info') -> CameraModel:
+    """
+    A CameraModel from the fields of a sensor_msgs/CameraInfo message (row-major 3x3 K, coefficients D). ValueError names `what` and the field.
+    """
 def classify(outcome: FrameOutcome) -> OutcomeKind:
     """
     OutcomeKind of a FrameOutcome.
@@ -4063,6 +4584,10 @@ def decode_gray(data: bytes, name: str = '<bytes>') -> tuple:
     """
     (image or None, DecodeReport) of an encoded image in memory (e.g. a compressed image message); `name` names it in messages.
     """
+def estimate_deck_pose(image: typing.Any, ring_undistorted: Ellipse, camera: CameraModel, params: DeckPoseParams | None = None, gravity_cam: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"] | None = None) -> DeckPose:
+    """
+    The deck's pose from the ring's undistorted ellipse (DeckDetection.ellipse_undistorted). `image` is the frame (for the cross test; None skips it), `gravity_cam` the gravity direction in the camera frame when known (gimbal or IMU).
+    """
 def explain_mismatch(match: MatchResult) -> str:
     """
     Why a detection does not match, in words (centre off by N px, width/height off by N%); empty when it matches.
@@ -4079,9 +4604,17 @@ def from_annotation(annotation: AnnotatedEllipse) -> Ellipse:
     """
     Annotation convention -> Ellipse (semi-axes, radians).
     """
+def imdecode(data: bytes, what: str = 'image') -> numpy.ndarray:
+    """
+    Decodes compressed image bytes (JPEG, PNG, ...) to an 8-bit grayscale (H, W) array by the same rule as imread (the file reader of deckbench). ValueError names `what`.
+    """
 def imread(path: typing.Any) -> numpy.ndarray:
     """
     Reads an image file as an 8-bit grayscale (H, W) numpy array with deck::LoadGray: grayscale is taken as is, 8-bit BGR/BGRA is converted with OpenCV's luma weights, other depths are rejected. Raises FileNotFoundError / OSError whose message names the file.
+    """
+def inside_image(ellipse: Ellipse, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex) -> bool:
+    """
+    True when the ellipse lies wholly inside a width x height image (the border-cut rule of deckbench eval).
     """
 def is_image_file(path: str) -> bool:
     """
@@ -4106,6 +4639,10 @@ def json_fields(record: RunSummary) -> dict:
 def json_fields(record: Metrics) -> dict:
     """
     Metrics as the `overall` / `sequences` objects of eval JSON.
+    """
+def load_camera_model(path: typing.Any) -> CameraModel:
+    """
+    Reads an OpenCV YAML/XML (cv::FileStorage) or ROS camera_info YAML calibration file. Raises FileNotFoundError, or ValueError whose message names the file and the field.
     """
 def load_dataset(paths: typing.Any, annotations: bool = True) -> Dataset:
     """
@@ -4139,9 +4676,17 @@ def read_annotations(path: typing.Any) -> tuple[list[FrameEntry], list[Problem]]
     """
     (rows, problems) of an annotation file.
     """
+def save_camera_model(path: typing.Any, camera: CameraModel) -> None:
+    """
+    Writes an OpenCV YAML/XML calibration file.
+    """
 def signed_distance_to_ellipse(ellipse: Ellipse, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     (signed orthogonal distance px, positive outside; ellipse parameter of the foot point).
+    """
+def solve_circle_pose(undistorted: Ellipse, K: CameraIntrinsics, radius_m: typing.SupportsFloat | typing.SupportsIndex) -> list[CirclePoseSolution]:
+    """
+    Both plane solutions for the image (undistorted px) of a circle of known radius.
     """
 def summarize_latency(samples_ms: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> LatencySummary:
     """
@@ -4155,7 +4700,11 @@ def to_gray(image: typing.Any, order: str = 'bgr') -> numpy.typing.NDArray[numpy
     """
     8-bit grayscale copy of `image`: a (H, W) or (H, W, 1) uint8 array is copied as is; an (H, W, 3) or (H, W, 4) uint8 array is converted with OpenCV's BGR2GRAY luma weights (Y = 0.299 R + 0.587 G + 0.114 B, fixed point), its channels read in `order` ('bgr' as cv2.imread gives, or 'rgb' as matplotlib / PIL give); alpha is ignored.
     """
+def visible_fraction(ellipse: Ellipse, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, samples: typing.SupportsInt | typing.SupportsIndex = 72) -> float:
+    """
+    Fraction of the ellipse's outline inside a width x height image.
+    """
 ANNOTATION_FILE: str = 'ground_truth.txt'
-EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message']
-RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message']
+EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity']
+RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity']
 __version__: str = '0.1.0'
