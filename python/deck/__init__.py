@@ -28,7 +28,9 @@ landing mission), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (
 truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation helpers),
 :mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's),
 :mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP through the optional ``rosbags``: image topics
-in, results out) and :mod:`deck.bagrun` (detection and evaluation over a bag topic).
+in, results out), :mod:`deck.bagrun` (detection and evaluation over a bag topic),
+:mod:`deck.sweep` (grids of closed-loop runs, the ``deck sweep`` command) and :mod:`deck.scale`
+(local processes or Ray); import the last two explicitly.
 
 Cameras with lens distortion: :class:`CameraModel` (plumb_bob, rational polynomial,
 equidistant fisheye), :func:`load_camera_model` (OpenCV YAML/XML, ROS camera_info YAML),
