@@ -189,7 +189,7 @@ int SolveCirclePose(const Ellipse& e, const CameraIntrinsics& K, double radius_m
 }
 
 bool RingEllipseCovariance(const Ellipse& e, const CameraModel& cam, double sigma,
-                       std::array<double, 25>* cov) noexcept {
+                           std::array<double, 25>* cov) noexcept {
   if (!e.IsValid() || !(sigma > 0)) return false;
   const int n = 720;
   const double c = std::cos(e.theta_rad), s = std::sin(e.theta_rad);

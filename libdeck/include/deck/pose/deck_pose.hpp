@@ -112,7 +112,7 @@ DeckPose EstimateDeckPose(const ImageView& image, const Ellipse& ring_undistorte
 /// The ellipse's 5x5 covariance (cx, cy, a, b, theta; px, px, px, px, rad), row-major, from
 /// edge noise `edge_noise_px` (original px) on the part of its outline that lands inside the
 /// camera's frame. Returns false when too little is visible.
-bool RingEllipseCovariance(const Ellipse& undistorted, const CameraModel& camera, double edge_noise_px,
-                       std::array<double, 25>* cov) noexcept;
+bool RingEllipseCovariance(const Ellipse& undistorted, const CameraModel& camera,
+                           double edge_noise_px, std::array<double, 25>* cov) noexcept;
 
 }  // namespace deck
