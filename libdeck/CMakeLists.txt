@@ -6,9 +6,11 @@
 # estimator and the guidance; they live here so that the ViSP-free modules need not link ViSP.
 deck_add_library(core
   SOURCES
+    src/core/camera_model.cpp
     src/core/ellipse.cpp
     src/core/homography.cpp
     src/core/status.cpp
+    src/core/undistort_map.cpp
     src/servo/frames.cpp
   PRIVATE_DEPS Eigen3::Eigen
 )
@@ -27,6 +29,7 @@ deck_add_library(detector
     src/internal/edge_refit.cpp
     src/internal/image_reduce.cpp
     src/detector/detector.cpp
+    src/detector/lens.cpp
   PUBLIC_DEPS deck::core
   PRIVATE_DEPS Eigen3::Eigen
 )
@@ -39,6 +42,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 deck_add_library(io
   SOURCES
+    src/io/calibration.cpp
     src/io/dataset.cpp
     src/io/image_io.cpp
     src/io/jpeg_decoder.cpp
@@ -53,6 +57,14 @@ deck_add_library(io
 )
 set_property(GLOBAL APPEND PROPERTY DECK_EXTRA_FIND_DEPENDENCIES
   "find_dependency(JPEG)\nfind_dependency(PkgConfig)\npkg_check_modules(DECK_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)")
+
+# --- pose: the deck in metres (circle pose from the ring's ellipse, ambiguity, covariance) ---
+deck_add_library(pose
+  SOURCES
+    src/pose/deck_pose.cpp
+  PUBLIC_DEPS deck::core
+  PRIVATE_DEPS Eigen3::Eigen
+)
 
 # --- synth: deck pattern rendering and synthesized annotated sequences ----------------------
 # (section owned by the synth module)

@@ -30,6 +30,9 @@ need=()
 "$VPY" -c "import rotorpy" 2>/dev/null || need+=("rotorpy==3.0.0")
 # pymavlink: the independent MAVLink decoder of the companion tests (test_mavlink_companion.py).
 "$VPY" -c "import pymavlink" 2>/dev/null || need+=("pymavlink==2.4.50")
+# The 'bags' extra (pyproject.toml): bag and MCAP readers/writers for deck run|eval|topics.
+"$VPY" -c "import rosbags, mcap, mcap_ros2, tqdm" 2>/dev/null ||
+  need+=("rosbags>=0.10" "mcap>=1.1" "mcap-ros2-support>=0.5" "tqdm>=4.60")
 # ray, pyarrow, tqdm: deck sweep / deck.scale on Ray, its Parquet table and progress bar
 # (test_sweep.py, test_scale_ray.py, test_scale_cluster.py). Optional for the package itself.
 "$VPY" -c "import ray" 2>/dev/null || need+=("ray==2.60.0")

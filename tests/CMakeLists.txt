@@ -27,6 +27,9 @@ target_compile_definitions(deck_test_support PRIVATE
 # --- foundation ----------------------------------------------------------------------------
 deck_test(ellipse LIBS deck::core)
 deck_test(homography LIBS deck::core)
+deck_test(camera_model LIBS deck::core opencv_calib3d)
+deck_test(calibration LIBS deck::io)
+deck_test(deck_pose LIBS deck::pose deck::synth deck::detector Eigen3::Eigen)
 deck_test(natural_sort LIBS deck::io)
 deck_test(dataset LIBS deck::io)
 deck_test(image_io LIBS deck::io deck::synth opencv_imgcodecs opencv_imgproc opencv_videoio LABELS data)
@@ -50,6 +53,8 @@ deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
 # The detector at x0.5 .. x3 (synthesized frames resized; reaches the internal box reduction).
 deck_test(detector_resolution LIBS deck::detector deck::io deck::synth)
 target_include_directories(detector_resolution_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
+# Detection through a lens (issue 16): synthesized barrel and fisheye frames, exact truth.
+deck_test(detector_lens LIBS deck::detector deck::io deck::synth)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)

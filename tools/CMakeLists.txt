@@ -7,11 +7,12 @@ add_executable(deckbench
   deckbench/cmd_eval.cpp
   deckbench/cmd_run.cpp
   deckbench/cmd_synth.cpp
+  deckbench/pose_eval.cpp
   deckbench/cmd_sim.cpp
 )
 # deckbench eval --resize (frames and truth at another size)
 target_sources(deckbench PRIVATE deckbench/resize.cpp)
-target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth CLI11::CLI11
+target_link_libraries(deckbench PRIVATE deck::detector deck::io deck::synth deck::pose CLI11::CLI11
                       nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
                       opencv_videoio Threads::Threads)
 # --track in deckbench eval (tracker module)

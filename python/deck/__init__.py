@@ -27,8 +27,15 @@ estimator), :mod:`deck.guidance` (rendezvous guidance, level-feature servo, the 
 landing mission), :mod:`deck.synth` (seeded synthetic frames), :mod:`deck.sim` (closed-loop
 truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation helpers),
 :mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's),
+:mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP through the optional ``rosbags``: image topics
+in, results out), :mod:`deck.bagrun` (detection and evaluation over a bag topic),
 :mod:`deck.sweep` (grids of closed-loop runs, the ``deck sweep`` command) and :mod:`deck.scale`
 (local processes or Ray); import the last two explicitly.
+
+Cameras with lens distortion: :class:`CameraModel` (plumb_bob, rational polynomial,
+equidistant fisheye), :func:`load_camera_model` (OpenCV YAML/XML, ROS camera_info YAML),
+``DeckDetector(camera=...)`` (detections with ``ellipse`` in frame px and
+``ellipse_undistorted``) and :func:`estimate_deck_pose` (the deck in metres, camera frame).
 """
 
 from ._deck import (  # noqa: F401
@@ -37,6 +44,8 @@ from ._deck import (  # noqa: F401
     ArcParams,
     Box,
     CameraIntrinsics,
+    CameraModel,
+    CirclePoseSolution,
     CenterCandidate,
     CenterSource,
     CloseRangeEstimate,
@@ -48,10 +57,13 @@ from ._deck import (  # noqa: F401
     DeckTracker,
     DeckTrackerParams,
     DeckPattern,
+    DeckPose,
+    DeckPoseParams,
     DeckVerification,
     DeckVerifier,
     DecodeReport,
     DetectionStats,
+    DistortionModel,
     EdgeParams,
     EdgePolarity,
     Ellipse,
@@ -75,6 +87,7 @@ from ._deck import (  # noqa: F401
     MetricsAccumulator,
     OutcomeKind,
     Polarity,
+    PoseAmbiguity,
     Problem,
     RectI,
     RefineSummary,
@@ -92,18 +105,24 @@ from ._deck import (  # noqa: F401
     VerifyParams,
     VideoReader,
     __version__,
+    camera_info_yaml,
+    camera_model_from_camera_info,
     classify,
     csv_header,
     csv_row,
     dataset_dir_from_env,
     decode_gray,
+    estimate_deck_pose,
     explain_mismatch,
     explain_outcome,
     frame_error_name,
     from_annotation,
+    imdecode,
     imread,
+    inside_image,
     is_image_file,
     json_fields,
+    load_camera_model,
     load_dataset,
     load_gray,
     load_sequence,
@@ -112,11 +131,14 @@ from ._deck import (  # noqa: F401
     natural_sort,
     parse_annotations,
     read_annotations,
+    save_camera_model,
     signed_distance_to_ellipse,
+    solve_circle_pose,
     summarize_latency,
     to_annotation,
     to_gray,
+    visible_fraction,
 )
-from . import datasets, estimate, guidance, mission, results, servo, sim, synth  # noqa: E402,F401
+from . import bagrun, bags, datasets, estimate, guidance, mission, results, servo, sim, synth  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

@@ -320,6 +320,23 @@ void BindIo(py::module_& m) {
 // The results files: the one definition of the run/eval columns and JSON keys (after BindEval:
 // EvalRecord holds an OutcomeKind, json_fields takes Metrics).
 void BindResults(py::module_& m) {
+  StructBinder<MetricRecord>(
+      m, "MetricRecord",
+      "The metric columns of a run/eval record (with a camera): a bag message's header stamp, "
+      "the ring in undistorted px and the deck in metres, camera frame (x right, y down, z "
+      "forward; docs/camera.md).")
+      .field("stamp_ns", &MetricRecord::stamp_ns, "a bag message's header stamp, ns; -1: none")
+      .field("undistorted", &MetricRecord::undistorted, "ellipse_undistorted is set")
+      .field("ellipse_undistorted", &MetricRecord::ellipse_undistorted,
+             "AnnotatedEllipse, undistorted px")
+      .field("pose", &MetricRecord::pose, "the pose fields are set")
+      .field("p_cam_deck_m", &MetricRecord::p_cam_deck_m, "deck centre (x, y, z), m")
+      .field("n_cam_deck", &MetricRecord::n_cam_deck, "unit deck normal towards the camera")
+      .field("position_std_m", &MetricRecord::position_std_m,
+             "sqrt of the largest eigenvalue of the position covariance, m")
+      .field("pose_ambiguity", &MetricRecord::pose_ambiguity,
+             "how the two-fold ambiguity was settled: unique | cross | gravity | unresolved")
+      .done();
   auto run = StructBinder<RunRecord>(m, "RunRecord",
                                      "One frame of `deckbench run` / `deck run` (README: Results "
                                      "files); write it with csv_row / json_fields.")
@@ -335,6 +352,8 @@ void BindResults(py::module_& m) {
                  .field("track_status", &RunRecord::track_status,
                         "with tracking: 'detected', 'predicted' or 'lost'")
                  .field("error_message", &RunRecord::error_message, "naming the file")
+                 .field("metric", &RunRecord::metric,
+                        "MetricRecord: with a camera, and a bag message's stamp")
                  .done();
   (void)run;
   auto eval =
@@ -356,6 +375,8 @@ void BindResults(py::module_& m) {
           .field("reason", &EvalRecord::reason, "why a wrong frame is wrong (explain_outcome)")
           .field("error", &EvalRecord::error, "FrameError")
           .field("error_message", &EvalRecord::error_message, "")
+          .field("metric", &EvalRecord::metric,
+                 "MetricRecord: with a camera, and a bag message's stamp")
           .done();
   (void)eval;
   auto summary =

@@ -111,6 +111,35 @@ PY
 "$deckbench" run "$work/a" --quiet --csv "$work/r.csv" >/dev/null
 head -1 "$work/r.csv" | grep -q "^file,found,cx,cy,width,height,angle_deg,confidence,ms" || fail "run csv"
 
+# run/eval --camera: through a lens, the deck in metres in the same columns for both commands;
+# a calibration for another frame size refuses the frames (named), a broken one the command.
+lens="$(cd "$(dirname "$0")/../.." && pwd)/bench/cameras/plumb_bob_k1_-0.3.yaml"
+"$deckbench" synth --out "$work/lens" --frames 8 --seed 1614 --camera "$lens" --negatives 0 >/dev/null
+"$deckbench" run "$work/lens" --camera "$lens" --quiet --csv "$work/lr.csv" >/dev/null
+"$deckbench" eval "$work/lens" --camera "$lens" --quiet --csv "$work/le.csv" >/dev/null
+python3 - "$work/lr.csv" "$work/le.csv" "$work/lens/deck_pose.txt" <<'PY'
+import csv, math, sys
+run, ev = (list(csv.DictReader(open(p))) for p in sys.argv[1:3])
+truth = {l.split()[0]: [float(v) for v in l.split()[7:10]] for l in open(sys.argv[3]).readlines()[1:]}
+block = ["x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "position_std_m", "pose_ambiguity"]
+assert list(run[0])[-len(block):] == block and list(ev[0])[-len(block):] == block
+near = 0
+for r, e in zip(run, ev):
+    assert all(r[k] == e[k] for k in block), r["file"]
+    if r["x_m"]:
+        t = truth[r["file"].rsplit("/", 1)[1]]
+        p = [float(r[k]) for k in ("x_m", "y_m", "z_m")]
+        near += math.dist(p, t) < 0.02 * math.hypot(*t)
+assert near >= 5, f"only {near} of {len(run)} frames with the deck within 2% of the range"
+PY
+printf '%%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 300., 0., 159.5, 0., 300., 119.5, 0., 0., 1. ]\n' >"$work/small.yaml"
+expect_rc 2 "$deckbench" run "$work/lens" --camera "$work/small.yaml" --quiet --csv "$work/ls.csv"
+[ "$(grep -c ',unsupported,.*but the camera calibration is for 320x240' "$work/ls.csv")" -eq 8 ] ||
+  fail "frames of another size than the calibration's not refused by name"
+sed 's/image_width: 320/image_width: -3/' "$work/small.yaml" >"$work/bad.yaml"
+expect_rc 1 "$deckbench" run "$work/lens" --camera "$work/bad.yaml"
+grep -q "image_width" "$work/err.txt" || fail "a broken calibration's error does not name the field"
+
 # run writes an annotated video; run reads it back frame by frame.
 "$deckbench" run "$work/a" --quiet --video "$work/a.avi" >/dev/null
 [ -s "$work/a.avi" ] || fail "no video written"

@@ -8,6 +8,8 @@
 //   PrintTable        the table (ratios without a value print n/a)
 //   WritePictures     --overlays: frames, contact sheets, track timelines
 //   WriteResults      --json / --csv through deck/io/results.hpp (shared with Python `deck eval`)
+// With --camera the detector works through the lens, each detection gets the deck's pose in
+// metres, and sequences with a deck_pose.txt (deckbench synth) are scored on it (pose_eval.hpp).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -25,10 +27,13 @@
 #include "deck/detector.hpp"
 #include "deck/eval/matching.hpp"
 #include "deck/eval/metrics.hpp"
+#include "deck/io/calibration.hpp"
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
 #include "deck/io/results.hpp"
+#include "deck/pose/deck_pose.hpp"
 #include "deck/track/deck_tracker.hpp"
+#include "pose_eval.hpp"
 #include "resize.hpp"
 #include "track_pictures.hpp"
 
@@ -48,12 +53,15 @@ struct EvalOptions {
   double track_dt_s = 0.1;    // --track-dt: time between consecutive frames, s
   bool track_refine = false;  // --track-refine: Ceres refinement of accepted detections
   double resize = 1.0;        // --resize: frames and truth scaled by this factor
+  std::string camera;         // --camera: calibration file (distortion, metric pose)
+  std::vector<double> pose_range{2.0, 8.0};  // --pose-range: ranges the pose block reports
 };
 
 struct FrameResult {
   deck::FrameOutcome outcome;
   deck::DeckDetection detection;
   deck::DecodeReport decode;  // how the frame was read (error kind, decoder warnings)
+  deck::DeckPose pose;        // with --camera, when found
   std::string overlay_error;  // set when its overlay could not be written
   cv::Mat thumb;              // for the contact sheet, with --overlays
   deck::TrackStatus track_status = deck::TrackStatus::kLost;  // with --track
@@ -114,6 +122,8 @@ struct Evaluation {
   std::vector<TrackSeqResult> track;  // per sequence, with --track
   std::vector<deck::MetricsAccumulator> per_seq;
   deck::MetricsAccumulator all;
+  deck::CameraModel camera;  // with --camera
+  bool use_camera = false;
 };
 
 std::string Fmt(double v, int digits = 3) {
@@ -190,10 +200,13 @@ std::string OverlayPath(const EvalOptions& opt, const deck::Sequence& seq,
 
 void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
   const deck::DeckDetectorParams params;
+  const deck::DeckPoseParams pose_params;
+  const deck::CameraModel& camera = ev->camera;
   std::atomic<size_t> next{0}, done{0};
   Progress progress("eval", ev->items.size());
   auto worker = [&]() {
-    deck::DeckDetector detector(params);
+    deck::DeckDetector detector =
+        ev->use_camera ? deck::DeckDetector(params, camera) : deck::DeckDetector(params);
     cv::Mat gray, bgr, scratch;
     for (size_t k = next++; k < ev->items.size(); k = next++) {
       const deck::Sequence& seq = ev->data.sequences[ev->items[k].seq];
@@ -203,11 +216,24 @@ void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
         ++done;
         continue;
       }
+      if (ev->use_camera && (gray.cols != camera.K.width || gray.rows != camera.K.height)) {
+        // Not searched: counted as a frame that could not be used, named.
+        r.decode.error = deck::FrameError::kUnsupported;
+        r.decode.message = CameraSizeMessage(f.path, gray, camera);
+        r.outcome.failed = true;
+        r.timeline.failed = true;
+        const size_t d = ++done;
+        if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
+        continue;
+      }
       const deck::AnnotatedEllipse truth = ApplyResize(opt.resize, &gray, &scratch, f.ellipse);
       const auto t0 = std::chrono::steady_clock::now();
       r.detection = detector.Detect(deck::ViewOf(gray));
       r.outcome.latency_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (ev->use_camera && r.detection.found)
+        r.pose = deck::EstimateDeckPose(deck::ViewOf(gray), r.detection.ellipse_undistorted, camera,
+                                        pose_params);
       ScoreFrame(f, truth, gray, r.detection.found, r.detection.ellipse, &r.outcome);
       if (!opt.overlays_dir.empty()) {
         cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
@@ -559,6 +585,35 @@ int WritePictures(FILE* out, const EvalOptions& opt, const Evaluation& ev) {
   return kExitOk;
 }
 
+// --camera: the undistorted ellipse and the pose of each true positive against the exact truth
+// of the sequences that have it (deck_pose.txt, deckbench synth); the blocks printed.
+PoseSummary ScorePoses(FILE* out, const EvalOptions& opt, const Evaluation& ev) {
+  PoseSummary summary;
+  for (size_t si = 0; si < ev.data.sequences.size(); ++si) {
+    std::vector<std::string> problems;
+    const auto truth = LoadPoseTruth(ev.data.sequences[si].dir, &problems);
+    for (const auto& p : problems) Warn(kCmd, p);
+    if (truth.empty()) continue;
+    for (size_t k = ev.seq_begin[si]; k < ev.seq_begin[si + 1]; ++k) {
+      const FrameResult& r = ev.results[k];
+      const deck::FrameEntry& f = ev.data.sequences[si].frames[k - ev.seq_begin[si]];
+      if (deck::Classify(r.outcome) != deck::OutcomeKind::kTP || !r.pose.valid) continue;
+      const auto it = truth.find(f.name);
+      if (it == truth.end() || !it->second.valid) continue;
+      summary.Add(ScorePose(r.pose, r.detection.ellipse_undistorted, it->second));
+    }
+  }
+  const deck::CameraModel& c = ev.camera;
+  std::fprintf(out, "\ncamera: %s (%s, fx %.2f fy %.2f cx %.2f cy %.2f, %dx%d)\n",
+               opt.camera.c_str(), deck::DistortionModelName(c.model), c.K.fx, c.K.fy, c.K.cx,
+               c.K.cy, c.K.width, c.K.height);
+  if (!summary.errors.empty()) {
+    summary.Print(out, 0.0, 1e9);
+    if (opt.pose_range.size() == 2) summary.Print(out, opt.pose_range[0], opt.pose_range[1]);
+  }
+  return summary;
+}
+
 deck::EvalRecord RecordOf(const EvalOptions& opt, const deck::Sequence& seq,
                           const deck::FrameEntry& f, const FrameResult& r) {
   deck::EvalRecord rec;
@@ -580,13 +635,14 @@ deck::EvalRecord RecordOf(const EvalOptions& opt, const deck::Sequence& seq,
   rec.reason = deck::ExplainOutcome(r.outcome);
   rec.error = r.decode.error;
   rec.error_message = r.decode.message;
+  if (r.detection.found && !opt.camera.empty()) FillMetric(r.detection, r.pose, &rec.metric);
   return rec;
 }
 
 int WriteResults(const EvalOptions& opt, const Evaluation& ev,
                  const std::vector<std::string>& names, const std::vector<deck::Metrics>& rows,
                  const deck::Metrics& overall, const DecodeCounts& decode,
-                 const nlohmann::json& track_json) {
+                 const nlohmann::json& track_json, const PoseSummary& pose) {
   std::string err;
   if (!opt.json_path.empty()) {
     nlohmann::json j;
@@ -604,6 +660,14 @@ int WriteResults(const EvalOptions& opt, const Evaluation& ev,
                      {"decoder_warnings", decode.warnings}};
     if (opt.resize != 1.0) j["resize"] = opt.resize;
     if (opt.track) j["track"] = track_json;
+    if (ev.use_camera) {
+      j["camera"] = CameraToJson(opt.camera, ev.camera);
+      if (!pose.errors.empty()) {
+        j["pose"]["all"] = pose.ToJson(0.0, 1e9);
+        if (opt.pose_range.size() == 2)
+          j["pose"]["range"] = pose.ToJson(opt.pose_range[0], opt.pose_range[1]);
+      }
+    }
     j["frames"] = nlohmann::json::array();
     for (size_t k = 0; k < ev.items.size(); ++k) {
       const deck::Sequence& seq = ev.data.sequences[ev.items[k].seq];
@@ -648,6 +712,24 @@ int RunEval(const EvalOptions& opt) {
     return kExitOutput;
   }
   Evaluation ev;
+  if (!opt.camera.empty()) {
+    const deck::Status cs = deck::LoadCameraModel(opt.camera, &ev.camera);
+    if (!cs.ok()) {
+      Error(kCmd, "--camera: " + cs.message());
+      return kExitUsage;
+    }
+    if (opt.resize != 1.0) {
+      Error(kCmd, "--camera with --resize: a calibration holds for the frame size it was made for");
+      return kExitUsage;
+    }
+    if (opt.track) {
+      Error(kCmd,
+            "--camera with --track is not supported yet (the tracker works in frame px without "
+            "the lens)");
+      return kExitUsage;
+    }
+    ev.use_camera = true;
+  }
   if (const int rc = LoadInputs(opt, &ev); rc != kExitOk) return rc;
   if (!opt.overlays_dir.empty())
     for (const auto& seq : ev.data.sequences)
@@ -679,12 +761,14 @@ int RunEval(const EvalOptions& opt) {
   if (opt.jobs > 1)
     std::fprintf(out, "note: latency measured with %d jobs in parallel; use --jobs 1 for timing\n",
                  opt.jobs);
+  const PoseSummary pose = ev.use_camera ? ScorePoses(out, opt, ev) : PoseSummary();
   nlohmann::json track_json;
   if (opt.track) track_json = PrintTrackTable(out, opt, ev, overall);
   if (!opt.overlays_dir.empty())
     if (const int rc = WritePictures(out, opt, ev); rc != kExitOk) return rc;
   std::fflush(out);
-  if (const int rc = WriteResults(opt, ev, names, rows, overall, decode, track_json); rc != kExitOk)
+  if (const int rc = WriteResults(opt, ev, names, rows, overall, decode, track_json, pose);
+      rc != kExitOk)
     return rc;
   if (overall.frames == 0) {
     Error(kCmd, "no usable input: no frame was scored (" +
@@ -756,6 +840,17 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--track-dt", opt->track_dt_s,
                   "time between consecutive frames with --track, s" + RangeText(1e-4, 10))
       ->check(InRange(1e-4, 10.0));
+  cmd->add_option("--camera", opt->camera,
+                  "camera calibration (OpenCV YAML/XML or ROS camera_info YAML): detection "
+                  "through its distortion and the deck's pose in metres (CSV/JSON x_m, y_m, z_m: "
+                  "camera frame, x right, y down, z forward); sequences with a deck_pose.txt "
+                  "(deckbench synth) are also scored on the undistorted ellipse, position and "
+                  "normal")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--pose-range", opt->pose_range,
+                  "with --camera: also report the pose figures over this range band, m")
+      ->expected(2)
+      ->capture_default_str();
   cmd->callback([opt, exit_code]() {
     if (opt->paths.empty()) {
       const std::string env = deck::DatasetDirFromEnv("");

@@ -9,7 +9,8 @@
 //   Runner::Run    inputs in parallel (--jobs), then everything printed and written in input
 //                  order, so that the output does not depend on --jobs
 // The CSV columns and JSON keys are deck::RunFields / RunSummaryFields (deck/io/results.hpp),
-// shared with the Python `deck run`.
+// shared with the Python `deck run`. With --camera the detector works through the lens and
+// each detection gets the deck in metres (the metric columns).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -30,9 +31,11 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "deck/detector.hpp"
+#include "deck/io/calibration.hpp"
 #include "deck/io/dataset.hpp"
 #include "deck/io/image_io.hpp"
 #include "deck/io/results.hpp"
+#include "deck/pose/deck_pose.hpp"
 #include "deck/track/deck_tracker.hpp"
 #include "track_pictures.hpp"
 
@@ -46,11 +49,14 @@ struct RunOptions {
   std::vector<std::string> paths;
   std::string csv_path, json_path, video_path, overlays_dir;
   bool quiet = false;
-  bool print = false;         // --print: one line per frame (always for a single image)
-  bool track = false;         // --track: one DeckTracker per input, frames in order
-  bool track_refine = false;  // --track-refine
-  double track_dt_s = 0.0;    // --track-dt; 0: the video's stamps, 0.1 s for image folders
-  int jobs = 1;               // --jobs: inputs in parallel
+  bool print = false;              // --print: one line per frame (always for a single image)
+  bool track = false;              // --track: one DeckTracker per input, frames in order
+  bool track_refine = false;       // --track-refine
+  double track_dt_s = 0.0;         // --track-dt; 0: the video's stamps, 0.1 s for image folders
+  int jobs = 1;                    // --jobs: inputs in parallel
+  std::string camera;              // --camera: calibration (distortion, the deck in metres)
+  std::vector<double> gravity;     // --gravity: direction of gravity in the camera frame
+  deck::CameraModel camera_model;  // loaded from `camera` by Runner::Run
 };
 
 /// One input: its frames are processed in order by one detector or tracker.
@@ -150,11 +156,18 @@ std::vector<Input> CollectInputs(const std::vector<std::string>& paths, int* unu
 
 class FrameProcessor {
  public:
-  explicit FrameProcessor(const RunOptions& o) {
+  explicit FrameProcessor(const RunOptions& o)
+      : camera_(o.camera.empty() ? nullptr : &o.camera_model) {
+    if (o.gravity.size() == 3) {
+      gravity_ = {o.gravity[0], o.gravity[1], o.gravity[2]};
+      has_gravity_ = true;
+    }
     if (o.track) {
       deck::DeckTrackerParams p;
       p.refine = o.track_refine;
       tracker_ = std::make_unique<deck::DeckTracker>(p);
+    } else if (camera_) {
+      detector_ = std::make_unique<deck::DeckDetector>(deck::DeckDetectorParams(), *camera_);
     } else {
       detector_ = std::make_unique<deck::DeckDetector>();
     }
@@ -163,6 +176,13 @@ class FrameProcessor {
   /// Fills the detection fields of `r`; draws the picture when `picture` is given.
   void Process(const cv::Mat& gray, double t_s, deck::RunRecord* r, cv::Mat* picture) {
     const std::string name = fs::path(r->file).filename().string();
+    if (camera_ && (gray.cols != camera_->K.width || gray.rows != camera_->K.height)) {
+      // Not searched: the calibration holds for another frame size.
+      r->error = deck::FrameError::kUnsupported;
+      r->error_message = CameraSizeMessage(r->file, gray, *camera_);
+      if (picture) cv::cvtColor(gray, *picture, cv::COLOR_GRAY2BGR);
+      return;
+    }
     if (tracker_) {
       const deck::TrackedDeck t = tracker_->Track(deck::ViewOf(gray), t_s);
       r->ms = t.time_ms;
@@ -171,6 +191,13 @@ class FrameProcessor {
       r->found = t.status != deck::TrackStatus::kLost;
       if (r->found) r->ellipse = deck::ToAnnotation(t.ellipse);
       r->confidence = t.status == deck::TrackStatus::kDetected ? t.detection.confidence : 0.0;
+      if (camera_ &&
+          r->found) {  // a pinhole camera (--track refuses a lens): frame px = undistorted
+        deck::DeckDetection d;
+        d.found = true;
+        d.ellipse_undistorted = t.ellipse;
+        FillMetric(d, Pose(gray, t.ellipse), &r->metric);
+      }
       if (picture) {
         cv::cvtColor(gray, bgr_, cv::COLOR_GRAY2BGR);
         *picture = DrawTrackOverlay(bgr_, t, name);
@@ -185,6 +212,7 @@ class FrameProcessor {
     if (d.found) {
       r->ellipse = deck::ToAnnotation(d.ellipse);
       r->confidence = d.confidence;
+      if (camera_) FillMetric(d, Pose(gray, d.ellipse_undistorted), &r->metric);
     }
     if (picture) {
       cv::cvtColor(gray, *picture, cv::COLOR_GRAY2BGR);
@@ -201,6 +229,15 @@ class FrameProcessor {
   }
 
  private:
+  deck::DeckPose Pose(const cv::Mat& gray, const deck::Ellipse& undistorted) const {
+    return deck::EstimateDeckPose(deck::ViewOf(gray), undistorted, *camera_, pose_params_,
+                                  has_gravity_ ? &gravity_ : nullptr);
+  }
+
+  const deck::CameraModel* camera_;  // --camera, or null
+  deck::DeckPoseParams pose_params_;
+  deck::Vec3d gravity_{};
+  bool has_gravity_ = false;
   std::unique_ptr<deck::DeckDetector> detector_;
   std::unique_ptr<deck::DeckTracker> tracker_;
   cv::Mat bgr_;
@@ -224,6 +261,11 @@ std::string FrameLine(const deck::RunRecord& r) {
   } else {
     s += "no deck found";
   }
+  if (r.metric.pose)
+    s += "; at x " + Fmt("%.3f", r.metric.p_cam_deck_m[0]) + " y " +
+         Fmt("%.3f", r.metric.p_cam_deck_m[1]) + " z " + Fmt("%.3f", r.metric.p_cam_deck_m[2]) +
+         " m (camera frame, +-" + Fmt("%.3f", r.metric.position_std_m) + " m, " +
+         r.metric.pose_ambiguity + ")";
   if (!r.track_status.empty()) s += " [track " + r.track_status + "]";
   s += " (" + Fmt("%.2f", r.ms) + " ms)";
   if (r.error != deck::FrameError::kNone) s += " [" + std::string(deck::ToString(r.error)) + "]";
@@ -394,6 +436,17 @@ class Runner {
       if (!p->empty() && !CheckWritable(*p, &err)) return Fail(err, kExitOutput);
     if (!opt_.overlays_dir.empty() && !MakeDirs(opt_.overlays_dir, &err))
       return Fail(err, kExitOutput);
+    if (!opt_.camera.empty()) {
+      const deck::Status cs = deck::LoadCameraModel(opt_.camera, &opt_.camera_model);
+      if (!cs.ok()) return Fail("--camera: " + cs.message(), kExitUsage);
+      if (opt_.track && opt_.camera_model.HasDistortion())
+        return Fail(
+            "--track with a distorting camera is not supported yet (the tracker works in frame "
+            "px without the lens); run without --track, or with a pinhole calibration",
+            kExitUsage);
+    } else if (!opt_.gravity.empty()) {
+      return Fail("--gravity needs --camera", kExitUsage);
+    }
     int unusable = 0;
     std::vector<nlohmann::json> unusable_json;
     const std::vector<Input> inputs = CollectInputs(opt_.paths, &unusable, &unusable_json);
@@ -529,6 +582,7 @@ class Runner {
             {"track_losses", counters.track_losses},
             {"rejected", counters.rejected}};
       }
+      if (!opt_.camera.empty()) j["camera"] = CameraToJson(opt_.camera, opt_.camera_model);
       j["summary"] = FieldsToJson(deck::RunSummaryFields(summary));
       j["inputs"] = nlohmann::json::array();
       for (size_t i = 0; i < inputs.size(); ++i) {
@@ -570,7 +624,10 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--csv", opt->csv_path,
                   "per-frame results, '-' for standard output; columns "
                   "file,found,cx,cy,width,height,angle_deg,confidence,ms,error,sequence,frame,t_s,"
-                  "track_status,error_message (README: Results files)");
+                  "track_status,error_message, then (with --camera) stamp_ns, the undistorted "
+                  "ellipse cx_undist..angle_deg_undist and the deck in metres x_m,y_m,z_m,"
+                  "normal_x,normal_y,normal_z,position_std_m,pose_ambiguity (README: Results "
+                  "files)");
   cmd->add_option("--json", opt->json_path,
                   "per-frame results and the summary as JSON, '-' for standard output");
   cmd->add_option("--video", opt->video_path,
@@ -596,6 +653,16 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
                       RangeText(1, 256))
       ->check(InRange(1, 256));
   cmd->add_flag("--quiet", opt->quiet, "no progress bar");
+  cmd->add_option("--camera", opt->camera,
+                  "camera calibration (OpenCV YAML/XML or ROS camera_info YAML): detection "
+                  "through its distortion, the ring in undistorted px and the deck's position "
+                  "and normal in metres (camera frame: x right, y down, z forward; docs/camera.md)"
+                  "; frames of another size are not searched (error unsupported)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gravity", opt->gravity,
+                  "with --camera: the direction of gravity in the camera frame (GX GY GZ, any "
+                  "length), to settle the pose's two-fold ambiguity when the cross cannot")
+      ->expected(3);
   cmd->callback([opt, exit_code]() { *exit_code = Runner(*opt).Run(); });
 }
 

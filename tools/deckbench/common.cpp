@@ -334,4 +334,33 @@ cv::Mat ContactSheet(const std::string& title, const std::vector<SheetTile>& til
   return sheet;
 }
 
+nlohmann::json CameraToJson(const std::string& file, const deck::CameraModel& camera) {
+  return {{"file", file},
+          {"model", deck::DistortionModelName(camera.model)},
+          {"fx", camera.K.fx},
+          {"fy", camera.K.fy},
+          {"cx", camera.K.cx},
+          {"cy", camera.K.cy},
+          {"width", camera.K.width},
+          {"height", camera.K.height}};
+}
+
+std::string CameraSizeMessage(const std::string& path, const cv::Mat& frame,
+                              const deck::CameraModel& camera) {
+  return path + ": frame is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
+         " but the camera calibration is for " + std::to_string(camera.K.width) + "x" +
+         std::to_string(camera.K.height) + " (not searched)";
+}
+
+void FillMetric(const deck::DeckDetection& d, const deck::DeckPose& pose, deck::MetricRecord* m) {
+  m->undistorted = d.found;
+  if (d.found) m->ellipse_undistorted = deck::ToAnnotation(d.ellipse_undistorted);
+  m->pose = pose.valid;
+  if (!pose.valid) return;
+  m->p_cam_deck_m = pose.p_cam_deck_m;
+  m->n_cam_deck = pose.n_cam_deck;
+  m->position_std_m = pose.position_std_m;
+  m->pose_ambiguity = deck::PoseAmbiguityName(pose.resolved_by);
+}
+
 }  // namespace deckbench

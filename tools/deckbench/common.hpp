@@ -13,6 +13,7 @@
 #include "deck/detector.hpp"
 #include "deck/eval/metrics.hpp"
 #include "deck/io/results.hpp"
+#include "deck/pose/deck_pose.hpp"
 
 namespace deckbench {
 
@@ -42,6 +43,15 @@ nlohmann::json FieldsToJson(const deck::FieldList& fields);
 nlohmann::json MetricsToJson(const deck::Metrics& m);
 /// The detector's parameters as a JSON object.
 nlohmann::json ParamsToJson(const deck::DeckDetectorParams& p);
+
+/// --camera: the calibration as the "camera" JSON object (file, model, fx, fy, cx, cy, size).
+nlohmann::json CameraToJson(const std::string& file, const deck::CameraModel& camera);
+/// "PATH: frame is WxH but the camera calibration is for W'xH'" (such frames are not searched).
+std::string CameraSizeMessage(const std::string& path, const cv::Mat& frame,
+                              const deck::CameraModel& camera);
+/// The metric columns of a detection through a camera (deck/io/results.hpp): the undistorted
+/// ellipse and, when `pose` is valid, the deck in metres. Leaves `stamp_ns` alone.
+void FillMetric(const deck::DeckDetection& d, const deck::DeckPose& pose, deck::MetricRecord* m);
 
 /// "-" as an output path: standard output.
 inline bool IsStdout(const std::string& path) { return path == "-"; }

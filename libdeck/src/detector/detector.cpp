@@ -8,6 +8,7 @@
 #include "deck/core/status.hpp"
 #include "internal/edge_refit.hpp"
 #include "internal/image_reduce.hpp"
+#include "internal/lens.hpp"
 #include "internal/ring_refine.hpp"
 
 namespace deck {
@@ -112,6 +113,9 @@ struct DeckDetector::Impl {
   internal::RingRefineBuffers ring_buf;
   internal::ReduceBuffers reduce_buf;
   std::vector<Point2f> refit_pts;
+  CameraModel camera;  // K.width == 0: none
+  UndistortMap lens;   // built when the camera distorts
+  internal::LensRefitBuffers lens_buf;
   DeckDetection Run(const ImageView& image, const RectI& roi, DetectionStats* stats);
   explicit Impl(const DeckDetectorParams& p)
       : params(p),
@@ -192,11 +196,19 @@ DeckDetector::DeckDetector(const DeckDetectorParams& params) {
   DECK_ENSURE(params.IsValid(&why), why.c_str());
   impl_.reset(new Impl(params));
 }
+DeckDetector::DeckDetector(const DeckDetectorParams& params, const CameraModel& camera)
+    : DeckDetector(params) {
+  std::string why;
+  DECK_ENSURE(camera.IsValid(&why), why.c_str());
+  impl_->camera = camera;
+  if (camera.HasDistortion()) impl_->lens.Build(camera, nullptr);  // set on the stages per pass
+}
 DeckDetector::~DeckDetector() = default;
 DeckDetector::DeckDetector(DeckDetector&&) noexcept = default;
 DeckDetector& DeckDetector::operator=(DeckDetector&&) noexcept = default;
 
 const DeckDetectorParams& DeckDetector::params() const { return impl_->params; }
+const CameraModel& DeckDetector::camera() const { return impl_->camera; }
 
 DeckDetection DeckDetector::Detect(const ImageView& image, DetectionStats* stats) noexcept {
   return Detect(image, RectI{0, 0, image.width, image.height}, stats);
@@ -207,6 +219,11 @@ DeckDetection DeckDetector::Detect(const ImageView& image, const RectI& roi,
   if (stats) *stats = DetectionStats();
   if (image.empty() || image.width < 8 || image.height < 8 || image.stride_bytes < image.width)
     return DeckDetection();
+  if (impl_->camera.K.width > 0 &&
+      (image.width != impl_->camera.K.width || image.height != impl_->camera.K.height)) {
+    if (stats) stats->frame_size_mismatch = true;
+    return DeckDetection();
+  }
   try {
     return impl_->Run(image, ClipToImage(roi, image.width, image.height), stats);
   } catch (...) {  // only std::bad_alloc can reach here; a bad frame is "not found"
@@ -249,6 +266,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
   double best_rank = -1;  // of the accepted candidate in *best, over both passes
   double verify_ms = 0;
   if (usable) {
+    if (!lens.empty()) ellipses.SetLens(&lens, frame.factor, frame.origin_x, frame.origin_y);
     const std::vector<ScoredEllipse>& cands = ellipses.Detect(in, in_roi, &es);
     auto tv = std::chrono::steady_clock::now();
     // The prereduced primary pass is as coarse as the native one before its full-image refit
@@ -270,6 +288,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
     if (!in.empty() && in.width >= 8 && in.height >= 8) {
       fallback = true;
       EllipseDetectorStats fs;
+      if (!lens.empty()) ellipses_full.SetLens(&lens, frame.factor, frame.origin_x, frame.origin_y);
       const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(in, in_roi, &fs);
       auto tv = std::chrono::steady_clock::now();
       verified += VerifyCandidates(image, roi, c2, frame, refit_scale,
@@ -293,6 +312,12 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
       const double r_hi = std::min(0.985, 1.0 - 1.5 * k / std::max(1.0, best.ellipse.b));
       internal::RingRefine(image, &best.ellipse, 0.70, r_hi, &ring_buf, k);
     }
+    best.ellipse_undistorted = best.ellipse;
+    // Through a lens: the ring measured again on the frame and fitted in undistorted px.
+    if (!lens.empty() && !internal::RefitUndistorted(image, lens, &best.ellipse,
+                                                     &best.ellipse_undistorted, &lens_buf))
+      best = DeckDetection();
+    if (best.found) best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
     refine_ms = MsSince(tr);
   }
   if (stats) {

@@ -7,6 +7,7 @@
 
 #include "deck/core/status.hpp"
 #include "internal/edge_refit.hpp"
+#include "internal/lens.hpp"
 
 namespace deck {
 namespace {
@@ -95,6 +96,15 @@ struct EllipseDetector::Impl {
   std::vector<std::uint8_t> half;  // reduced ROI when downscale == 2
   std::vector<Point2f> refine_pts;
   double scale = 1.0, off_x = 0.0, off_y = 0.0;  // full = off + scale * edge coordinates
+  const UndistortMap* lens = nullptr;            // distortion hook (internal/lens.hpp)
+  double lens_scale = 1.0, lens_off_x = 0.0, lens_off_y = 0.0;  // frame = off + scale * input
+  // Edge coordinates -> the lens's frame px.
+  internal::StageFrame LensFrame() const {
+    return {lens_scale * scale, lens_off_x + lens_scale * off_x, lens_off_y + lens_scale * off_y};
+  }
+  std::vector<EdgePoint> lens_pts;  // undistorted edge points
+  std::vector<EdgeChain> lens_chains;
+  const std::vector<EdgePoint>* pts = nullptr;  // what the arc stage sees
 
   explicit Impl(const EllipseDetectorParams& p)
       : params(p), edges(p.edges), arcs(p.arcs), grouper(p.grouping) {
@@ -228,10 +238,9 @@ struct EllipseDetector::Impl {
   }
 
   void AddArcPoints(const Arc& a, int max_points) {
-    const std::vector<EdgePoint>& pts = edges.points();
     const int n = a.size();
     const int stride = std::max(1, n / max_points);
-    for (int i = a.begin; i < a.end; i += stride) fit_pts.push_back({pts[i].x, pts[i].y});
+    for (int i = a.begin; i < a.end; i += stride) fit_pts.push_back({(*pts)[i].x, (*pts)[i].y});
   }
 
   void Run(const ImageView& image, const RectI& roi, EllipseDetectorStats* st) {
@@ -257,7 +266,15 @@ struct EllipseDetector::Impl {
       off_x = off_y = 0.0;
       edges.Extract(image, roi, &s.edges);
     }
-    arcs.Extract(edges.points(), edges.chains(), &s.arcs);
+    pts = &edges.points();
+    const std::vector<EdgeChain>* chains = &edges.chains();
+    if (lens) {  // the distortion hook: arcs see undistorted edge points
+      internal::UndistortEdgePoints(*lens, LensFrame(), edges.points(), edges.chains(), &lens_pts,
+                                    &lens_chains);
+      pts = &lens_pts;
+      chains = &lens_chains;
+    }
+    arcs.Extract(*pts, *chains, &s.arcs);
     grouper.Group(arcs.arcs(), params.polarity, &s.grouping);
 
     double fit_ms = 0, val_ms = 0;
@@ -271,7 +288,9 @@ struct EllipseDetector::Impl {
                       FitEllipse(fit_pts.data(), static_cast<int>(fit_pts.size()), &e) &&
                       ShapeOk(e) &&
                       RmsResidual(e, fit_pts.data(), static_cast<int>(fit_pts.size())) <=
-                          params.fit.max_rms_residual_px;
+                          params.fit.max_rms_residual_px &&
+                      (!lens || internal::ToFrameEllipse(lens->camera(), lens->max_radius2(),
+                                                         LensFrame(), Ellipse(e), &e));
       bool dup = false;
       if (ok) {
         for (const Ellipse& q : seen)
@@ -375,6 +394,15 @@ ScoredEllipse EllipseDetector::Score(const Ellipse& full, int polarity) const no
       impl_->Validate(e, polarity, impl_->params.validation.sample_spacing_px, nullptr);
   r.ellipse = full;
   return r;
+}
+
+void EllipseDetector::SetLens(const UndistortMap* lens, double input_scale, double input_off_x,
+                              double input_off_y) noexcept {
+  impl_->lens =
+      lens != nullptr && !lens->empty() && lens->camera().HasDistortion() ? lens : nullptr;
+  impl_->lens_scale = input_scale;
+  impl_->lens_off_x = input_off_x;
+  impl_->lens_off_y = input_off_y;
 }
 
 const EllipseDetectorParams& EllipseDetector::params() const { return impl_->params; }

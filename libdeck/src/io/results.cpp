@@ -48,6 +48,26 @@ void AddEllipse(FieldList* f, bool found, const AnnotatedEllipse& a, double conf
   f->push_back({"confidence", found ? Real(confidence) : FieldValue()});
 }
 
+void AddMetric(FieldList* f, const MetricRecord& m) {
+  f->push_back({"stamp_ns", m.stamp_ns >= 0 ? Int(m.stamp_ns) : FieldValue()});
+  const bool u = m.undistorted;
+  const AnnotatedEllipse& e = m.ellipse_undistorted;
+  f->push_back({"cx_undist", u ? Real(e.cx) : FieldValue()});
+  f->push_back({"cy_undist", u ? Real(e.cy) : FieldValue()});
+  f->push_back({"width_undist", u ? Real(e.width) : FieldValue()});
+  f->push_back({"height_undist", u ? Real(e.height) : FieldValue()});
+  f->push_back({"angle_deg_undist", u ? Real(e.angle_deg) : FieldValue()});
+  const bool p = m.pose;
+  f->push_back({"x_m", p ? Real(m.p_cam_deck_m[0]) : FieldValue(), 4});
+  f->push_back({"y_m", p ? Real(m.p_cam_deck_m[1]) : FieldValue(), 4});
+  f->push_back({"z_m", p ? Real(m.p_cam_deck_m[2]) : FieldValue(), 4});
+  f->push_back({"normal_x", p ? Real(m.n_cam_deck[0]) : FieldValue(), 4});
+  f->push_back({"normal_y", p ? Real(m.n_cam_deck[1]) : FieldValue(), 4});
+  f->push_back({"normal_z", p ? Real(m.n_cam_deck[2]) : FieldValue(), 4});
+  f->push_back({"position_std_m", p ? Real(m.position_std_m) : FieldValue(), 4});
+  f->push_back({"pose_ambiguity", p ? Text(m.pose_ambiguity) : FieldValue()});
+}
+
 std::vector<std::string> NamesOf(const FieldList& f) {
   std::vector<std::string> n;
   for (const Field& x : f) n.push_back(x.name);
@@ -82,6 +102,7 @@ FieldList RunFields(const RunRecord& r) {
   f.push_back({"t_s", Real(r.t_s), 4});
   f.push_back({"track_status", Text(r.track_status)});
   f.push_back({"error_message", Text(r.error_message)});
+  AddMetric(&f, r.metric);
   return f;
 }
 
@@ -151,6 +172,7 @@ FieldList EvalFields(const EvalRecord& r) {
   f.push_back({"reason", Text(r.reason)});
   f.push_back({"error", Text(ToString(r.error))});
   f.push_back({"error_message", Text(r.error_message)});
+  AddMetric(&f, r.metric);
   return f;
 }
 

@@ -14,7 +14,13 @@
 /// deck/core/ellipse.hpp). `error` is one of the `FrameError` names: empty (read cleanly),
 /// `unreadable`, `unsupported` (no pixels: nothing detected), `truncated`, `corrupt` (the
 /// decoder recovered: detection ran on what it decoded); `error_message` says what the decoder
-/// said, naming the file.
+/// said, naming the file. Then, with a camera (`--camera`, a bag's camera_info; empty without):
+/// `stamp_ns` (a bag message's header stamp, ns), the ring in undistorted px
+/// `cx_undist,cy_undist,width_undist,height_undist,angle_deg_undist` and the deck in metres
+/// `x_m,y_m,z_m,normal_x,normal_y,normal_z,position_std_m,pose_ambiguity` (camera frame, OpenCV's
+/// optical frame: x right, y down, z forward along the optical axis, origin at the centre of
+/// projection; the normal is the unit normal from the deck towards the camera; docs/camera.md).
+/// The `eval` columns end with the same block.
 ///
 /// \code
 ///   std::string csv = deck::CsvHeader(deck::RunColumns());
@@ -22,6 +28,7 @@
 /// \endcode
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -52,6 +59,19 @@ std::string CsvRow(const FieldList& fields);
 /// The names of a field list, in order.
 std::vector<std::string> FieldNames(const FieldList& fields);
 
+/// With a camera: the ring in undistorted px and the deck in metres, in the camera frame (x
+/// right, y down, z forward; see the file comment). The columns of both `run` and `eval`.
+struct MetricRecord {
+  long long stamp_ns = -1;               ///< a bag message's header stamp, ns; -1: none
+  bool undistorted = false;              ///< ellipse_undistorted is set
+  AnnotatedEllipse ellipse_undistorted;  ///< the ring in undistorted px (annotation convention)
+  bool pose = false;                     ///< the pose fields below are set
+  std::array<double, 3> p_cam_deck_m{};  ///< deck centre, m
+  std::array<double, 3> n_cam_deck{};    ///< unit deck normal towards the camera
+  double position_std_m = NAN;           ///< sqrt of the largest eigenvalue of its covariance, m
+  std::string pose_ambiguity;            ///< unique | cross | gravity | unresolved
+};
+
 /// One frame of `deckbench run`.
 struct RunRecord {
   std::string file;  ///< image path, or "<video path>#<frame index>"
@@ -65,6 +85,7 @@ struct RunRecord {
   double t_s = NAN;           ///< frame time, s (video stamps, or the --track clock); NaN: none
   std::string track_status;   ///< with --track: detected | predicted | lost; else empty
   std::string error_message;  ///< what the decoder or reader said, naming the file
+  MetricRecord metric;        ///< with a camera, and the stamp of a bag message
 };
 /// The `run` columns, in order.
 const std::vector<std::string>& RunColumns();
@@ -101,6 +122,7 @@ struct EvalRecord {
   std::string reason;        ///< why a wrong frame is wrong (ExplainOutcome)
   FrameError error = FrameError::kNone;
   std::string error_message;
+  MetricRecord metric;  ///< with a camera, and the stamp of a bag message
 };
 /// The `eval` per-frame columns, in order.
 const std::vector<std::string>& EvalColumns();
