@@ -130,11 +130,12 @@ deck_add_library(sim
     src/sim/vehicles.cpp
     src/sim/sensors.cpp
     src/sim/pipeline.cpp
+    src/sim/ours_pipeline.cpp
     src/sim/scene_renderer.cpp
     src/sim/truck_pass.cpp
     src/sim/monte_carlo.cpp
-  PUBLIC_DEPS deck::track deck::servo deck::mission deck::synth deck::core opencv_core
-    Eigen3::Eigen
+  PUBLIC_DEPS deck::track deck::servo deck::mission deck::estimate deck::guidance deck::synth
+    deck::core opencv_core Eigen3::Eigen
   PRIVATE_DEPS deck::detector opencv_imgproc opencv_imgcodecs Threads::Threads
 )
 

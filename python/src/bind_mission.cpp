@@ -67,7 +67,9 @@ void BindMission(py::module_& m) {
       .value("CATCH_UP_TIMEOUT", AbortReason::kCatchUpTimeout)
       .value("UNSAFE_HEIGHT", AbortReason::kUnsafeHeight)
       .value("DIVERGENCE", AbortReason::kDivergence)
-      .value("COMMANDED", AbortReason::kCommanded);
+      .value("COMMANDED", AbortReason::kCommanded)
+      .value("TOO_MANY_ATTEMPTS", AbortReason::kTooManyAttempts)
+      .value("TIME_BUDGET", AbortReason::kTimeBudget);
   py::enum_<CommandSource>(m, "CommandSource")
       .value("HOVER", CommandSource::kHover)
       .value("CATCH_UP", CommandSource::kCatchUp)

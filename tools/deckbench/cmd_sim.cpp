@@ -52,6 +52,9 @@ struct SimOptions {
   bool gusts = false, truck_events = false, no_ground_effect = false, no_gear_check = false;
   double gear_limit_mps = 1.0, frame_drop = -1.0;
   std::vector<double> camera_latency_ms;
+  // Controller (issue 15): the paper's pipeline or ours (estimator + guidance + mission).
+  std::string controller = "paper";
+  bool compare_controllers = false;
 };
 
 const char* TurbulenceName(deck::sim::Turbulence t) { return deck::sim::ToString(t); }
@@ -399,7 +402,67 @@ deck::sim::ScenarioParams MakeScenario(const SimOptions& o, double speed_kmh) {
   if (o.catch_up_accel > 0) p.pipeline.mission.accel_m_s2 = o.catch_up_accel;
   if (o.catch_up_extra > 0) p.pipeline.mission.catch_up_extra_speed_m_s = o.catch_up_extra;
   if (o.gimbal_track_always) p.pipeline.gimbal_mode = deck::sim::GimbalMode::kTrackAlways;
+  p.controller =
+      o.controller == "ours" ? deck::sim::Controller::kOurs : deck::sim::Controller::kPaper;
   return p;
+}
+
+// One row of the controller comparison (Markdown).
+void PrintCompareRow(double speed_kmh, const char* controller,
+                     const deck::sim::MonteCarloSummary& s) {
+  std::printf(
+      "| %.0f km/h | %s | %d | %.1f%% | %.1f%% | %.3f / %.3f | %.2f / %.2f | %.2f | %.2f / %.2f "
+      "|\n",
+      speed_kmh, controller, s.runs, 100.0 * s.landed_rate, 100.0 * s.on_deck_rate,
+      s.touchdown_error_m.median, s.touchdown_error_m.p95, s.contact_v_vertical_m_s.median,
+      s.contact_v_vertical_m_s.p95, s.v_rel_horizontal_m_s.median, s.time_to_land_s.median,
+      s.time_to_land_s.p95);
+  std::fflush(stdout);
+}
+
+// --compare-controllers: the paper's and ours on the same seeds at each speed (the sweep's, or
+// --speed-kmh), with the same vehicle, wind and events. Returns the lowest landed rate of ours.
+int CompareControllers(const SimOptions& o, nlohmann::json* j, double* landed_rate) {
+  const std::vector<double> speeds = o.sweep.empty() ? std::vector<double>{o.speed_kmh} : o.sweep;
+  std::printf(
+      "| truck speed | controller | runs | landed | on deck | touchdown error med / p95 (m) | "
+      "contact v_z med / p95 (m/s) | v_rel horiz. med (m/s) | time to land med / p95 (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::string> details;
+  *landed_rate = 1.0;
+  std::vector<deck::sim::RunResult> results;
+  for (double v : speeds) {
+    nlohmann::json row = {{"speed_kmh", v}};
+    for (deck::sim::Controller c : {deck::sim::Controller::kPaper, deck::sim::Controller::kOurs}) {
+      deck::sim::ScenarioParams pc = MakeScenario(o, v);
+      pc.controller = c;
+      std::string why;
+      if (!pc.IsValid(&why)) {
+        std::fprintf(stderr, "deckbench sim: invalid parameter: %s\n", why.c_str());
+        return kExitUsage;
+      }
+      char label[48];
+      std::snprintf(label, sizeof(label), "sim %.0f km/h %s", v, deck::sim::ToString(c));
+      const auto s = RunSet(pc, o, label, &results);
+      PrintCompareRow(v, deck::sim::ToString(c), s);
+      std::ostringstream d;
+      d << v << " km/h " << deck::sim::ToString(c) << ":";
+      for (const auto& kv : s.by_detail) d << " [" << kv.first << " " << kv.second << "]";
+      details.push_back(d.str());
+      nlohmann::json js = SummaryJson(s);
+      js["cpu_s_per_run"] = g_cpu_s_per_run;
+      nlohmann::json runs = nlohmann::json::array();
+      for (const auto& r : results) runs.push_back(RunJson(r));
+      js["per_run"] = runs;
+      row[deck::sim::ToString(c)] = js;
+      if (c == deck::sim::Controller::kOurs) *landed_rate = std::min(*landed_rate, s.landed_rate);
+    }
+    rows.push_back(row);
+  }
+  for (const std::string& d : details) std::printf("%s\n", d.c_str());
+  (*j)["compare_controllers"] = rows;
+  return kExitOk;
 }
 
 int RunSim(const SimOptions& o) {
@@ -415,6 +478,10 @@ int RunSim(const SimOptions& o) {
       std::fprintf(stderr, "deckbench sim: %s\n", bad.c_str());
       return kExitUsage;
     }
+  }
+  if (o.controller != "paper" && o.controller != "ours") {
+    std::fprintf(stderr, "deckbench sim: --controller must be paper or ours\n");
+    return kExitUsage;
   }
   if (o.trigger != "auto" && o.trigger != "laser" && o.trigger != "vision") {
     std::fprintf(stderr, "deckbench sim: --trigger must be auto, laser or vision\n");
@@ -443,7 +510,10 @@ int RunSim(const SimOptions& o) {
   nlohmann::json j;
   std::vector<deck::sim::RunResult> results;
   double landed_rate = 0.0;
-  if (!o.sweep.empty()) {
+  if (o.compare_controllers) {
+    const int rc = CompareControllers(o, &j, &landed_rate);
+    if (rc != kExitOk) return rc;
+  } else if (!o.sweep.empty()) {
     std::printf(
         "| truck speed | runs | landed | time to land med / p95 (s) | touchdown error "
         "med / p95 (m) | v_rel med (m/s) | detection rate med |\n");
@@ -492,7 +562,8 @@ int RunSim(const SimOptions& o) {
     j["features"] = cmp;
   } else {
     char label[64];
-    std::snprintf(label, sizeof(label), "sim %.0f km/h %s", o.speed_kmh, o.features.c_str());
+    std::snprintf(label, sizeof(label), "sim %.0f km/h %s", o.speed_kmh,
+                  o.controller == "ours" ? "ours" : o.features.c_str());
     const auto s = RunSet(p, o, label, &results);
     PrintSummary(label, s);
     j = SummaryJson(s);
@@ -506,6 +577,7 @@ int RunSim(const SimOptions& o) {
                  {"features", o.features},      {"curvature_1_m", o.curvature},
                  {"tracker", !o.no_tracker},    {"measured_delay", o.measured_delay},
                  {"randomize", !o.no_randomize}};
+  j["config"]["controller"] = o.compare_controllers ? "paper,ours" : o.controller;
   j["config"]["vehicle"] = deck::sim::ToString(p.vehicle);
   j["config"]["legacy"] = o.legacy;
   j["config"]["wind_mps"] = p.wind.mean_m_s;
@@ -618,8 +690,17 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_flag("--no-gear-check", opt->no_gear_check, "no 'hard' outcome (any speed lands)");
   cmd->add_flag("--no-ground-effect", opt->no_ground_effect, "quadrotor without ground effect");
+  cmd->add_option("--controller", opt->controller,
+                  "onboard pipeline: paper (tracker -> IBVS + gimbal law -> mission, default) | "
+                  "ours (tracker -> deck motion estimator -> rendezvous guidance, soft descent, "
+                  "go-around; docs/control.md)")
+      ->capture_default_str();
+  cmd->add_flag("--compare-controllers", opt->compare_controllers,
+                "run paper and ours on the same seeds at --speed-kmh or each --sweep speed "
+                "(same vehicle, wind, events): side-by-side table, JSON compare_controllers");
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
-                  "exit 4 when the landed rate (lowest over a sweep) is below this");
+                  "exit 4 when the landed rate (lowest over a sweep; ours with "
+                  "--compare-controllers) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });
 }
 

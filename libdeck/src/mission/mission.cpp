@@ -58,6 +58,10 @@ const char* ToString(AbortReason r) {
       return "servo divergence";
     case AbortReason::kCommanded:
       return "commanded";
+    case AbortReason::kTooManyAttempts:
+      return "too many attempts";
+    case AbortReason::kTimeBudget:
+      return "time budget";
   }
   return "?";
 }

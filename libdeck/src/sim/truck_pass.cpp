@@ -159,6 +159,7 @@ bool ScenarioParams::IsValid(std::string* why) const {
       !gimbal.IsValid(why) || !lasers.IsValid(why) || !camera.IsValid(why) ||
       !pipeline.IsValid(why))
     return false;
+  if (controller == Controller::kOurs && !OursParamsFor(*this).IsValid(why)) return false;
   std::string w;
   if (vehicle == VehicleKind::kQuadrotor && !quadrotor.IsValid(&w))
     return Fail(why, "ScenarioParams.quadrotor: " + w.substr(w.find('.') + 1));
@@ -213,6 +214,20 @@ PipelineSetup MakePipelineSetup(const ScenarioParams& P) {
   s.gimbal_search_pitch_rad = P.gimbal.hover_pitch_rad;
   s.lasers = P.lasers;
   return s;
+}
+
+OursPipelineParams OursParamsFor(const ScenarioParams& P) {
+  OursPipelineParams o = P.ours;
+  if (!o.own_tracker) o.tracker = P.pipeline.tracker;
+  o.legs_below_body_m = P.uav.legs_below_body_m;
+  o.command_latency_s = P.uav.command_latency_s + 0.5 * P.uav.command_latency_jitter_s;
+  return o;
+}
+
+std::unique_ptr<OnboardPipeline> MakePipeline(const ScenarioParams& P, const PipelineSetup& setup) {
+  if (P.controller == Controller::kOurs)
+    return std::make_unique<OursPipeline>(OursParamsFor(P), setup);
+  return std::make_unique<PaperPipeline>(P.pipeline, setup);
 }
 
 // --------------------------------------------------------------------------- run -----------
@@ -312,8 +327,7 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
   DECK_ENSURE(uav != nullptr, "RunTruckPass: the vehicle factory returned null");
   const PipelineSetup setup = MakePipelineSetup(P);
   std::unique_ptr<OnboardPipeline> pipeline =
-      plugins && plugins->pipeline ? plugins->pipeline(setup)
-                                   : std::make_unique<PaperPipeline>(P.pipeline, setup);
+      plugins && plugins->pipeline ? plugins->pipeline(setup) : MakePipeline(P, setup);
   DECK_ENSURE(pipeline != nullptr, "RunTruckPass: the pipeline factory returned null");
   res.vehicle = std::string(uav->name());
   res.pipeline = std::string(pipeline->name());

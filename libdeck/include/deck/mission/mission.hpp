@@ -47,6 +47,10 @@ enum class AbortReason {
   kUnsafeHeight,    ///< altitude outside [min_altitude_m, max_altitude_m]
   kDivergence,      ///< servo error grew for divergence_frames frames
   kCommanded,       ///< RequestAbort()
+  /// The estimator-driven mission ("ours", deck::RendezvousMission): its descents all ended
+  /// in a go-around, or its time budget ran out.
+  kTooManyAttempts,
+  kTimeBudget,
 };
 enum class CommandSource {
   kHover,

@@ -53,6 +53,7 @@
 #include "deck/mission/mission.hpp"
 #include "deck/servo/gimbal.hpp"
 #include "deck/servo/ibvs.hpp"
+#include "deck/sim/ours_pipeline.hpp"
 #include "deck/sim/pipeline.hpp"
 #include "deck/sim/sensors.hpp"
 #include "deck/sim/vehicle_model.hpp"
@@ -108,7 +109,14 @@ struct ScenarioParams {
   LaserSimParams lasers;
   CameraSimParams camera;
   synth::DeckPatternSpec deck;
+  /// The paper's pipeline (also the simulator's model of the onboard computer's processing
+  /// delay, `processing_delay_s`, for either controller).
   PipelineParams pipeline;
+  /// Which onboard pipeline flies the run when RunPlugins gives none: the paper's
+  /// (PaperPipeline with `pipeline`) or ours (OursPipeline with `ours`; its tracker is
+  /// `pipeline.tracker` unless ours.own_tracker, its legs and command latency are the UAV's).
+  Controller controller = Controller::kPaper;
+  OursPipelineParams ours;
   double physics_dt_s = 1.0 / 300.0;  ///< integration step, s, (0, 0.01]
   double max_time_s = 30.0;           ///< run time-out, s, > 0
   /// Randomise start offsets, speeds, delays, light, glare and noise from the seed. When
@@ -228,6 +236,11 @@ struct RunPlugins {
 std::unique_ptr<VehicleModel> MakeVehicle(const ScenarioParams& params);
 /// What the pipeline knows before the run, from `params`.
 PipelineSetup MakePipelineSetup(const ScenarioParams& params);
+/// The ours-pipeline parameters `params` implies (tracker, legs, nominal command latency).
+OursPipelineParams OursParamsFor(const ScenarioParams& params);
+/// The default pipeline of `params` (ScenarioParams::controller).
+std::unique_ptr<OnboardPipeline> MakePipeline(const ScenarioParams& params,
+                                              const PipelineSetup& setup);
 
 /// Runs one truck pass. Never throws for valid params (DECK_ENSURE on invalid ones).
 RunResult RunTruckPass(const ScenarioParams& params, std::uint64_t seed,
