@@ -87,12 +87,13 @@ deck_test(alloc_detector LIBS deck::detector deck::io deck::synth)
 deck_test(alloc_tracker LIBS deck::track deck::io deck::synth)
 deck_test(alloc_servo LIBS deck::servo)
 deck_test(alloc_control LIBS deck::guidance deck::estimate deck_analytic_pass)
+deck_test(alloc_ours_pipeline LIBS deck::sim LABELS sim)
 foreach(_t robustness_inputs robustness_determinism robustness_memory alloc_detector
-           alloc_tracker alloc_servo alloc_control)
+           alloc_tracker alloc_servo alloc_control alloc_ours_pipeline)
   target_include_directories(${_t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
 endforeach()
 set_target_properties(alloc_detector_test alloc_tracker_test alloc_servo_test alloc_control_test
-                      PROPERTIES ENABLE_EXPORTS ON)
+                      alloc_ours_pipeline_test PROPERTIES ENABLE_EXPORTS ON)
 if(TARGET deckbench)
   add_test(NAME robustness_deckbench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/deckbench_robustness.sh
@@ -103,6 +104,8 @@ endif()
 # --- sim (owned by the sim module) ---------------------------------------------------------
 # Closed-loop regression on three fixed seeds (about 15 s on two busy cores).
 deck_test(truck_pass LIBS deck::sim LABELS sim)
+# Ours (issue 15) lands softly at 30 km/h on three development seeds (about 15 s).
+deck_test(ours_pipeline LIBS deck::sim LABELS sim)
 deck_test(vehicles LIBS deck::sim LABELS sim)
 deck_test(world LIBS deck::sim LABELS sim)
 deck_test(sensors LIBS deck::sim LABELS sim)

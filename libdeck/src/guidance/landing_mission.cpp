@@ -99,6 +99,8 @@ bool RendezvousMissionParams::IsValid(std::string* why) const {
     return Fail(why, "RendezvousMissionParams.contact_estimate_margin_m must be >= 0");
   if (!NonNeg(min_altitude_m))
     return Fail(why, "RendezvousMissionParams.min_altitude_m must be >= 0");
+  if (!(std::isfinite(ground_margin_m) && ground_margin_m > 0))
+    return Fail(why, "RendezvousMissionParams.ground_margin_m must be > 0");
   if (!Pos(abort_climb_m_s))
     return Fail(why, "RendezvousMissionParams.abort_climb_m_s must be > 0");
   if (!(std::isfinite(min_pitch_rad) && std::isfinite(max_pitch_rad) &&
@@ -168,6 +170,12 @@ const RendezvousMissionOutput& RendezvousMission::Step(const RendezvousMissionIn
     return ComputeGuidance(p_.guidance, ph, gi);
   };
   GuidanceCommand g = guide(out_.state);
+  // The nadir laser sees the ground (not the vehicle) below the UAV.
+  const bool over_ground = std::isfinite(in.nadir_range_m) && std::isfinite(in.altitude_m) &&
+                           in.nadir_range_m > in.altitude_m - p_.ground_margin_m;
+  auto away_from_deck = [&](const GuidanceCommand& gc) {
+    return over_ground || !(gc.ok && gc.horizontal_error_m < 1.0);
+  };
   const bool in_cone_now = g.ok && g.in_cone && seen && e.since_vision_s <= p_.lost_goaround_s;
   if (in_cone_now) {
     if (t_in_cone_s_ < 0) t_in_cone_s_ = t;
@@ -225,7 +233,7 @@ const RendezvousMissionOutput& RendezvousMission::Step(const RendezvousMissionIn
                        g.horizontal_error_m > p_.go_around_cone_factor * g.cone_radius_m) {
               go_around(GoAroundReason::kOffCone);
             } else if (std::isfinite(in.altitude_m) && in.altitude_m < p_.min_altitude_m &&
-                       g.horizontal_error_m > 1.0) {
+                       away_from_deck(g)) {
               go_around(GoAroundReason::kUnsafeHeight);
             }
           } else if (e.since_vision_s > p_.max_blind_s) {
@@ -292,8 +300,7 @@ const RendezvousMissionOutput& RendezvousMission::Step(const RendezvousMissionIn
         out_.yaw_rate_rad_s = g.yaw_rate_rad_s;
       }
       // Away from the deck, never below the altitude floor (climb back to it).
-      if (std::isfinite(in.altitude_m) && in.altitude_m < p_.min_altitude_m &&
-          !(g.ok && g.horizontal_error_m < 1.0)) {
+      if (std::isfinite(in.altitude_m) && in.altitude_m < p_.min_altitude_m && away_from_deck(g)) {
         out_.v_body_m_s.z() = std::min(out_.v_body_m_s.z(), -0.5 * p_.abort_climb_m_s);
       }
       break;

@@ -148,7 +148,10 @@ GuidanceCommand ComputeGuidance(const RendezvousParams& p, GuidancePhase phase,
         const double v_now = std::max(0.0, in.v_uav_w_m_s.z() - s.v_deck_w_m_s.z());
         const double h_lead = h - v_now * p.descent_lead_s;
         const double q = d / cone;
-        const double slow = h > p.cone_slowdown_above_m ? std::max(0.0, 1.0 - q * q) : 1.0;
+        // Committed (below commit_height_m): the profile speed whatever the error.
+        const double slow = h > p.cone_slowdown_above_m && h >= p.commit_height_m
+                                ? std::max(0.0, 1.0 - q * q)
+                                : 1.0;
         h_target = p.contact_height_m;
         vz += DescentSpeed(p, h_lead) * slow;
       }  // else hold the height until back inside the cone

@@ -61,6 +61,8 @@ bool OursPipelineParams::IsValid(std::string* why) const {
   if (!std::isfinite(prior_velocity_sigma_m_s))
     return Fail(why, "OursPipelineParams.prior_velocity_sigma_m_s must be finite");
   if (!Pos(center_sigma_px)) return Fail(why, "OursPipelineParams.center_sigma_px must be > 0");
+  if (!NonNeg(velocity_boost_1_s))
+    return Fail(why, "OursPipelineParams.velocity_boost_1_s must be >= 0");
   return true;
 }
 
@@ -224,8 +226,10 @@ PipelineOutput OursPipeline::OnFrame(const CameraFrame& f, const OnboardInput& i
   const Eigen::Matrix3d R_w_cam = CameraAttitude(R_w_body, f.gimbal_encoder_rad);
   if (detected) {
     m.estimator->UpdateEllipse(td.detection.ellipse, td.visible_fraction, R_w_cam, R_w_body);
-  } else if (td.status != TrackStatus::kLost && td.center_valid &&
-             td.center_source != CenterSource::kNone) {
+  } else if (td.status != TrackStatus::kLost && td.close_range_ran && td.close_range.found &&
+             td.center_valid && td.center_source != CenterSource::kRing) {
+    // The close-range detector's own centre (cross, square, tag); not the tracker's coasted
+    // ellipse (its prediction is no measurement).
     m.estimator->UpdateCenter(td.center_x_px, td.center_y_px, m.P.center_sigma_px, R_w_cam,
                               R_w_body);
   }
@@ -247,6 +251,16 @@ PipelineOutput OursPipeline::OnFrame(const CameraFrame& f, const OnboardInput& i
   out.setpoint.v_control_m_s = mo.v_body_m_s;
   out.setpoint.yaw_rate_rad_s = mo.yaw_rate_rad_s;
   out.setpoint.motors_off = mo.motors_off;
+  if (m.P.velocity_boost_1_s > 0.0 && !mo.motors_off &&
+      (mo.state == LandingState::kApproach || mo.state == LandingState::kDescend ||
+       mo.state == LandingState::kGoAround)) {
+    // The velocity error in the levelled body frame (the set-point's).
+    const double c = std::cos(od.yaw_rad), sn = std::sin(od.yaw_rad);
+    const Eigen::Vector2d v_body(c * od.v_w_m_s.x() + sn * od.v_w_m_s.y(),
+                                 -sn * od.v_w_m_s.x() + c * od.v_w_m_s.y());
+    const Eigen::Vector2d a = m.P.velocity_boost_1_s * (mo.v_body_m_s.head<2>() - v_body);
+    out.setpoint.a_ff_control_m_s2 = Eigen::Vector3d(a.x(), a.y(), 0.0);
+  }
   out.gimbal = {true, GimbalAngles{0.0, mo.gimbal_pitch_rad, 0.0}};
   const bool laser_started = mo.t_laser_start_s >= 0.0;
   out.status.state = ToMissionState(mo.state, laser_started);

@@ -124,6 +124,20 @@ ScenarioParams ScenarioParams::Default() {
   m.touchdown_height_m = 0.8;
   m.touchdown_descent_m_s = 2.0;
   m.contact_height_m = p.uav.legs_below_body_m + 0.03;
+  // Ours (issue 15), tuned on development seeds 1001.. (never on 1..200; docs/control.md).
+  OursPipelineParams& o = p.ours;
+  o.velocity_boost_1_s = 3.0;  // PX4's velocity loop rises in ~1 s: stiffen it via afx/afy
+  o.estimator.accel_sigma_m_s2 = 1.0;
+  RendezvousParams& g = o.mission.guidance;
+  g.approach_behind_m = 0.0;  // the gimbal looks straight down: aim at the centre
+  g.commit_height_m = 0.8;    // the ring overfills the image below ~0.7 m: commit above that
+  g.contact_speed_m_s = 0.45;
+  g.flare_gain_1_s = 1.4;
+  g.brake_accel_m_s2 = 3.5;
+  g.response_lag_s = 0.35;
+  g.descent_speed_m_s = 2.0;
+  g.integral_gain_1_s2 = 1.0;
+  o.mission.max_blind_s = 2.0;
   return p;
 }
 

@@ -96,8 +96,12 @@ struct RendezvousMissionParams {
   double contact_range_m = 0.17;
   int contact_confirm = 2;  ///< >= 1
   double contact_estimate_margin_m = 0.01;
-  /// Odometry altitude (above ground) floor away from the deck, m, >= 0.
+  /// Odometry altitude (above ground) floor away from the deck, m, >= 0. "Away" is the
+  /// estimate's horizontal error above 1 m, or the nadir laser seeing the ground (its range
+  /// within ground_margin_m of the altitude, m, > 0): a drifting estimate can place the deck
+  /// under the UAV when it is not.
   double min_altitude_m = 1.0;
+  double ground_margin_m = 0.5;
   double abort_climb_m_s = 1.0;  ///< climb in ABORT, m/s, > 0
   // --- gimbal (pitch-only, relative to the horizon) ---
   double search_pitch_rad = -1.5;  ///< while no estimate: nearly straight down

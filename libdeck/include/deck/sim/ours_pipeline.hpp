@@ -65,6 +65,11 @@ struct OursPipelineParams {
   /// Use the nominal truck velocity as the estimator's prior (1-sigma, m/s); <= 0: the
   /// estimator starts from its own wide prior and learns the speed from vision alone.
   double prior_velocity_sigma_m_s = 0.0;
+  /// Horizontal acceleration feed-forward sent with the velocity set-point (MAVLink afx/afy),
+  /// a_ff = this x (v_set - v_odometry), 1/s, >= 0: it stiffens the autopilot's velocity loop
+  /// (PX4's velocity PID rises in about 1 s, too slow to hold a deck at a few centimetres in
+  /// the last metre). 0: velocity set-points only.
+  double velocity_boost_1_s = 0.0;
   /// Pixel noise of a close-range centre (bearing update), px, > 0.
   double center_sigma_px = 2.0;
   bool IsValid(std::string* why) const;
