@@ -209,6 +209,12 @@ void OursPipeline::OnLaser(const LaserReading& r) {
 }
 
 PipelineOutput OursPipeline::OnFrame(const CameraFrame& f, const OnboardInput& in) {
+  const TrackedDeck td = impl_->tracker->Track(f.image, f.t_exposure_s);
+  return OnTrack(td, f, in);
+}
+
+PipelineOutput OursPipeline::OnTrack(const TrackedDeck& td, const CameraFrame& f,
+                                     const OnboardInput& in) {
   Impl& m = *impl_;
   PipelineOutput out;
   const double t = f.t_exposure_s;
@@ -220,7 +226,6 @@ PipelineOutput OursPipeline::OnFrame(const CameraFrame& f, const OnboardInput& i
   Eigen::Matrix3d R_w_body;
   m.Interpolate(t, &v_exp, &R_w_body);
 
-  const TrackedDeck td = m.tracker->Track(f.image, t);
   const bool detected = td.status == TrackStatus::kDetected && td.detection.found;
   m.estimator->Predict(t, v_exp);
   const Eigen::Matrix3d R_w_cam = CameraAttitude(R_w_body, f.gimbal_encoder_rad);

@@ -24,8 +24,9 @@
 ///   plugins.pipeline = deck::sim::MakeOursFactory(p.ours);
 /// \endcode
 ///
-/// After construction, OnLaser and OnFrame allocate nothing beyond what the tracker does
-/// (tests/unit/alloc_ours_pipeline_test.cpp).
+/// After construction, OnLaser and OnTrack (OnFrame after the tracker) allocate nothing
+/// (tests/unit/alloc_ours_pipeline_test.cpp); the tracker's own buffers grow only at a new
+/// high-water mark of the scene (deck::DeckTracker).
 #pragma once
 
 #include <array>
@@ -82,6 +83,10 @@ class OursPipeline final : public OnboardPipeline {
   ~OursPipeline() override;
   void OnLaser(const LaserReading& reading) override;
   PipelineOutput OnFrame(const CameraFrame& frame, const OnboardInput& in) override;
+  /// OnFrame after the tracking step: the same, on a track computed elsewhere (a caller with
+  /// its own tracker; the allocation test). `frame.image` is not read.
+  PipelineOutput OnTrack(const TrackedDeck& track, const CameraFrame& frame,
+                         const OnboardInput& in);
   std::string_view name() const override { return "ours"; }
 
   /// The estimator and mission, for traces and tests.
