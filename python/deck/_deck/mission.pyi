@@ -314,6 +314,10 @@ class AbortReason:
       DIVERGENCE
     
       COMMANDED
+    
+      TOO_MANY_ATTEMPTS
+    
+      TIME_BUDGET
     """
     BLIND_TIMEOUT: typing.ClassVar[AbortReason]
     CATCH_UP_TIMEOUT: typing.ClassVar[AbortReason]
@@ -321,6 +325,8 @@ class AbortReason:
     DIVERGENCE: typing.ClassVar[AbortReason]
     NONE: typing.ClassVar[AbortReason]
     TARGET_LOST: typing.ClassVar[AbortReason]
+    TIME_BUDGET: typing.ClassVar[AbortReason]
+    TOO_MANY_ATTEMPTS: typing.ClassVar[AbortReason]
     UNSAFE_HEIGHT: typing.ClassVar[AbortReason]
     __members__: typing.ClassVar[dict[str, AbortReason]]
     @typing.overload
