@@ -86,7 +86,7 @@ def test_guidance_and_mission_land_on_a_scripted_estimate():
             break
     assert guidance.LandingState.APPROACH in states and guidance.LandingState.DESCEND in states
     assert states[-1] == guidance.LandingState.LANDED and m.last.motors_off
-    assert m.last.to_dict()["state"] == guidance.LandingState.LANDED
+    assert m.last.to_dict()["state"] == "LANDED"  # enums as their names (deck.to_dict)
 
 
 def test_level_servo_points_towards_the_deck():
