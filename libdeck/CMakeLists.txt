@@ -7,6 +7,7 @@
 deck_add_library(core
   SOURCES
     src/core/ellipse.cpp
+    src/core/homography.cpp
     src/core/status.cpp
     src/servo/frames.cpp
   PRIVATE_DEPS Eigen3::Eigen
