@@ -124,6 +124,20 @@ ScenarioParams ScenarioParams::Default() {
   m.touchdown_height_m = 0.8;
   m.touchdown_descent_m_s = 2.0;
   m.contact_height_m = p.uav.legs_below_body_m + 0.03;
+  // Ours (issue 15), tuned on development seeds 1001.. (never on 1..200; docs/control.md).
+  OursPipelineParams& o = p.ours;
+  o.velocity_boost_1_s = 3.0;  // PX4's velocity loop rises in ~1 s: stiffen it via afx/afy
+  o.estimator.accel_sigma_m_s2 = 1.0;
+  RendezvousParams& g = o.mission.guidance;
+  g.approach_behind_m = 0.0;  // the gimbal looks straight down: aim at the centre
+  g.commit_height_m = 0.8;    // the ring overfills the image below ~0.7 m: commit above that
+  g.contact_speed_m_s = 0.45;
+  g.flare_gain_1_s = 1.4;
+  g.brake_accel_m_s2 = 3.5;
+  g.response_lag_s = 0.35;
+  g.descent_speed_m_s = 2.0;
+  g.integral_gain_1_s2 = 1.0;
+  o.mission.max_blind_s = 2.0;
   return p;
 }
 
@@ -159,6 +173,7 @@ bool ScenarioParams::IsValid(std::string* why) const {
       !gimbal.IsValid(why) || !lasers.IsValid(why) || !camera.IsValid(why) ||
       !pipeline.IsValid(why))
     return false;
+  if (controller == Controller::kOurs && !OursParamsFor(*this).IsValid(why)) return false;
   std::string w;
   if (vehicle == VehicleKind::kQuadrotor && !quadrotor.IsValid(&w))
     return Fail(why, "ScenarioParams.quadrotor: " + w.substr(w.find('.') + 1));
@@ -213,6 +228,20 @@ PipelineSetup MakePipelineSetup(const ScenarioParams& P) {
   s.gimbal_search_pitch_rad = P.gimbal.hover_pitch_rad;
   s.lasers = P.lasers;
   return s;
+}
+
+OursPipelineParams OursParamsFor(const ScenarioParams& P) {
+  OursPipelineParams o = P.ours;
+  if (!o.own_tracker) o.tracker = P.pipeline.tracker;
+  o.legs_below_body_m = P.uav.legs_below_body_m;
+  o.command_latency_s = P.uav.command_latency_s + 0.5 * P.uav.command_latency_jitter_s;
+  return o;
+}
+
+std::unique_ptr<OnboardPipeline> MakePipeline(const ScenarioParams& P, const PipelineSetup& setup) {
+  if (P.controller == Controller::kOurs)
+    return std::make_unique<OursPipeline>(OursParamsFor(P), setup);
+  return std::make_unique<PaperPipeline>(P.pipeline, setup);
 }
 
 // --------------------------------------------------------------------------- run -----------
@@ -312,8 +341,7 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
   DECK_ENSURE(uav != nullptr, "RunTruckPass: the vehicle factory returned null");
   const PipelineSetup setup = MakePipelineSetup(P);
   std::unique_ptr<OnboardPipeline> pipeline =
-      plugins && plugins->pipeline ? plugins->pipeline(setup)
-                                   : std::make_unique<PaperPipeline>(P.pipeline, setup);
+      plugins && plugins->pipeline ? plugins->pipeline(setup) : MakePipeline(P, setup);
   DECK_ENSURE(pipeline != nullptr, "RunTruckPass: the pipeline factory returned null");
   res.vehicle = std::string(uav->name());
   res.pipeline = std::string(pipeline->name());
