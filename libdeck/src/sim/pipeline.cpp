@@ -40,6 +40,39 @@ bool PipelineParams::IsValid(std::string* why) const {
   return true;
 }
 
+PipelineParams PipelineParams::ForTarget(double target_speed_kmh, double deck_from_front_m,
+                                         double legs_below_body_m) {
+  PipelineParams p;
+  IbvsParams& ib = p.ibvs;
+  ib.lambda = 7.0;
+  ib.control_yaw = false;
+  ib.landing_gimbal.pitch_rad = -80.0 * M_PI / 180.0;
+  // Descend no faster than this under IBVS: a UAV trailing a fast truck otherwise dives
+  // along the line of sight and loses the deck at a grazing angle.
+  ib.limits.max_vertical_m_s = 0.8;
+  // The pitch law may raise the camera to 20 deg below the horizon, not to grazing views.
+  p.gimbal.max_pitch_rad = -0.35;
+  MissionParams& m = p.mission;
+  m.laser_trigger = true;  // the cab trips the lasers first, deck_from_front_m ahead of the deck
+  m.deck_ahead_at_trigger_m = -deck_from_front_m;
+  m.sensing_delay_s = 0.05;
+  m.command_delay_s = 0.1;
+  m.accel_m_s2 = 3.0;
+  m.catch_up_extra_speed_m_s = 2.5;
+  m.blind_height_m = 1.2;
+  m.blind_periods = 10;
+  m.touchdown_height_m = 0.8;
+  m.touchdown_descent_m_s = 2.0;
+  m.contact_height_m = legs_below_body_m + 0.03;
+  if (target_speed_kmh < 10.0) {
+    // Slow vehicle: trigger on the deck seen below. On the cab-triggered lasers the catch-up
+    // starts while the deck is still behind and the UAV flies away from it.
+    m.laser_trigger = false;
+    m.deck_ahead_at_trigger_m = 0.0;
+  }
+  return p;
+}
+
 struct PaperPipeline::Impl {
   PipelineParams P;
   PipelineSetup S;

@@ -103,39 +103,18 @@ KinematicParams UavParams::Kinematic() const {
 
 ScenarioParams ScenarioParams::Default() {
   ScenarioParams p;
-  IbvsParams& ib = p.pipeline.ibvs;
-  ib.lambda = 7.0;
-  ib.control_yaw = false;
-  ib.landing_gimbal.pitch_rad = -80.0 * M_PI / 180.0;
-  // Descend no faster than this under IBVS: a UAV trailing a fast truck otherwise dives
-  // along the line of sight and loses the deck at a grazing angle.
-  ib.limits.max_vertical_m_s = 0.8;
-  // The pitch law may raise the camera to 20 deg below the horizon, not to grazing views.
-  p.pipeline.gimbal.max_pitch_rad = -0.35;
-  MissionParams& m = p.pipeline.mission;
-  m.laser_trigger = true;  // the cab trips the lasers first, 2.2 m ahead of the deck
-  m.deck_ahead_at_trigger_m = -p.truck.deck_from_front_m;
-  m.sensing_delay_s = 0.05;
-  m.command_delay_s = 0.1;
-  m.accel_m_s2 = 3.0;
-  m.catch_up_extra_speed_m_s = 2.5;
-  m.blind_height_m = 1.2;
-  m.blind_periods = 10;
-  m.touchdown_height_m = 0.8;
-  m.touchdown_descent_m_s = 2.0;
-  m.contact_height_m = p.uav.legs_below_body_m + 0.03;
+  p.pipeline = PipelineParams::ForTarget(p.truck.speed_kmh, p.truck.deck_from_front_m,
+                                         p.uav.legs_below_body_m);
   return p;
 }
 
 ScenarioParams ScenarioParams::ForSpeed(double speed_kmh) {
   ScenarioParams p = Default();
   p.truck.speed_kmh = speed_kmh;
-  if (speed_kmh < 10.0) {
-    // Slow truck: trigger on the deck seen below. On the cab-triggered lasers the catch-up
-    // starts while the deck is still 2.2 m behind and the UAV flies away from it.
-    p.pipeline.mission.laser_trigger = false;
-    p.pipeline.mission.deck_ahead_at_trigger_m = 0.0;
-  }
+  const PipelineParams tuned =
+      PipelineParams::ForTarget(speed_kmh, p.truck.deck_from_front_m, p.uav.legs_below_body_m);
+  p.pipeline.mission.laser_trigger = tuned.mission.laser_trigger;
+  p.pipeline.mission.deck_ahead_at_trigger_m = tuned.mission.deck_ahead_at_trigger_m;
   return p;
 }
 
@@ -307,13 +286,17 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
                                    P.gimbal.t_body_cam_m[2]);
 
   // --- vehicle and pipeline under test ---
-  std::unique_ptr<VehicleModel> uav =
-      plugins && plugins->vehicle ? plugins->vehicle() : MakeVehicle(P);
-  DECK_ENSURE(uav != nullptr, "RunTruckPass: the vehicle factory returned null");
   const PipelineSetup setup = MakePipelineSetup(P);
-  std::unique_ptr<OnboardPipeline> pipeline =
-      plugins && plugins->pipeline ? plugins->pipeline(setup)
-                                   : std::make_unique<PaperPipeline>(P.pipeline, setup);
+  std::unique_ptr<VehicleModel> uav;
+  std::unique_ptr<OnboardPipeline> pipeline;
+  if (plugins && plugins->vehicle_and_pipeline) {
+    plugins->vehicle_and_pipeline(setup, &uav, &pipeline);
+  } else {
+    uav = plugins && plugins->vehicle ? plugins->vehicle() : MakeVehicle(P);
+    pipeline = plugins && plugins->pipeline ? plugins->pipeline(setup)
+                                            : std::make_unique<PaperPipeline>(P.pipeline, setup);
+  }
+  DECK_ENSURE(uav != nullptr, "RunTruckPass: the vehicle factory returned null");
   DECK_ENSURE(pipeline != nullptr, "RunTruckPass: the pipeline factory returned null");
   res.vehicle = std::string(uav->name());
   res.pipeline = std::string(pipeline->name());
@@ -710,6 +693,7 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
                            ? static_cast<double>(res.frames_detected) / res.frames_deck_visible
                            : 0.0;
   res.mean_pipeline_ms = res.frames > 0 ? pipeline_ms_sum / res.frames : 0.0;
+  res.pipeline_report = pipeline->Report();
   return res;
 }
 

@@ -38,6 +38,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -136,6 +138,13 @@ struct PipelineOutput {
   MissionOutput mission;
 };
 
+/// What a pipeline says about its run (no truth): named figures and a free-text note.
+struct PipelineReport {
+  std::vector<std::pair<std::string, double>> figures;
+  std::string note;
+  bool empty() const { return figures.empty() && note.empty(); }
+};
+
 /// The onboard computer's program. One instance per run; not thread-safe.
 class OnboardPipeline {
  public:
@@ -156,6 +165,9 @@ class OnboardPipeline {
     return false;
   }
   virtual std::string_view name() const = 0;
+  /// Figures the pipeline reports about itself at the end of the run (e.g. a link's latency),
+  /// copied into RunResult::pipeline_report. Default: none.
+  virtual PipelineReport Report() const { return {}; }
 };
 
 using PipelineFactory = std::function<std::unique_ptr<OnboardPipeline>(const PipelineSetup&)>;
@@ -198,6 +210,16 @@ struct PipelineParams {
   /// Use the measured wall time of the pipeline instead (non-deterministic!).
   bool use_measured_delay = false;
   bool IsValid(std::string* why) const;
+
+  /// The sim's tuned set-up of the paper's pipeline (docs/sim.md, "Defaults chosen by the
+  /// sim") for a ground vehicle moving at `target_speed_kmh`, whose front trips the lasers
+  /// `deck_from_front_m` ahead of the deck centre, flown by a UAV whose legs reach
+  /// `legs_below_body_m` below the body origin: IBVS gain 7, landing pitch -80 deg, the laser
+  /// trigger from 10 km/h up (the deck seen by the camera below). ScenarioParams::Default
+  /// and deck::flight::PaperControllerParams::Default (deck_companion) both start from it, so
+  /// the in-process and the MAVLink runs fly the same controller.
+  static PipelineParams ForTarget(double target_speed_kmh, double deck_from_front_m = 2.2,
+                                  double legs_below_body_m = 0.15);
 };
 
 /// Tracker -> IBVS + gimbal law -> mission, as in the paper (Keipour et al. 2022). The

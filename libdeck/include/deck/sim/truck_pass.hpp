@@ -180,6 +180,7 @@ struct RunResult {
   int gusts = 0;                  ///< discrete gusts drawn
   double camera_latency_s = 0.0;  ///< the run's exposure-to-available latency (base)
   std::vector<TruckEvent> truck_events;
+  PipelineReport pipeline_report;  ///< OnboardPipeline::Report() at the end (often empty)
 };
 
 /// One physics sample for plots (true states, world frame).
@@ -222,6 +223,13 @@ struct RunObserver {
 struct RunPlugins {
   std::function<std::unique_ptr<VehicleModel>()> vehicle;
   PipelineFactory pipeline;
+  /// A vehicle and a pipeline made together, as the two ends of one link (deckbench sim
+  /// --mavlink: the autopilot emulator with the vehicle, the companion as the pipeline; see
+  /// deck/sim/mavlink_loop.hpp). When set, it replaces `vehicle` and `pipeline`; it must fill
+  /// both. The pipeline is destroyed before the vehicle.
+  std::function<void(const PipelineSetup&, std::unique_ptr<VehicleModel>*,
+                     std::unique_ptr<OnboardPipeline>*)>
+      vehicle_and_pipeline;
 };
 
 /// The default vehicle of `params` (kinematic or quadrotor).
