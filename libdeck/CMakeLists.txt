@@ -116,8 +116,8 @@ deck_add_library(sim
 
 # --- flight: the MAVLink companion core and the autopilot emulator (owned by the flight module)
 # MAVLink packing is mavgen's C, generated at build time (cmake/DeckMavlink.cmake); the generated
-# headers are private to these targets. deck::flight runs the paper controller (deck::track,
-# deck::servo, deck::mission); deck::autopilot_emulator flies a deck::sim::VehicleModel.
+# headers are private to these targets. deck::flight runs the paper controller (deck::sim's
+# PaperPipeline); deck::autopilot_emulator flies a deck::sim::VehicleModel.
 if(DECK_WITH_MAVLINK)
   deck_add_library(flight
     SOURCES
@@ -126,7 +126,7 @@ if(DECK_WITH_MAVLINK)
       src/flight/target_geometry.cpp
       src/flight/companion.cpp
       src/flight/transport.cpp
-    PUBLIC_DEPS deck::track deck::servo deck::mission deck::core
+    PUBLIC_DEPS deck::sim deck::track deck::servo deck::mission deck::core
   )
   deck_mavlink_generate(deck_flight)
   deck_add_library(autopilot_emulator

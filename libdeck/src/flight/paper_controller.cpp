@@ -1,5 +1,5 @@
-// The paper pipeline as a companion controller: the per-frame logic of the in-process sim
-// (deck/sim/truck_pass.cpp), fed from onboard data only.
+// The paper pipeline as a companion controller: an adapter from the companion's onboard data
+// to deck::sim::PaperPipeline, the one implementation of the paper's per-frame logic.
 #include <cmath>
 
 #include "deck/flight/controller.hpp"
@@ -12,37 +12,39 @@ bool Fail(std::string* why, const std::string& m) {
   return false;
 }
 
-// v expressed in the body control frame (yaw only) from the local frame.
-std::array<double, 3> LocalToBody(const std::array<double, 3>& v, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]};
-}
-
 }  // namespace
 
 PaperControllerParams PaperControllerParams::Default(double deck_from_front_m,
                                                      double legs_below_body_m) {
-  // Keep in step with deck::sim::ScenarioParams::Default().
+  // The laser-triggered set-up (a vehicle at 10 km/h or more).
+  const sim::PipelineParams t =
+      sim::PipelineParams::ForTarget(15.0, deck_from_front_m, legs_below_body_m);
   PaperControllerParams p;
-  IbvsParams& ib = p.ibvs;
-  ib.lambda = 7.0;
-  ib.control_yaw = false;
-  ib.landing_gimbal.pitch_rad = -80.0 * M_PI / 180.0;
-  ib.limits.max_vertical_m_s = 0.8;
-  ib.deck_radius_m = 0.525;
-  p.gimbal.max_pitch_rad = -0.35;
-  MissionParams& m = p.mission;
-  m.laser_trigger = true;
-  m.deck_ahead_at_trigger_m = -deck_from_front_m;
-  m.sensing_delay_s = 0.05;
-  m.command_delay_s = 0.1;
-  m.accel_m_s2 = 3.0;
-  m.catch_up_extra_speed_m_s = 2.5;
-  m.blind_height_m = 1.2;
-  m.blind_periods = 10;
-  m.touchdown_height_m = 0.8;
-  m.touchdown_descent_m_s = 2.0;
-  m.contact_height_m = legs_below_body_m + 0.03;
+  p.tracker = t.tracker;
+  p.ibvs = t.ibvs;
+  p.ibvs.deck_radius_m = 0.525;
+  p.gimbal = t.gimbal;
+  p.mission = t.mission;
+  p.lasers = t.lasers;
+  p.gimbal_mode = t.gimbal_mode == sim::GimbalMode::kTrackAlways ? PaperGimbalMode::kTrackAlways
+                                                                 : PaperGimbalMode::kFixedInServo;
+  p.gimbal_fix_above_ground_m = t.gimbal_fix_above_ground_m;
+  p.servo_on_prediction = t.servo_on_prediction;
+  return p;
+}
+
+sim::PipelineParams PaperControllerParams::ToPipelineParams() const {
+  sim::PipelineParams p;
+  p.gimbal_mode = gimbal_mode == PaperGimbalMode::kTrackAlways ? sim::GimbalMode::kTrackAlways
+                                                               : sim::GimbalMode::kFixedInServo;
+  p.gimbal_fix_above_ground_m = gimbal_fix_above_ground_m;
+  p.use_tracker = true;
+  p.tracker = tracker;
+  p.ibvs = ibvs;
+  p.gimbal = gimbal;
+  p.mission = mission;
+  p.lasers = lasers;
+  p.servo_on_prediction = servo_on_prediction;
   return p;
 }
 
@@ -68,105 +70,89 @@ std::unique_ptr<PaperController> PaperController::Create(const PaperControllerPa
     if (why) *why = w;
     return nullptr;
   }
-  if (!K.IsValid(&w)) {
+  sim::PipelineSetup s;
+  s.K = K;
+  s.deck.ring_outer_radius_m = params.ibvs.deck_radius_m;
+  s.t_body_cam_m = params.ibvs.t_body_cam_m;
+  s.gimbal_search_pitch_rad = params.hover_pitch_rad;
+  return Create(params.ToPipelineParams(), s, why);
+}
+
+std::unique_ptr<PaperController> PaperController::Create(const sim::PipelineParams& params,
+                                                         const sim::PipelineSetup& setup,
+                                                         std::string* why) {
+  std::string w;
+  if (!params.IsValid(&w)) {
+    if (why) *why = w;
+    return nullptr;
+  }
+  if (!setup.K.IsValid(&w)) {
     if (why) *why = "camera intrinsics: " + w;
     return nullptr;
   }
-  std::unique_ptr<Ibvs> ibvs = Ibvs::Create(params.ibvs, K, &w);
-  if (!ibvs) {
+  // The pipeline takes the deck radius and the camera offset from the set-up; check the IBVS
+  // with them here (PaperPipeline asserts).
+  IbvsParams ib = params.ibvs;
+  ib.deck_radius_m = setup.deck.ring_outer_radius_m;
+  ib.t_body_cam_m = setup.t_body_cam_m;
+  if (!Ibvs::Create(ib, setup.K, &w)) {
     if (why) *why = "ibvs: " + w;
     return nullptr;
   }
-  return std::unique_ptr<PaperController>(new PaperController(params, K, std::move(ibvs)));
+  return std::unique_ptr<PaperController>(new PaperController(params, setup));
 }
 
-PaperController::PaperController(const PaperControllerParams& p, const CameraIntrinsics& K,
-                                 std::unique_ptr<Ibvs> ibvs)
-    : p_(p),
-      K_(K),
-      tracker_(p.tracker),
-      ibvs_(std::move(ibvs)),
-      gimbal_(p.gimbal, K),
-      mission_(p.mission),
-      lasers_(p.lasers) {
-  gimbal_.SetDesiredCenterPx(ibvs_->DesiredEllipse().cx, ibvs_->DesiredEllipse().cy);
-}
+PaperController::PaperController(const sim::PipelineParams& p, const sim::PipelineSetup& s)
+    : params_(p), setup_(s), pipeline_(std::make_unique<sim::PaperPipeline>(p, s)) {}
 
 PaperController::~PaperController() = default;
 
-void PaperController::OnLasers(const LaserReading& reading) noexcept { lasers_.Update(reading); }
+void PaperController::OnLasers(const LaserReading& reading) noexcept {
+  pipeline_->OnLaser(reading);
+}
 
 void PaperController::Reset() noexcept {
-  tracker_.Reset();
-  mission_.Reset();
-  lasers_.Reset();
-  track_ = TrackedDeck{};
-  last_frame_t_s_ = -1.0;
+  pipeline_ = std::make_unique<sim::PaperPipeline>(params_, setup_);
+  last_ = sim::PipelineOutput{};
 }
 
 ControllerOutput PaperController::OnFrame(const OnboardInputs& in) noexcept {
+  sim::CameraFrame f;
+  f.image = in.image;
+  f.t_exposure_s = in.t_exposure_s;
+  f.exposure_s = setup_.exposure_s;
+  // The pipeline adds the IMU pitch to the encoder's: with odometry pitch 0 it uses the
+  // gimbal's pitch relative to the horizon as given.
+  f.gimbal_encoder_rad = GimbalAngles{0.0, in.gimbal.pitch_rad, 0.0};
+  sim::OnboardInput o;
+  sim::Odometry& od = o.odometry;
+  od.t_s = in.t_exposure_s;
+  od.p_w_m = Eigen::Vector3d(in.p_local_m[0], in.p_local_m[1], in.p_local_m[2]);
+  od.v_w_m_s = Eigen::Vector3d(in.v_local_m_s[0], in.v_local_m_s[1], in.v_local_m_s[2]);
+  od.yaw_rad = in.yaw_rad;
+  od.q_w_body = Eigen::Quaterniond(Eigen::AngleAxisd(in.yaw_rad, Eigen::Vector3d::UnitZ()));
+  o.v_vehicle_nominal_w_m_s =
+      Eigen::Vector3d(in.v_target_local_m_s[0], in.v_target_local_m_s[1], in.v_target_local_m_s[2]);
+  o.yaw_rate_nominal_rad_s = in.yaw_rate_target_rad_s;
+  o.t_available_s = in.t_now_s;
+  o.t_decision_s = in.t_now_s;
+  last_ = pipeline_->OnFrame(f, o);
+
   ControllerOutput out;
-  track_ = tracker_.Track(in.image, in.t_exposure_s);
-  const bool detected = track_.status == TrackStatus::kDetected;
-  const bool have =
-      detected || (p_.servo_on_prediction && track_.status == TrackStatus::kPredicted);
-  out.deck_valid = have;
-  out.deck_px = track_.ellipse;
-
-  const std::array<double, 3> v_ff_body = LocalToBody(in.v_target_local_m_s, in.yaw_rad);
-  ServoCommand sc;
-  sc.status = ServoStatus::kInvalidEllipse;
-  GimbalCommand gc;
-  if (have) {
-    IbvsInput ii;
-    ii.deck_px = track_.ellipse;
-    ii.gimbal = in.gimbal;
-    ii.v_ff_body_m_s = v_ff_body;
-    ii.yaw_rate_ff_rad_s = in.yaw_rate_target_rad_s;
-    sc = ibvs_->Compute(ii);
-    const double gdt = last_frame_t_s_ >= 0 && in.t_exposure_s > last_frame_t_s_
-                           ? in.t_exposure_s - last_frame_t_s_
-                           : 1.0 / 30.0;
-    gc = gimbal_.Compute(track_.ellipse, in.gimbal.pitch_rad, gdt);
-  }
-  last_frame_t_s_ = in.t_exposure_s;
-
-  const double nadir = in.laser_range_m[kNadirLaser];
-  const double altitude = -in.p_local_m[2];
-  MissionInput mi;
-  mi.t_s = in.t_now_s;
-  mi.laser_triggered = lasers_.last().triggered;
-  mi.nadir_range_m = nadir;
-  mi.altitude_m = altitude;
-  mi.deck_detected = detected;
-  mi.servo_ok = have && sc.ok();
-  mi.servo_v_body_m_s = sc.cmd.v_body_m_s;
-  mi.servo_yaw_rate_rad_s = sc.cmd.yaw_rate_rad_s;
-  mi.servo_error_norm = sc.error_norm;
-  mi.v_vehicle_body_m_s = v_ff_body;
-  mi.v_uav_body_m_s = LocalToBody(in.v_local_m_s, in.yaw_rad);
-  const MissionOutput mo = mission_.Step(mi);
-  out.state = mo.state;
-  out.abort_reason = mo.abort_reason;
-  out.command_valid = true;
-  out.v_body_m_s = mo.v_body_m_s;
-  out.yaw_rate_rad_s = mo.yaw_rate_rad_s;
-  out.motors_off = mo.motors_off;
-
-  const bool servo_phase = mo.state == MissionState::kServo || mo.state == MissionState::kBlind ||
-                           mo.state == MissionState::kTouchdown;
-  const bool over_vehicle = std::isfinite(nadir) && std::isfinite(altitude) &&
-                            nadir < altitude - p_.gimbal_fix_above_ground_m;
-  if (p_.gimbal_mode == PaperGimbalMode::kFixedInServo && servo_phase && over_vehicle) {
-    out.gimbal_valid = true;
-    out.gimbal_pitch_rad = p_.ibvs.landing_gimbal.pitch_rad;
-  } else if (gc.ok) {
-    out.gimbal_valid = true;
-    out.gimbal_pitch_rad = gc.pitch_setpoint_rad;
-  } else if (track_.status == TrackStatus::kLost && !servo_phase) {
-    out.gimbal_valid = true;
-    out.gimbal_pitch_rad = p_.hover_pitch_rad;
-  }
+  const TrackStatus ts = last_.track.status;
+  out.deck_valid = ts == TrackStatus::kDetected ||
+                   (params_.servo_on_prediction && ts == TrackStatus::kPredicted);
+  out.deck_px = last_.track.ellipse;
+  out.command_valid = last_.setpoint_valid;
+  for (int i = 0; i < 3; ++i) out.v_body_m_s[i] = last_.setpoint.v_control_m_s[i];
+  out.yaw_rate_rad_s = last_.setpoint.yaw_rate_rad_s;
+  out.motors_off = last_.setpoint.motors_off;
+  out.gimbal_valid = last_.gimbal.valid;
+  out.gimbal_pitch_rad = last_.gimbal.angles_rad.pitch_rad;
+  out.state = last_.status.state;
+  out.abort_reason = last_.status.abort_reason;
+  out.trigger = last_.status.trigger;
+  out.t_trigger_s = last_.status.t_trigger_s;
   return out;
 }
 

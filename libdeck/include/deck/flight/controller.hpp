@@ -2,7 +2,9 @@
 /// \brief The controller a companion runs: onboard data in (a frame, the gimbal, the lasers,
 /// odometry), set-points out. Pluggable: `PaperController` is the paper's pipeline
 /// (DeckTracker -> Ibvs + GimbalController -> Mission, PassingVehicleDetector on the lasers);
-/// other controllers implement the same interface.
+/// other controllers implement the same interface. `PaperController` is an adapter: the
+/// per-frame logic is deck::sim::PaperPipeline's (deck/sim/pipeline.hpp), the one the
+/// in-process simulator flies, fed from the companion's onboard data.
 ///
 /// Frames (deck/servo/frames.hpp): the local frame is the autopilot's NED frame (origin on the
 /// ground at the home point, so altitude = -z); the body control frame is FRD levelled (yaw
@@ -31,6 +33,7 @@
 #include "deck/servo/frames.hpp"
 #include "deck/servo/gimbal.hpp"
 #include "deck/servo/ibvs.hpp"
+#include "deck/sim/pipeline.hpp"
 #include "deck/track/deck_tracker.hpp"
 
 namespace deck::flight {
@@ -46,7 +49,9 @@ struct OnboardInputs {
   std::array<double, 3> p_local_m{0.0, 0.0, 0.0};
   std::array<double, 3> v_local_m_s{0.0, 0.0, 0.0};
   double yaw_rad = 0.0;
-  /// The latest laser ranges (left, nadir, right), m, NaN when missing.
+  /// The latest laser ranges (left, nadir, right), m, NaN when missing (for controllers that
+  /// do not keep their own: PaperController uses the last OnLasers sample, as the companion
+  /// flushes its lasers into OnLasers before each frame).
   std::array<double, kNumLasers> laser_range_m{std::numeric_limits<double>::quiet_NaN(),
                                                std::numeric_limits<double>::quiet_NaN(),
                                                std::numeric_limits<double>::quiet_NaN()};
@@ -72,6 +77,8 @@ struct ControllerOutput {
   /// Mission state (controllers without one report kServo while commanding).
   MissionState state = MissionState::kHover;
   AbortReason abort_reason = AbortReason::kNone;
+  TriggerSource trigger = TriggerSource::kNone;  ///< set on the frame that triggered
+  double t_trigger_s = -1.0;                     ///< the trigger's time (-1: none)
   bool finished() const { return state == MissionState::kDone || state == MissionState::kAbort; }
 };
 
@@ -87,12 +94,12 @@ class Controller {
   virtual const char* name() const noexcept = 0;
 };
 
-/// How the paper pipeline drives the gimbal (see deck/sim/truck_pass.hpp GimbalMode).
+/// How the paper pipeline drives the gimbal (deck::sim::GimbalMode).
 enum class PaperGimbalMode { kTrackAlways, kFixedInServo };
 
-/// The paper pipeline's parameters. Defaults: the simulator's tuned set-up
-/// (deck::sim::ScenarioParams::Default()), so that the companion and the in-process sim run
-/// the same controller.
+/// The paper pipeline's parameters, the companion's subset of deck::sim::PipelineParams.
+/// Default(): the simulator's tuned set-up (deck::sim::PipelineParams::ForTarget), so that
+/// the companion and the in-process sim run the same controller.
 struct PaperControllerParams {
   DeckTrackerParams tracker;
   IbvsParams ibvs;
@@ -113,33 +120,37 @@ struct PaperControllerParams {
   static PaperControllerParams Default(double deck_from_front_m = 2.2,
                                        double legs_below_body_m = 0.15);
   bool IsValid(std::string* why) const;
+  /// The same set-up as the simulator's pipeline params (processing-delay fields unused).
+  sim::PipelineParams ToPipelineParams() const;
 };
 
+/// deck::sim::PaperPipeline behind the Controller interface: the local NED frame stands for
+/// the simulator's world frame, the gimbal pitch (relative to the horizon) for the encoder
+/// pitch plus the IMU pitch, t_now_s for the decision time.
 class PaperController final : public Controller {
  public:
   /// nullptr and `why` when the params or intrinsics are invalid.
   static std::unique_ptr<PaperController> Create(const PaperControllerParams& params,
                                                  const CameraIntrinsics& K, std::string* why);
+  /// From the simulator's own params and set-up (deckbench sim --mavlink flies exactly the
+  /// in-process run's controller).
+  static std::unique_ptr<PaperController> Create(const sim::PipelineParams& params,
+                                                 const sim::PipelineSetup& setup, std::string* why);
   ~PaperController() override;
   void OnLasers(const LaserReading& reading) noexcept override;
   ControllerOutput OnFrame(const OnboardInputs& in) noexcept override;
   void Reset() noexcept override;
   const char* name() const noexcept override { return "paper"; }
-  const Mission& mission() const { return mission_; }
-  const TrackedDeck& last_track() const { return track_; }
+  /// The pipeline's full output for the last frame (track, servo, mission).
+  const sim::PipelineOutput& last_pipeline_output() const { return last_; }
+  const TrackedDeck& last_track() const { return last_.track; }
 
  private:
-  PaperController(const PaperControllerParams& p, const CameraIntrinsics& K,
-                  std::unique_ptr<Ibvs> ibvs);
-  PaperControllerParams p_;
-  CameraIntrinsics K_;
-  DeckTracker tracker_;
-  std::unique_ptr<Ibvs> ibvs_;
-  GimbalController gimbal_;
-  Mission mission_;
-  PassingVehicleDetector lasers_;
-  TrackedDeck track_;
-  double last_frame_t_s_ = -1.0;
+  PaperController(const sim::PipelineParams& p, const sim::PipelineSetup& s);
+  sim::PipelineParams params_;
+  sim::PipelineSetup setup_;
+  std::unique_ptr<sim::PaperPipeline> pipeline_;
+  sim::PipelineOutput last_;
 };
 
 }  // namespace deck::flight
