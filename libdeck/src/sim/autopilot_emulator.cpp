@@ -108,6 +108,8 @@ struct AutopilotEmulator::Impl {
   VelocitySetpoint applied;
   Eigen::Vector3d hold_point = Eigen::Vector3d::Zero();
   double gimbal_pitch = 0, gimbal_target = 0;
+  bool gimbal_external = false;
+  double gimbal_external_pitch = 0;
   std::array<double, 3> lasers{};
   std::array<double, 3> target_local{};
   std::int64_t target_time_ns = -1, target_rx_ns = -1;
@@ -523,7 +525,8 @@ struct AutopilotEmulator::Impl {
       g.time_boot_ms = ms;
       g.flags = GIMBAL_DEVICE_FLAGS_ROLL_LOCK | GIMBAL_DEVICE_FLAGS_PITCH_LOCK |
                 GIMBAL_DEVICE_FLAGS_YAW_IN_VEHICLE_FRAME;
-      const Eigen::Quaterniond q(Eigen::AngleAxisd(gimbal_pitch, Eigen::Vector3d::UnitY()));
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(
+          gimbal_external ? gimbal_external_pitch : gimbal_pitch, Eigen::Vector3d::UnitY()));
       g.q[0] = static_cast<float>(q.w());
       g.q[1] = static_cast<float>(q.x());
       g.q[2] = static_cast<float>(q.y());
@@ -639,6 +642,10 @@ void AutopilotEmulator::OnMavlinkBytes(const std::uint8_t* data, std::size_t siz
 void AutopilotEmulator::SetLaserRanges(const std::array<double, 3>& r) noexcept {
   impl_->lasers = r;
 }
+void AutopilotEmulator::SetExternalGimbalPitch(double pitch_rad) noexcept {
+  impl_->gimbal_external = true;
+  impl_->gimbal_external_pitch = pitch_rad;
+}
 void AutopilotEmulator::SetOnGround(bool g) noexcept { impl_->on_ground = g; }
 void AutopilotEmulator::Step(double dt_s, const VehicleEnvironment& env,
                              std::int64_t now_ns) noexcept {
@@ -652,6 +659,7 @@ const char* AutopilotEmulator::mode_name() const noexcept { return impl_->ModeNa
 bool AutopilotEmulator::armed() const noexcept { return impl_->armed; }
 bool AutopilotEmulator::external_control() const noexcept { return impl_->External(); }
 double AutopilotEmulator::gimbal_pitch_rad() const noexcept { return impl_->gimbal_pitch; }
+double AutopilotEmulator::gimbal_target_pitch_rad() const noexcept { return impl_->gimbal_target; }
 const VelocitySetpoint& AutopilotEmulator::setpoint() const noexcept { return impl_->applied; }
 const AutopilotEmulatorCounters& AutopilotEmulator::counters() const noexcept {
   return impl_->counters;

@@ -109,6 +109,9 @@ class AutopilotEmulator {
   void OnMavlinkBytes(const std::uint8_t* data, std::size_t size, std::int64_t now_ns) noexcept;
   /// The lasers' current ranges along their beams, m (NaN: no return).
   void SetLaserRanges(const std::array<double, 3>& range_m) noexcept;
+  /// A gimbal outside the emulator (the simulator's): GIMBAL_DEVICE_ATTITUDE_STATUS reports
+  /// this pitch relative to the horizon, rad, from now on, instead of the emulated gimbal's.
+  void SetExternalGimbalPitch(double pitch_rad) noexcept;
   /// Touchdown seen by the simulator: the vehicle rests (land detector), then disarms when told.
   void SetOnGround(bool on_ground) noexcept;
   /// Advances the vehicle by dt_s with the mode's set-point and sends what is due at now_ns.
@@ -123,6 +126,8 @@ class AutopilotEmulator {
   /// The vehicle follows the companion's velocity set-points now (OFFBOARD / GUIDED).
   bool external_control() const noexcept;
   double gimbal_pitch_rad() const noexcept;
+  /// The pitch the last gimbal command asked for (clamped to the gimbal's range), rad.
+  double gimbal_target_pitch_rad() const noexcept;
   const VelocitySetpoint& setpoint() const noexcept;  ///< applied at the last Step
   const AutopilotEmulatorCounters& counters() const noexcept;
   /// The latest landing target accepted: local NED position and its time on the autopilot's
