@@ -700,7 +700,13 @@ struct Companion::Impl {
       cmd_v_body = pending.v_body_m_s;
       cmd_yaw_rate = pending.yaw_rate_rad_s;
       t_command = done;
-      if (state == CompanionState::kEngaged) SendSetpoint(done, false);
+      // A new command goes out at once, also while the stream runs before the mode switch
+      // (the autopilot may be in OFFBOARD/GUIDED before its next HEARTBEAT says so).
+      const bool streaming =
+          state == CompanionState::kEngaged ||
+          ((state == CompanionState::kStandby || state == CompanionState::kEngaging) &&
+           t_stream_start >= 0);
+      if (streaming) SendSetpoint(done, false);
     }
     if (pending.gimbal_valid && state != CompanionState::kWaitingAutopilot)
       SendGimbal(pending.gimbal_pitch_rad);
