@@ -135,4 +135,11 @@ if(DECK_WITH_MAVLINK)
     PUBLIC_DEPS deck::flight Eigen3::Eigen
   )
   deck_mavlink_generate(deck_autopilot_emulator)
+  # The truck pass flown through MAVLink in lockstep (deckbench sim --mavlink).
+  deck_add_library(sim_mavlink
+    SOURCES
+      src/sim/mavlink_loop.cpp
+    PUBLIC_DEPS deck::sim
+    PRIVATE_DEPS deck::flight deck::autopilot_emulator
+  )
 endif()

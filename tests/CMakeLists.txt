@@ -103,4 +103,15 @@ if(TARGET deck_flight)
   deck_test(autopilot_emulator LIBS deck::autopilot_emulator)
   deck_mavlink_generate(autopilot_emulator_test)
   target_include_directories(autopilot_emulator_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
+  # The truck pass through MAVLink in lockstep, and PaperController == PaperPipeline (~10 s).
+  deck_test(mavlink_loop LIBS deck::sim_mavlink deck::flight LABELS sim)
+  # deckbench sim --compare-mavlink on a few seeds: the same seeds in-process and through
+  # MAVLink must agree (the full 100-seed figures are in docs/flight-stack.md).
+  if(TARGET deckbench)
+    add_test(NAME deckbench_sim_mavlink
+             COMMAND $<TARGET_FILE:deckbench> sim --compare-mavlink --runs 3 --seed 1 --jobs 2
+                     --max-landed-diff-pts 0 --max-error-median-diff-m 0.1
+                     --json ${CMAKE_CURRENT_BINARY_DIR}/e2e/sim_mavlink.json)
+    set_tests_properties(deckbench_sim_mavlink PROPERTIES LABELS "e2e;sim")
+  endif()
 endif()

@@ -20,6 +20,9 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "deck/sim/truck_pass.hpp"
+#ifdef DECK_HAVE_MAVLINK
+#include "deck/sim/mavlink_loop.hpp"
+#endif
 
 namespace deckbench {
 namespace {
@@ -52,6 +55,11 @@ struct SimOptions {
   bool gusts = false, truck_events = false, no_ground_effect = false, no_gear_check = false;
   double gear_limit_mps = 1.0, frame_drop = -1.0;
   std::vector<double> camera_latency_ms;
+  // Through MAVLink (issue 17): the companion and the autopilot emulator in lockstep.
+  bool mavlink = false, compare_mavlink = false;
+  std::string mavlink_autopilot = "px4";
+  double mavlink_latency_ms = 1.0;
+  double max_landed_diff_pts = -1.0, max_error_median_diff_m = -1.0;
 };
 
 const char* TurbulenceName(deck::sim::Turbulence t) { return deck::sim::ToString(t); }
@@ -79,7 +87,17 @@ nlohmann::json SummaryJson(const deck::sim::MonteCarloSummary& s) {
           {"by_detail", by_detail}};
 }
 
-nlohmann::json RunJson(const deck::sim::RunResult& r) {
+nlohmann::json RunJson(const deck::sim::RunResult& r);
+
+// The pipeline's own report of a run (deckbench sim --mavlink: the link's figures).
+void AddPipelineReport(const deck::sim::RunResult& r, nlohmann::json* j) {
+  if (r.pipeline_report.empty()) return;
+  nlohmann::json f = nlohmann::json::object();
+  for (const auto& kv : r.pipeline_report.figures) f[kv.first] = kv.second;
+  (*j)["pipeline_report"] = {{"figures", f}, {"note", r.pipeline_report.note}};
+}
+
+nlohmann::json RunJsonBase(const deck::sim::RunResult& r) {
   nlohmann::json events = nlohmann::json::array();
   for (const deck::sim::TruckEvent& e : r.truck_events) {
     nlohmann::json je = {{"kind", deck::sim::ToString(e.kind)}, {"t_start_s", e.t_start_s}};
@@ -132,6 +150,12 @@ nlohmann::json RunJson(const deck::sim::RunResult& r) {
           {"mean_pipeline_ms", r.mean_pipeline_ms}};
 }
 
+nlohmann::json RunJson(const deck::sim::RunResult& r) {
+  nlohmann::json j = RunJsonBase(r);
+  AddPipelineReport(r, &j);
+  return j;
+}
+
 void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
   std::printf(
       "%-22s runs %4d  landed %5.1f%%  time-to-land med %5.2f s p95 %5.2f s  "
@@ -155,16 +179,68 @@ double ProcessCpuSeconds() {
 }
 double g_cpu_s_per_run = 0.0;  // of the last RunSet (single-threaded CLI code only)
 
+#ifdef DECK_HAVE_MAVLINK
+deck::sim::MavlinkLoopParams MavlinkParams(const SimOptions& o) {
+  deck::sim::MavlinkLoopParams m;
+  m.ardupilot = o.mavlink_autopilot == "ardupilot";
+  m.link_latency_s = 1e-3 * o.mavlink_latency_ms;
+  return m;
+}
+#endif
+
+// The link's figures over the runs of a --mavlink set (frame -> set-point at the vehicle).
+nlohmann::json MavlinkJson(const std::vector<deck::sim::RunResult>& results) {
+  std::vector<double> total, added, added_max;
+  int holds = 0;
+  double rx_errors = 0, guarded = 0;
+  for (const auto& r : results) {
+    for (const auto& kv : r.pipeline_report.figures) {
+      if (kv.first == "frame_to_vehicle_mean_ms") total.push_back(kv.second);
+      if (kv.first == "added_mean_ms") added.push_back(kv.second);
+      if (kv.first == "added_max_ms") added_max.push_back(kv.second);
+      if (kv.first == "companion_hold") holds += kv.second > 0 ? 1 : 0;
+      if (kv.first == "rx_errors") rx_errors += kv.second;
+      if (kv.first == "guarded") guarded += kv.second;
+    }
+  }
+  const auto t = deck::sim::ComputeQuantiles(total), a = deck::sim::ComputeQuantiles(added),
+             am = deck::sim::ComputeQuantiles(added_max);
+  std::printf(
+      "%26s MAVLink: frame -> set-point at the vehicle, run means: med %.1f ms; added by the "
+      "link: med %.1f ms, worst %.1f ms; companion holds %d; rx errors %.0f; guarded %.0f\n",
+      "", t.median, a.median, am.max, holds, rx_errors, guarded);
+  return {{"frame_to_vehicle_mean_ms", QuantilesJson(t)},
+          {"added_mean_ms", QuantilesJson(a)},
+          {"added_max_ms", QuantilesJson(am)},
+          {"companion_holds", holds},
+          {"rx_errors", rx_errors},
+          {"guarded", guarded}};
+}
+
 deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const SimOptions& o,
                                     const std::string& label,
-                                    std::vector<deck::sim::RunResult>* results) {
+                                    std::vector<deck::sim::RunResult>* results,
+                                    bool mavlink = false) {
   const double cpu0 = ProcessCpuSeconds();
   Progress progress(label, static_cast<size_t>(o.runs));
   std::mutex mu;
-  *results = deck::sim::RunMonteCarlo(p, o.seed, o.runs, o.jobs, [&](int done) {
-    std::lock_guard<std::mutex> lock(mu);
-    progress.Step(static_cast<size_t>(done));
-  });
+  deck::sim::RunPlugins plugins;
+#ifdef DECK_HAVE_MAVLINK
+  if (mavlink) {
+    std::string why;
+    if (!deck::sim::MakeMavlinkPlugins(p, MavlinkParams(o), &plugins, &why))
+      std::fprintf(stderr, "deckbench sim: --mavlink: %s\n", why.c_str());  // checked before
+  }
+#else
+  (void)mavlink;
+#endif
+  *results = deck::sim::RunMonteCarlo(
+      p, o.seed, o.runs, o.jobs,
+      [&](int done) {
+        std::lock_guard<std::mutex> lock(mu);
+        progress.Step(static_cast<size_t>(done));
+      },
+      &plugins);
   progress.Finish();
   g_cpu_s_per_run = (ProcessCpuSeconds() - cpu0) / std::max(1, o.runs);
   std::printf("%s: %.2f s CPU per run\n", label.c_str(), g_cpu_s_per_run);
@@ -439,6 +515,28 @@ int RunSim(const SimOptions& o) {
       return kExitOutput;
     }
   }
+  if (o.mavlink || o.compare_mavlink) {
+#ifdef DECK_HAVE_MAVLINK
+    if (o.mavlink_autopilot != "px4" && o.mavlink_autopilot != "ardupilot") {
+      std::fprintf(stderr, "deckbench sim: --mavlink-autopilot must be px4 or ardupilot\n");
+      return kExitUsage;
+    }
+    deck::sim::RunPlugins probe;
+    if (!deck::sim::MakeMavlinkPlugins(p, MavlinkParams(o), &probe, &why)) {
+      std::fprintf(stderr, "deckbench sim: --mavlink: %s\n", why.c_str());
+      return kExitUsage;
+    }
+    if (!o.sweep.empty() || o.compare_features || !o.video.empty() || !o.plot.empty()) {
+      std::fprintf(stderr,
+                   "deckbench sim: --mavlink / --compare-mavlink run one set (no --sweep, "
+                   "--compare-features, --video or --plot)\n");
+      return kExitUsage;
+    }
+#else
+    std::fprintf(stderr, "deckbench sim: --mavlink: built without MAVLink (DECK_WITH_MAVLINK)\n");
+    return kExitUsage;
+#endif
+  }
   cv::setNumThreads(1);  // parallelism is over runs
   nlohmann::json j;
   std::vector<deck::sim::RunResult> results;
@@ -490,12 +588,74 @@ int RunSim(const SimOptions& o) {
       landed_rate = std::min(landed_rate, s.landed_rate);
     }
     j["features"] = cmp;
+  } else if (o.compare_mavlink) {
+    // The same seeds in-process and through MAVLink: both columns and their differences.
+    std::vector<deck::sim::RunResult> direct, link;
+    char label[64];
+    std::snprintf(label, sizeof(label), "sim %.0f km/h direct", o.speed_kmh);
+    const auto sd = RunSet(p, o, label, &direct);
+    PrintSummary(label, sd);
+    std::snprintf(label, sizeof(label), "sim %.0f km/h mavlink", o.speed_kmh);
+    const auto sm = RunSet(p, o, label, &link, /*mavlink=*/true);
+    PrintSummary(label, sm);
+    nlohmann::json jm = MavlinkJson(link);
+    int same = 0;
+    for (size_t i = 0; i < direct.size() && i < link.size(); ++i)
+      same += direct[i].outcome == link[i].outcome ? 1 : 0;
+    const double d_landed = 100.0 * (sm.landed_rate - sd.landed_rate);
+    const double d_on_deck = 100.0 * (sm.on_deck_rate - sd.on_deck_rate);
+    const double d_err = sm.touchdown_error_m.median - sd.touchdown_error_m.median;
+    std::printf("| %.0f km/h, seeds %llu..%llu | direct | MAVLink | difference |\n", o.speed_kmh,
+                static_cast<unsigned long long>(o.seed),
+                static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(o.runs) - 1));
+    std::printf("|---|---|---|---|\n");
+    std::printf("| landed | %.1f%% | %.1f%% | %+.1f pts |\n", 100.0 * sd.landed_rate,
+                100.0 * sm.landed_rate, d_landed);
+    std::printf("| on deck (landed + hard) | %.1f%% | %.1f%% | %+.1f pts |\n",
+                100.0 * sd.on_deck_rate, 100.0 * sm.on_deck_rate, d_on_deck);
+    std::printf("| touchdown error median | %.3f m | %.3f m | %+.3f m |\n",
+                sd.touchdown_error_m.median, sm.touchdown_error_m.median, d_err);
+    std::printf("| same outcome per seed | | | %d of %d |\n", same, o.runs);
+    j["direct"] = SummaryJson(sd);
+    j["mavlink"] = SummaryJson(sm);
+    j["mavlink"]["link"] = jm;
+    j["difference"] = {{"landed_pts", d_landed},
+                       {"on_deck_pts", d_on_deck},
+                       {"touchdown_error_median_m", d_err},
+                       {"same_outcome", same}};
+    nlohmann::json runs = nlohmann::json::array();
+    for (size_t i = 0; i < direct.size(); ++i)
+      runs.push_back({{"direct", RunJson(direct[i])}, {"mavlink", RunJson(link[i])}});
+    j["per_run"] = runs;
+    landed_rate = std::min(sd.landed_rate, sm.landed_rate);
+    bool bad = false;
+    if (o.max_landed_diff_pts >= 0 && std::abs(d_landed) > o.max_landed_diff_pts) {
+      std::fprintf(stderr, "deckbench sim: landed rates differ by %.1f pts (> %.1f)\n", d_landed,
+                   o.max_landed_diff_pts);
+      bad = true;
+    }
+    if (o.max_landed_diff_pts >= 0 && std::abs(d_on_deck) > o.max_landed_diff_pts) {
+      std::fprintf(stderr, "deckbench sim: on-deck rates differ by %.1f pts (> %.1f)\n", d_on_deck,
+                   o.max_landed_diff_pts);
+      bad = true;
+    }
+    if (o.max_error_median_diff_m >= 0 && !(std::abs(d_err) <= o.max_error_median_diff_m)) {
+      std::fprintf(stderr, "deckbench sim: touchdown error medians differ by %.3f m (> %.3f)\n",
+                   d_err, o.max_error_median_diff_m);
+      bad = true;
+    }
+    if (bad) {
+      if (!o.json.empty()) WriteTextFile(o.json, j.dump(2) + "\n", &why);
+      return kExitThreshold;
+    }
   } else {
     char label[64];
-    std::snprintf(label, sizeof(label), "sim %.0f km/h %s", o.speed_kmh, o.features.c_str());
-    const auto s = RunSet(p, o, label, &results);
+    std::snprintf(label, sizeof(label), "sim %.0f km/h %s%s", o.speed_kmh, o.features.c_str(),
+                  o.mavlink ? " mavlink" : "");
+    const auto s = RunSet(p, o, label, &results, o.mavlink);
     PrintSummary(label, s);
     j = SummaryJson(s);
+    if (o.mavlink) j["mavlink"] = MavlinkJson(results);
     j["cpu_s_per_run"] = g_cpu_s_per_run;
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& r : results) runs.push_back(RunJson(r));
@@ -517,6 +677,10 @@ int RunSim(const SimOptions& o) {
   j["config"]["gear_max_vertical_m_s"] = p.uav.gear_max_vertical_m_s;
   j["config"]["camera_latency_s"] = {p.camera.latency_min_s, p.camera.latency_max_s};
   j["config"]["frame_drop_probability"] = p.camera.frame_drop_probability;
+  if (o.mavlink || o.compare_mavlink) {
+    j["config"]["mavlink"] = {{"autopilot", o.mavlink_autopilot},
+                              {"link_latency_ms", o.mavlink_latency_ms}};
+  }
   if (!o.json.empty() && !WriteTextFile(o.json, j.dump(2) + "\n", &why)) {
     std::fprintf(stderr, "deckbench sim: %s\n", why.c_str());
     return kExitOutput;
@@ -618,6 +782,23 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_flag("--no-gear-check", opt->no_gear_check, "no 'hard' outcome (any speed lands)");
   cmd->add_flag("--no-ground-effect", opt->no_ground_effect, "quadrotor without ground effect");
+  cmd->add_flag("--mavlink", opt->mavlink,
+                "fly through MAVLink 2 in lockstep: the companion core (the same paper pipeline) "
+                "sends set-points to the autopilot emulator of the simulated vehicle, which sends "
+                "telemetry back (docs/flight-stack.md); the JSON adds the link's latency");
+  cmd->add_flag("--compare-mavlink", opt->compare_mavlink,
+                "run the seeds in-process and through MAVLink, print both columns");
+  cmd->add_option("--mavlink-autopilot", opt->mavlink_autopilot,
+                  "autopilot emulated on the link: px4 (OFFBOARD) | ardupilot (GUIDED)")
+      ->capture_default_str();
+  cmd->add_option("--mavlink-latency-ms", opt->mavlink_latency_ms,
+                  "one-way delivery time of each MAVLink message, ms")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 499.0));
+  cmd->add_option("--max-landed-diff-pts", opt->max_landed_diff_pts,
+                  "--compare-mavlink: exit 4 when the landed or on-deck rates differ by more");
+  cmd->add_option("--max-error-median-diff-m", opt->max_error_median_diff_m,
+                  "--compare-mavlink: exit 4 when the touchdown error medians differ by more");
   cmd->add_option("--min-landed-rate", opt->min_landed_rate,
                   "exit 4 when the landed rate (lowest over a sweep) is below this");
   cmd->callback([opt, exit_code]() { *exit_code = RunSim(*opt); });
