@@ -135,6 +135,10 @@ struct Companion::Impl {
     std::int64_t t_ns = -1;
     std::array<double, 3> p{0, 0, 0}, v{0, 0, 0};
   };
+  struct GimbalSample {
+    std::int64_t t_ns = -1;
+    double pitch = 0.0;
+  };
   template <typename T>
   struct History {
     static constexpr int kSize = 64;
@@ -188,6 +192,7 @@ struct Companion::Impl {
   std::uint32_t ap_custom_mode = 0;
   bool gimbal_configured = false;
   History<Attitude> attitudes;
+  History<GimbalSample> gimbals;
   History<Position> positions;
   double gimbal_pitch = -1.5707963267948966;
   bool have_gimbal = false;
@@ -494,6 +499,7 @@ struct Companion::Impl {
         ++rx.used;
         // z-y-x Euler pitch of the gimbal relative to the horizon.
         gimbal_pitch = std::asin(std::clamp(2.0 * (w * y - z * x) / (n * n), -1.0, 1.0));
+        gimbals.Push(GimbalSample{LocalFromAutopilotMs(g.time_boot_ms, now), gimbal_pitch});
         have_gimbal = true;
         return;
       }
@@ -662,7 +668,13 @@ struct Companion::Impl {
     for (int i = 0; i < 3; ++i) in.p_local_m[i] = pos.p[i] + pos.v[i] * dt;
     in.v_local_m_s = pos.v;
     in.yaw_rad = att.yaw;
-    in.gimbal = GimbalAngles{0.0, gimbal_pitch, 0.0};
+    // The latest estimate, for decisions taken now (the mission, the feed-forward).
+    const Position& pos_now = positions.Latest();
+    in.p_local_now_m = pos_now.p;
+    in.v_local_now_m_s = pos_now.v;
+    in.yaw_now_rad = attitudes.Latest().yaw;
+    // The gimbal at the exposure (its status stamped on the autopilot's clock).
+    in.gimbal = GimbalAngles{0.0, gimbals.count ? gimbals.At(exposure).pitch : gimbal_pitch, 0.0};
     in.laser_range_m = laser_latest;
     in.v_target_local_m_s = {p.target_speed_m_s * std::cos(p.target_course_rad),
                              p.target_speed_m_s * std::sin(p.target_course_rad), 0.0};

@@ -127,9 +127,16 @@ ControllerOutput PaperController::OnFrame(const OnboardInputs& in) noexcept {
   sim::OnboardInput o;
   sim::Odometry& od = o.odometry;
   od.t_s = in.t_exposure_s;
-  od.p_w_m = Eigen::Vector3d(in.p_local_m[0], in.p_local_m[1], in.p_local_m[2]);
-  od.v_w_m_s = Eigen::Vector3d(in.v_local_m_s[0], in.v_local_m_s[1], in.v_local_m_s[2]);
-  od.yaw_rad = in.yaw_rad;
+  // The pipeline's odometry is the latest estimate (deck::sim::OnboardInput::odometry).
+  const bool now_p = std::isfinite(in.p_local_now_m[0]) && std::isfinite(in.p_local_now_m[1]) &&
+                     std::isfinite(in.p_local_now_m[2]);
+  const bool now_v = std::isfinite(in.v_local_now_m_s[0]) && std::isfinite(in.v_local_now_m_s[1]) &&
+                     std::isfinite(in.v_local_now_m_s[2]);
+  const std::array<double, 3>& p = now_p ? in.p_local_now_m : in.p_local_m;
+  const std::array<double, 3>& v = now_v ? in.v_local_now_m_s : in.v_local_m_s;
+  od.p_w_m = Eigen::Vector3d(p[0], p[1], p[2]);
+  od.v_w_m_s = Eigen::Vector3d(v[0], v[1], v[2]);
+  od.yaw_rad = std::isfinite(in.yaw_now_rad) ? in.yaw_now_rad : in.yaw_rad;
   od.q_w_body = Eigen::Quaterniond(Eigen::AngleAxisd(in.yaw_rad, Eigen::Vector3d::UnitZ()));
   o.v_vehicle_nominal_w_m_s =
       Eigen::Vector3d(in.v_target_local_m_s[0], in.v_target_local_m_s[1], in.v_target_local_m_s[2]);

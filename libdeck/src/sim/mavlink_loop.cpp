@@ -204,6 +204,9 @@ class LoopVehicle final : public VehicleModel {
   }
   void Step(const VelocitySetpoint& sp, const VehicleEnvironment& env, double dt) override {
     l_->real->Step(sp, env, dt);
+    // The gimbal device reports its attitude as it is (its own IMU), from the next step on.
+    if (std::isfinite(env.gimbal_pitch_rad))
+      l_->autopilot->SetExternalGimbalPitch(env.gimbal_pitch_rad);
   }
   const VehicleState& state() const override { return l_->real->state(); }
   std::string_view name() const override { return l_->real->name(); }
@@ -223,14 +226,13 @@ class LoopPipeline final : public OnboardPipeline {
   PipelineOutput OnFrame(const CameraFrame& f, const OnboardInput& in) override {
     Loop& l = *l_;
     l.FinishDue();
-    // The autopilot's estimate error and the gimbal's reported pitch, from this frame's data.
+    // The autopilot's estimate error, from this frame's odometry.
     const VehicleState& x = l.real->state();
     const Eigen::Vector2d rp = RollPitchOf(x.q_w_body);
     l.odom_dp = in.odometry.p_w_m - x.p_w_m;
     l.odom_droll = in.odometry.roll_rad - rp[0];
     l.odom_dpitch = in.odometry.pitch_rad - rp[1];
     l.odom_dyaw = in.odometry.yaw_rad - x.yaw_rad;
-    l.autopilot->SetExternalGimbalPitch(f.gimbal_encoder_rad.pitch_rad + in.odometry.pitch_rad);
 
     const std::uint64_t before = l.controller->frames();
     l.available_ns = Ns(in.t_available_s);

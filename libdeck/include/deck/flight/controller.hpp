@@ -49,6 +49,16 @@ struct OnboardInputs {
   std::array<double, 3> p_local_m{0.0, 0.0, 0.0};
   std::array<double, 3> v_local_m_s{0.0, 0.0, 0.0};
   double yaw_rad = 0.0;
+  /// The latest odometry when the frame is processed (local NED, heading): what decisions taken
+  /// now use (PaperController's mission and feed-forward, as deck::sim::OnboardInput::odometry
+  /// is "the latest estimate when the frame becomes available"). NaN: use the exposure's.
+  std::array<double, 3> p_local_now_m{std::numeric_limits<double>::quiet_NaN(),
+                                      std::numeric_limits<double>::quiet_NaN(),
+                                      std::numeric_limits<double>::quiet_NaN()};
+  std::array<double, 3> v_local_now_m_s{std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
+  double yaw_now_rad = std::numeric_limits<double>::quiet_NaN();
   /// The latest laser ranges (left, nadir, right), m, NaN when missing (for controllers that
   /// do not keep their own: PaperController uses the last OnLasers sample, as the companion
   /// flushes its lasers into OnLasers before each frame).
@@ -125,8 +135,9 @@ struct PaperControllerParams {
 };
 
 /// deck::sim::PaperPipeline behind the Controller interface: the local NED frame stands for
-/// the simulator's world frame, the gimbal pitch (relative to the horizon) for the encoder
-/// pitch plus the IMU pitch, t_now_s for the decision time.
+/// the simulator's world frame, the latest odometry (`*_now`, else the exposure's) for the
+/// simulator's, the gimbal pitch (relative to the horizon) for the encoder pitch plus the IMU
+/// pitch, t_now_s for the decision time.
 class PaperController final : public Controller {
  public:
   /// nullptr and `why` when the params or intrinsics are invalid.

@@ -50,6 +50,9 @@ struct VehicleEnvironment {
   /// Height of the body origin above the surface straight below (deck, roof or ground), m;
   /// +inf when unknown. Used by models with ground effect.
   double height_above_surface_m = std::numeric_limits<double>::infinity();
+  /// The camera gimbal's pitch to the horizon at this step, rad (NaN: unknown). Vehicle models
+  /// ignore it; a vehicle side that reports the gimbal (an autopilot emulator) uses it.
+  double gimbal_pitch_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The vehicle's true state (the simulator derives odometry and sensor poses from it).
