@@ -20,15 +20,17 @@ cv::Scalar TrackStatusColor(deck::TrackStatus s);
 /// "no search".
 std::string SearchLabel(const deck::TrackedDeck& t);
 
-/// The tracker's result drawn on a copy of a BGR frame (the truth already drawn by the caller),
+/// The tracker's result drawn on a copy of a BGR frame (the truth already drawn by the caller,
+/// as dots: `DrawDottedEllipse`, so that it never hides the track),
 /// with a legend band added below it so that nothing in the frame is hidden: the ROI searched (cyan
 /// rectangle), the tracked ellipse in its status colour (dashed when predicted), the deck-centre
 /// marker (white diamond) labelled with its source, the close-range cross arms and AprilTag when
 /// found, and a legend (status, age, missed frames, squared Mahalanobis distance, search, time,
 /// centre, close range). `header` is the legend's first line (frame name and outcome). The frame is
 /// the top `frame_bgr.rows` rows of the result.
+/// `truth` (optional) is drawn last, as sparse green dots, so that neither hides the other.
 cv::Mat DrawTrackOverlay(const cv::Mat& frame_bgr, const deck::TrackedDeck& t,
-                         const std::string& header);
+                         const std::string& header, const deck::Ellipse* truth = nullptr);
 
 /// What the timeline shows of one frame.
 struct TimelineFrame {
