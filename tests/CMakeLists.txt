@@ -127,7 +127,7 @@ if(TARGET deck_flight)
     add_test(NAME deckbench_sim_mavlink
              COMMAND $<TARGET_FILE:deckbench> sim --compare-mavlink --runs 3 --seed 1 --jobs 2
                      --max-landed-diff-pts 0 --max-error-median-diff-m 0.1
-                     --json ${CMAKE_CURRENT_BINARY_DIR}/e2e/sim_mavlink.json)
+                     --json ${CMAKE_CURRENT_BINARY_DIR}/sim_mavlink.json)
     set_tests_properties(deckbench_sim_mavlink PROPERTIES LABELS "e2e;sim")
   endif()
 endif()
