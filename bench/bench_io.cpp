@@ -5,8 +5,9 @@
 //   taskset -c 0 build/bench/bench_io [--benchmark_filter=...]
 // Instruction counts (not disturbed by other load): `--decode-once N` decodes the first N
 // frames once with each path, in DecodeAllDeck and DecodeAllOpenCv, for callgrind:
-//   valgrind --tool=callgrind --toggle-collect='*DecodeAllDeck*' build/bench/bench_io --decode-once 200
-//   valgrind --tool=callgrind --toggle-collect='*DecodeAllOpenCv*' build/bench/bench_io --decode-once 200
+//   valgrind --tool=callgrind --toggle-collect='*DecodeAllDeck*' build/bench/bench_io --decode-once
+//   200 valgrind --tool=callgrind --toggle-collect='*DecodeAllOpenCv*' build/bench/bench_io
+//   --decode-once 200
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
