@@ -61,7 +61,7 @@ Quantiles ComputeQuantiles(std::vector<double> v) {
 MonteCarloSummary Summarize(const std::vector<RunResult>& results) {
   MonteCarloSummary s;
   s.runs = static_cast<int>(results.size());
-  std::vector<double> ttl, err, vh, vv, det, cv;
+  std::vector<double> ttl, err, vh, vv, det;
   std::map<std::string, int> by;
   for (const RunResult& r : results) {
     // Touchdown figures over every deck contact (landed or hard).
@@ -70,7 +70,6 @@ MonteCarloSummary Summarize(const std::vector<RunResult>& results) {
       err.push_back(r.touchdown_error_m);
       vh.push_back(r.v_rel_horizontal_m_s);
       vv.push_back(r.v_rel_vertical_m_s);
-      cv.push_back(r.v_rel_vertical_m_s);
     }
     switch (r.outcome) {
       case Outcome::kLanded:
@@ -94,11 +93,11 @@ MonteCarloSummary Summarize(const std::vector<RunResult>& results) {
   }
   s.landed_rate = s.runs > 0 ? static_cast<double>(s.landed) / s.runs : 0.0;
   s.on_deck_rate = s.runs > 0 ? static_cast<double>(s.landed + s.hard) / s.runs : 0.0;
-  s.contact_v_vertical_m_s = ComputeQuantiles(cv);
   s.time_to_land_s = ComputeQuantiles(ttl);
   s.touchdown_error_m = ComputeQuantiles(err);
   s.v_rel_horizontal_m_s = ComputeQuantiles(vh);
   s.v_rel_vertical_m_s = ComputeQuantiles(vv);
+  s.contact_v_vertical_m_s = s.v_rel_vertical_m_s;  // the same contacts, the same speed
   s.detection_rate = ComputeQuantiles(det);
   s.by_detail.assign(by.begin(), by.end());
   return s;
