@@ -123,6 +123,9 @@ struct DeckDetector::Impl {
         ellipses_full(FallbackParams(p, 1.0)),
         verifier(p.pattern, p.verify) {
     refit_pts.reserve(2048);
+    // The lens refit's normals (at most 1536): no allocation per frame.
+    lens_buf.pts.reserve(1536);
+    lens_buf.g.reserve(1536);
   }
 
   void SetStages(const WorkingScale& ws) {

@@ -65,23 +65,31 @@ bool FindStep(const ImageView& im, double px, double py, double nx, double ny, d
   return true;
 }
 
-// Fit with one trimming step (points beyond 3x the median Sampson distance, and > 0.5 px).
-bool RobustFit(std::vector<Point2f>* pts, Ellipse* out) {
+// Fit with one trimming step: points whose Sampson distance in frame px (`g`: each point's
+// undistorted px per frame px across the curve) is beyond 3x the median and 0.5 px are dropped.
+// The edge steps are measured in the frame, so that is where an outlier is judged: in
+// undistorted px a lens that stretches the periphery would make its good points look like
+// outliers and keep bad points near the centre. pts and g are compacted together.
+bool RobustFit(std::vector<Point2f>* pts, std::vector<float>* g, Ellipse* out) {
   const int n = static_cast<int>(pts->size());
   if (n < 12 || !FitEllipse(pts->data(), n, out)) return false;
   float dist[4096];
   const int nd = std::min(n, 4096);
   const Conic c = ToConic(*out);
   for (int i = 0; i < nd; ++i)
-    dist[i] = static_cast<float>(std::abs(SampsonDistance(c, (*pts)[i].x, (*pts)[i].y)));
+    dist[i] = static_cast<float>(std::abs(SampsonDistance(c, (*pts)[i].x, (*pts)[i].y)) / (*g)[i]);
   float med_buf[4096];
   std::copy(dist, dist + nd, med_buf);
   std::nth_element(med_buf, med_buf + nd / 2, med_buf + nd);
   const double lim = std::max(0.5, 3.0 * med_buf[nd / 2]);
   int k = 0;
   for (int i = 0; i < nd; ++i)
-    if (dist[i] <= lim) (*pts)[k++] = (*pts)[i];
+    if (dist[i] <= lim) {
+      (*pts)[k] = (*pts)[i];
+      (*g)[k++] = (*g)[i];
+    }
   pts->resize(static_cast<size_t>(k));
+  g->resize(static_cast<size_t>(k));
   return k >= 12 && FitEllipse(pts->data(), k, out);
 }
 
@@ -169,14 +177,20 @@ bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* fr
   // outer edge's sub-pixel step across it (less reach on small rings, whose square edge is
   // near), undistorted and fitted.
   const double search0 = std::max(1.0, std::min(3.0, 0.15 * std::min(e0.a, e0.b)));
+  // Normals about every frame px of outline (e0's perimeter), up to 1536. The information is
+  // in the frame's pixels, and a wide lens leaves fewer of them on a ring than the undistorted
+  // render would while stretching each one in undistorted px: sampling every px keeps the
+  // undistorted fit's error near the pinhole path's (which samples every 1.5 px of a ring
+  // that is larger in its frame). Every 2 px, at most 360, it was 1.6x on the fisheye.
   const double per = kPi * (3 * (e0.a + e0.b) - std::sqrt((3 * e0.a + e0.b) * (e0.a + 3 * e0.b)));
-  const int n = std::max(32, std::min(360, static_cast<int>(per / 2.0)));
+  const int n = std::max(32, std::min(1536, static_cast<int>(per)));
   Ellipse eu = em;
   bool ok = false;
   for (int pass = 0; pass < 2; ++pass) {
     const double search = pass == 0 ? search0 : std::max(1.0, 0.5 * search0);
     const double c = std::cos(eu.theta_rad), s = std::sin(eu.theta_rad);
     pts.clear();
+    buf->g.clear();
     for (int k = 0; k < n; ++k) {
       const double t = 2 * kPi * k / n, ct = std::cos(t), st = std::sin(t);
       const double pu = eu.cx + c * eu.a * ct - s * eu.b * st;
@@ -195,10 +209,12 @@ bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* fr
       double d, uu, vu;
       if (!FindStep(im, u, v, nx, ny, search, &d)) continue;
       if (!lens.Map(u + d * nx, v + d * ny, &uu, &vu)) continue;
+      // Across the curve one frame px is |P^-T n_u| undistorted px (n_u the unit normal).
       pts.push_back({static_cast<float>(uu), static_cast<float>(vu)});
+      buf->g.push_back(static_cast<float>(nl / std::hypot(nux, nuy)));
     }
     Ellipse e2;
-    if (static_cast<int>(pts.size()) < std::max(12, n / 5) || !RobustFit(&pts, &e2)) break;
+    if (static_cast<int>(pts.size()) < std::max(12, n / 5) || !RobustFit(&pts, &buf->g, &e2)) break;
     if (std::hypot(e2.cx - eu.cx, e2.cy - eu.cy) > 0.25 * std::min(eu.a, eu.b) ||
         std::abs(e2.a - eu.a) > 0.2 * eu.a || std::abs(e2.b - eu.b) > 0.2 * eu.b)
       break;

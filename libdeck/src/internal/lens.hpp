@@ -39,7 +39,8 @@ bool ToFrameEllipse(const CameraModel& cam, double max_r2, const StageFrame& f,
                     const Ellipse& undistorted, Ellipse* frame) noexcept;
 
 struct LensRefitBuffers {
-  std::vector<Point2f> pts;
+  std::vector<Point2f> pts;  // undistorted edge points
+  std::vector<float> g;      // their undistorted px per frame px across the curve
 };
 
 /// Final measurement of a found deck: edge points of the ring's outer edge (dark inside) found
