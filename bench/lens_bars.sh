@@ -30,8 +30,11 @@ jobs_run=0
 synth() {  # out-dir args...
   local d="$1"
   shift
-  [ -f "$d/deck_pose.txt" ] && return 0
-  "$B" synth --out "$d" --frames "$frames" "$@" >/dev/null &
+  # A set is reused only when it was rendered with the same arguments (frames, seed, ...).
+  local stamp="--frames $frames $*"
+  [ -f "$d/deck_pose.txt" ] && [ "$(cat "$d/.synth_args" 2>/dev/null)" = "$stamp" ] && return 0
+  rm -rf "$d"
+  { "$B" synth --out "$d" --frames "$frames" "$@" >/dev/null && echo "$stamp" >"$d/.synth_args"; } &
   jobs_run=$((jobs_run + 1))
   if [ "$jobs_run" -ge 2 ]; then wait -n; jobs_run=$((jobs_run - 1)); fi
 }
