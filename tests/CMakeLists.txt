@@ -54,7 +54,7 @@ deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
 deck_test(detector_resolution LIBS deck::detector deck::io deck::synth)
 target_include_directories(detector_resolution_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 # Detection through a lens (issue 16): synthesized barrel and fisheye frames, exact truth.
-deck_test(detector_lens LIBS deck::detector deck::io deck::synth)
+deck_test(detector_lens LIBS deck::detector deck::track deck::io deck::synth)
 
 # --- synth ---------------------------------------------------------------------------------
 deck_test(deck_pattern_render LIBS deck::synth)

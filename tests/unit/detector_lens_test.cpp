@@ -11,6 +11,7 @@
 #include "deck/io/calibration.hpp"
 #include "deck/io/image_io.hpp"
 #include "deck/synth/synthesizer.hpp"
+#include "deck/track/deck_tracker.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -114,4 +115,63 @@ TEST(DetectorLens, PinholeCameraChangesNothingAndWrongSizeIsRefused) {
   const deck::DeckDetection d = with.Detect(deck::ViewOf(small), &st);
   EXPECT_FALSE(d.found);
   EXPECT_TRUE(st.frame_size_mismatch);
+}
+
+// Tracking through the fisheye: a descent rendered through the lens, tracked frame by frame
+// with the calibration. The track follows the deck in frame px (ROI searches and the fast
+// path, not a full-frame search per frame) and reports the ring in undistorted px as exactly
+// as the detector does; without the calibration its undistorted ellipse is the frame's.
+namespace {
+
+struct TrackScore {
+  int whole = 0, detected = 0;
+  std::vector<double> undist_err;
+  deck::TrackerCounters counters;
+};
+
+TrackScore TrackDescent(const deck::CameraModel& cam, bool with_camera) {
+  deck::synth::SynthParams p;
+  p.seed = 1613;
+  p.frames = 40;
+  p.camera = cam;
+  p.width = cam.K.width;
+  p.height = cam.K.height;
+  p.close_range = true;
+  p.close_range_params.start_distance_m = 8.0;
+  p.close_range_params.end_distance_m = 2.0;
+  deck::synth::Synthesizer synth(p);
+  deck::synth::SynthFrame f;
+  deck::DeckTracker tracker = with_camera ? deck::DeckTracker(deck::DeckTrackerParams(), cam)
+                                          : deck::DeckTracker(deck::DeckTrackerParams());
+  TrackScore s;
+  for (int i = 0; i < p.frames; ++i) {
+    EXPECT_TRUE(synth.Render(i, &f));
+    const deck::TrackedDeck t = tracker.Track(deck::ViewOf(f.image), i / 30.0);
+    if (!f.truth.annotated || f.truth.border_cut) continue;
+    ++s.whole;
+    if (t.status != deck::TrackStatus::kDetected) continue;
+    ++s.detected;
+    EXPECT_TRUE(t.undistorted_valid) << i;
+    s.undist_err.push_back(
+        std::hypot(t.ellipse_undistorted.cx - f.truth.ring_outer_undistorted.cx,
+                   t.ellipse_undistorted.cy - f.truth.ring_outer_undistorted.cy));
+  }
+  s.counters = tracker.counters();
+  return s;
+}
+
+}  // namespace
+
+TEST(DetectorLens, TrackerThroughTheFisheyeReportsTheUndistortedRing) {
+  const deck::CameraModel cam = Camera("fisheye_150deg");
+  const TrackScore with = TrackDescent(cam, true);
+  ASSERT_GE(with.whole, 20);
+  EXPECT_GE(with.detected, 0.9 * with.whole);
+  EXPECT_LT(Median(with.undist_err), 0.15);
+  // Tracked, not re-detected: after the first acquisition the ROI or the fast path found it.
+  EXPECT_EQ(with.counters.acquisitions, 1);
+  EXPECT_GE(with.counters.fast_hits + with.counters.roi_searches, with.detected - 2);
+  const TrackScore without = TrackDescent(cam, false);
+  ASSERT_FALSE(without.undist_err.empty());
+  EXPECT_GT(Median(without.undist_err), 10 * Median(with.undist_err));
 }

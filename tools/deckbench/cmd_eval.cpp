@@ -277,9 +277,13 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
     tparams.detector = params;
     tparams.refine = opt.track_refine;
     cv::Mat gray, bgr, scratch;
-    deck::DeckDetector alone(params);
+    const deck::DeckPoseParams pose_params;
+    const deck::CameraModel& camera = ev->camera;
+    deck::DeckDetector alone =
+        ev->use_camera ? deck::DeckDetector(params, camera) : deck::DeckDetector(params);
     for (size_t si = next_seq++; si < ev->data.sequences.size(); si = next_seq++) {
-      deck::DeckTracker tracker(tparams);
+      deck::DeckTracker tracker =
+          ev->use_camera ? deck::DeckTracker(tparams, camera) : deck::DeckTracker(tparams);
       TrackSeqResult& tr = ev->track[si];
       bool seen = false;  // the detector alone saw the deck since the last negative frame
       const deck::Sequence& seq = ev->data.sequences[si];
@@ -287,6 +291,15 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
         const deck::FrameEntry& f = seq.frames[fi];
         FrameResult& r = ev->results[ev->seq_begin[si] + fi];
         if (!ReadFrame(f, &gray, &r)) {
+          ++done;
+          continue;
+        }
+        if (ev->use_camera && (gray.cols != camera.K.width || gray.rows != camera.K.height)) {
+          // Not searched: counted as a frame that could not be used, named.
+          r.decode.error = deck::FrameError::kUnsupported;
+          r.decode.message = CameraSizeMessage(f.path, gray, camera);
+          r.outcome.failed = true;
+          r.timeline.failed = true;
           ++done;
           continue;
         }
@@ -298,7 +311,11 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
         tr.latency_ms.push_back(t.time_ms);
         r.detection.found = t.status != deck::TrackStatus::kLost;
         r.detection.ellipse = t.ellipse;
+        r.detection.ellipse_undistorted = t.ellipse_undistorted;
         r.detection.confidence = t.detection.confidence;
+        if (ev->use_camera && t.undistorted_valid)
+          r.pose = deck::EstimateDeckPose(deck::ViewOf(gray), t.ellipse_undistorted, camera,
+                                          pose_params);
         ScoreFrame(f, truth, gray, r.detection.found, r.detection.ellipse, &r.outcome);
         const deck::DeckDetection pf = alone.Detect(deck::ViewOf(gray));
         deck::FrameOutcome pfo;
@@ -635,7 +652,8 @@ deck::EvalRecord RecordOf(const EvalOptions& opt, const deck::Sequence& seq,
   rec.reason = deck::ExplainOutcome(r.outcome);
   rec.error = r.decode.error;
   rec.error_message = r.decode.message;
-  if (r.detection.found && !opt.camera.empty()) FillMetric(r.detection, r.pose, &rec.metric);
+  if (r.detection.found && !opt.camera.empty() && r.detection.ellipse_undistorted.IsValid())
+    FillMetric(r.detection, r.pose, &rec.metric);
   return rec;
 }
 
@@ -720,12 +738,6 @@ int RunEval(const EvalOptions& opt) {
     }
     if (opt.resize != 1.0) {
       Error(kCmd, "--camera with --resize: a calibration holds for the frame size it was made for");
-      return kExitUsage;
-    }
-    if (opt.track) {
-      Error(kCmd,
-            "--camera with --track is not supported yet (the tracker works in frame px without "
-            "the lens)");
       return kExitUsage;
     }
     ev.use_camera = true;

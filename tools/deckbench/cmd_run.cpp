@@ -165,7 +165,8 @@ class FrameProcessor {
     if (o.track) {
       deck::DeckTrackerParams p;
       p.refine = o.track_refine;
-      tracker_ = std::make_unique<deck::DeckTracker>(p);
+      tracker_ = camera_ ? std::make_unique<deck::DeckTracker>(p, *camera_)
+                         : std::make_unique<deck::DeckTracker>(p);
     } else if (camera_) {
       detector_ = std::make_unique<deck::DeckDetector>(deck::DeckDetectorParams(), *camera_);
     } else {
@@ -191,12 +192,11 @@ class FrameProcessor {
       r->found = t.status != deck::TrackStatus::kLost;
       if (r->found) r->ellipse = deck::ToAnnotation(t.ellipse);
       r->confidence = t.status == deck::TrackStatus::kDetected ? t.detection.confidence : 0.0;
-      if (camera_ &&
-          r->found) {  // a pinhole camera (--track refuses a lens): frame px = undistorted
+      if (camera_ && r->found && t.undistorted_valid) {
         deck::DeckDetection d;
         d.found = true;
-        d.ellipse_undistorted = t.ellipse;
-        FillMetric(d, Pose(gray, t.ellipse), &r->metric);
+        d.ellipse_undistorted = t.ellipse_undistorted;
+        FillMetric(d, Pose(gray, t.ellipse_undistorted), &r->metric);
       }
       if (picture) {
         cv::cvtColor(gray, bgr_, cv::COLOR_GRAY2BGR);
@@ -439,11 +439,6 @@ class Runner {
     if (!opt_.camera.empty()) {
       const deck::Status cs = deck::LoadCameraModel(opt_.camera, &opt_.camera_model);
       if (!cs.ok()) return Fail("--camera: " + cs.message(), kExitUsage);
-      if (opt_.track && opt_.camera_model.HasDistortion())
-        return Fail(
-            "--track with a distorting camera is not supported yet (the tracker works in frame "
-            "px without the lens); run without --track, or with a pinhole calibration",
-            kExitUsage);
     } else if (!opt_.gravity.empty()) {
       return Fail("--gravity needs --camera", kExitUsage);
     }

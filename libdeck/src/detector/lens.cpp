@@ -151,28 +151,29 @@ bool ToFrameEllipse(const CameraModel& cam, double max_r2, const StageFrame& f, 
   return k >= 12 && FitEllipse(pts, k, frame);
 }
 
+bool MapFrameEllipse(const UndistortMap& lens, const Ellipse& frame, int w, int h,
+                     Ellipse* undistorted) noexcept {
+  constexpr int kN = 96;
+  Point2f q[kN];
+  int k = 0;
+  for (int i = 0; i < kN; ++i) {
+    const auto p = frame.PointAt(2 * kPi * i / kN);
+    double uu, vu;
+    if (p[0] < 0 || p[1] < 0 || p[0] > w - 1 || p[1] > h - 1) continue;
+    if (lens.Map(p[0], p[1], &uu, &vu)) q[k++] = {static_cast<float>(uu), static_cast<float>(vu)};
+  }
+  return k >= 12 && FitEllipse(q, k, undistorted);
+}
+
 bool RefitUndistorted(const ImageView& im, const UndistortMap& lens, Ellipse* frame_ellipse,
                       Ellipse* undistorted, LensRefitBuffers* buf) noexcept {
   const CameraModel& cam = lens.camera();
   const Ellipse e0 = *frame_ellipse;
   std::vector<Point2f>& pts = buf->pts;
-  // Start: the frame ellipse's outline mapped point by point, where it lies in the frame (and
-  // is supported by the image: a border-cut ring's ellipse beyond the frame is extrapolated,
-  // and mapping it near a strong lens's fold would magnify the extrapolation). It differs from
-  // the ring's true undistorted image only by how far the distorted ring is from an ellipse.
+  // Start: the frame ellipse's outline mapped point by point. It differs from the ring's true
+  // undistorted image only by how far the distorted ring is from an ellipse.
   Ellipse em;
-  {
-    constexpr int kN = 96;
-    Point2f q[kN];
-    int k = 0;
-    for (int i = 0; i < kN; ++i) {
-      const auto p = e0.PointAt(2 * kPi * i / kN);
-      double uu, vu;
-      if (p[0] < 0 || p[1] < 0 || p[0] > im.width - 1 || p[1] > im.height - 1) continue;
-      if (lens.Map(p[0], p[1], &uu, &vu)) q[k++] = {static_cast<float>(uu), static_cast<float>(vu)};
-    }
-    if (k < 12 || !FitEllipse(q, k, &em)) return false;
-  }
+  if (!MapFrameEllipse(lens, e0, im.width, im.height, &em)) return false;
   // Two passes along the exact distorted outline of the current undistorted estimate: the
   // outer edge's sub-pixel step across it (less reach on small rings, whose square edge is
   // near), undistorted and fitted.

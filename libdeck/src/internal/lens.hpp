@@ -38,6 +38,14 @@ void UndistortEdgePoints(const UndistortMap& lens, const StageFrame& f,
 bool ToFrameEllipse(const CameraModel& cam, double max_r2, const StageFrame& f,
                     const Ellipse& undistorted, Ellipse* frame) noexcept;
 
+/// A frame ellipse (full-image px) -> the least-squares ellipse of its outline mapped to
+/// undistorted px point by point, where the outline lies in the w x h frame (a border-cut
+/// ring's ellipse beyond the frame is extrapolated, and mapping it near a strong lens's fold
+/// would magnify the extrapolation). No image measurement: for a prediction, or as the start
+/// of RefitUndistorted. False when too little of the outline maps.
+bool MapFrameEllipse(const UndistortMap& lens, const Ellipse& frame, int w, int h,
+                     Ellipse* undistorted) noexcept;
+
 struct LensRefitBuffers {
   std::vector<Point2f> pts;  // undistorted edge points
   std::vector<float> g;      // their undistorted px per frame px across the curve

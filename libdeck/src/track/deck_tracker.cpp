@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "deck/core/status.hpp"
+#include "deck/core/undistort_map.hpp"
+#include "internal/lens.hpp"
 #include "track/fusion_center.hpp"
 #include "track/ring_probe.hpp"
 
@@ -33,6 +35,7 @@ bool IndependentCenter(const CloseRangeEstimate& c, double model_std_px, double*
 class DetectorSource final : public DeckDetectionSource {
  public:
   explicit DetectorSource(const DeckDetectorParams& p) : detector_(p) {}
+  DetectorSource(const DeckDetectorParams& p, const CameraModel& camera) : detector_(p, camera) {}
   DeckDetection Detect(const ImageView& image, const RectI* roi) noexcept override {
     return roi ? detector_.Detect(image, *roi) : detector_.Detect(image);
   }
@@ -140,6 +143,8 @@ struct DeckTracker::Impl {
   double px_scale = 1.0;
   double last_t_s = NAN;  // time of the last accepted frame
   TrackedDeck last_out;   // its output, repeated for a frame that is not processed
+  UndistortMap lens;      // built when the camera distorts
+  internal::LensRefitBuffers lens_buf;
 
   explicit Impl(const DeckTrackerParams& params)
       : p(params),
@@ -198,6 +203,20 @@ DeckTracker::DeckTracker(const DeckTrackerParams& params) {
   impl_ = std::make_unique<Impl>(params);
   impl_->own_source = std::make_unique<DetectorSource>(params.detector);
   impl_->source = impl_->own_source.get();
+}
+
+DeckTracker::DeckTracker(const DeckTrackerParams& params, const CameraModel& camera) {
+  std::string why;
+  DECK_ENSURE(params.IsValid(&why), why.c_str());
+  DECK_ENSURE(camera.IsValid(&why), why.c_str());
+  impl_ = std::make_unique<Impl>(params);
+  impl_->own_source = std::make_unique<DetectorSource>(params.detector, camera);
+  impl_->source = impl_->own_source.get();
+  if (camera.HasDistortion()) {
+    impl_->lens.Build(camera, nullptr);
+    impl_->lens_buf.pts.reserve(1536);  // the refit's normals: no allocation per frame
+    impl_->lens_buf.g.reserve(1536);
+  }
 }
 
 DeckTracker::DeckTracker(const DeckTrackerParams& params, DeckDetectionSource* source) {
@@ -460,6 +479,23 @@ TrackedDeck DeckTracker::Track(const ImageView& image, double t_s) noexcept {
     ++m.counters.lost;
   }
   if (!out.detection.found) out.detection = DeckDetection();
+  // The ring in undistorted px. Through a lens a detected frame's ellipse is measured again on
+  // the frame and fitted in undistorted px, as the detector does (the frame ellipse, the
+  // filter and the ROI stay in frame px); a prediction is only mapped, not measured.
+  if (out.status != TrackStatus::kLost) {
+    out.undistorted_valid = true;
+    out.ellipse_undistorted = out.ellipse;
+    if (!m.lens.empty()) {
+      Ellipse frame = out.ellipse, eu;
+      const bool measure = out.status == TrackStatus::kDetected && valid_image &&
+                           w == m.lens.camera().K.width && h == m.lens.camera().K.height;
+      out.undistorted_valid =
+          measure ? internal::RefitUndistorted(image, m.lens, &frame, &eu, &m.lens_buf)
+                  : internal::MapFrameEllipse(m.lens, out.ellipse, m.lens.camera().K.width,
+                                              m.lens.camera().K.height, &eu);
+      out.ellipse_undistorted = out.undistorted_valid ? eu.Canonical() : Ellipse();
+    }
+  }
   // The deck centre: the close-range estimate when it found one (cross, square, tag; or the
   // ring fallback without a track), else the tracked ellipse's centre.
   if (out.status != TrackStatus::kLost) {

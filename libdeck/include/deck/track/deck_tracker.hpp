@@ -163,6 +163,13 @@ struct TrackedDeck {
   TrackStatus status = TrackStatus::kLost;
   /// Estimated outer ring ellipse, canonical; valid unless status == kLost.
   Ellipse ellipse;
+  /// The ring in undistorted px (a tracker built with a distorting CameraModel): on a detected
+  /// frame `ellipse` measured again on the frame and fitted in undistorted px, as
+  /// `DeckDetection::ellipse_undistorted`; on a predicted one `ellipse`'s outline mapped. Equal
+  /// to `ellipse` without a lens. Valid when `undistorted_valid` (unless lost, and the outline
+  /// could be mapped: not past the lens's fold).
+  bool undistorted_valid = false;
+  Ellipse ellipse_undistorted;
   /// Covariance of (cx, cy, a, b, theta) of the filter state (its own axis order), px^2/rad^2.
   EllipseCovariance covariance{};
   /// Frames since the track was (re)acquired, counting this one; 0 when lost.
@@ -209,6 +216,12 @@ class DeckTracker {
  public:
   /// Params must be valid (DECK_ENSURE). Uses its own DeckDetector.
   explicit DeckTracker(const DeckTrackerParams& params = DeckTrackerParams());
+  /// Tracking on frames of a calibrated camera (frames must have its size): the detector sees
+  /// through its distortion (`DeckDetector(params.detector, camera)`). The filter, the ROI, the
+  /// fast path and the close-range centre work in frame px, where the deck moves smoothly;
+  /// each output also carries the ring in undistorted px (`TrackedDeck::ellipse_undistorted`).
+  /// `camera` must be valid (DECK_ENSURE).
+  DeckTracker(const DeckTrackerParams& params, const CameraModel& camera);
   /// Uses `source` (not owned, must outlive the tracker) instead of a DeckDetector.
   DeckTracker(const DeckTrackerParams& params, DeckDetectionSource* source);
   ~DeckTracker();
