@@ -148,14 +148,9 @@ def run_bag(
     detector = DeckDetector(opt.params, camera) if camera is not None else DeckDetector(opt.params)
     tracker = None
     if opt.track:
-        if camera is not None and camera.has_distortion():
-            raise ValueError(
-                "--track with a distorting camera is not supported yet (the tracker works in "
-                "frame px without the lens); run without --track, or with a pinhole calibration"
-            )
         tp = DeckTrackerParams()
         tp.detector = opt.params
-        tracker = DeckTracker(tp)
+        tracker = DeckTracker(tp, camera) if camera is not None else DeckTracker(tp)
     pose_params = DeckPoseParams()
     records: List[FrameRecord] = []
     last_t: Optional[float] = None
@@ -195,10 +190,10 @@ def run_bag(
                         rec.found = True
                         rec.ellipse = to_annotation(tracked.ellipse)
                         rec.confidence = tracked.detection.confidence if tracked.detection.found else 0.0
-                        if camera is not None:
-                            rec.ellipse_undistorted = rec.ellipse
-                            rec.pose = estimate_deck_pose(img, tracked.ellipse, camera, pose_params,
-                                                          opt.gravity_cam)
+                        if camera is not None and tracked.undistorted_valid:
+                            rec.ellipse_undistorted = to_annotation(tracked.ellipse_undistorted)
+                            rec.pose = estimate_deck_pose(img, tracked.ellipse_undistorted, camera,
+                                                          pose_params, opt.gravity_cam)
                     if tracked.detection.found:
                         det = tracked.detection
             else:

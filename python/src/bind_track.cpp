@@ -17,6 +17,7 @@ namespace {
 
 struct PyTracker {
   explicit PyTracker(const DeckTrackerParams& p) : tracker(p) {}
+  PyTracker(const DeckTrackerParams& p, const CameraModel& camera) : tracker(p, camera) {}
   DeckTracker tracker;
   std::mutex mu;
 };
@@ -135,6 +136,12 @@ void BindTrack(py::module_& m) {
           .field("input", &T::input, "FrameInput: ACCEPTED, or why the frame was not processed")
           .field("status", &T::status, "TrackStatus")
           .field("ellipse", &T::ellipse, "outer ring ellipse, canonical (unless LOST)")
+          .field("undistorted_valid", &T::undistorted_valid,
+                 "ellipse_undistorted is set (not LOST, and the outline could be mapped)")
+          .field("ellipse_undistorted", &T::ellipse_undistorted,
+                 "the ring in undistorted px (tracker with a distorting camera: a detected frame "
+                 "measured again and fitted in undistorted px, a prediction mapped); equal to "
+                 "ellipse without a lens")
           .field("covariance", &T::covariance,
                  "25 values, row-major 5x5 covariance of (cx, cy, a, b, theta)")
           .field("age_frames", &T::age_frames, "")
@@ -188,12 +195,18 @@ void BindTrack(py::module_& m) {
 
   py::class_<PyTracker>(m, "DeckTracker",
                         "Temporal tracking of the deck ellipse: feed frames in time order.")
-      .def(py::init([](const std::optional<P>& p) {
+      .def(py::init([](const std::optional<P>& p, const std::optional<CameraModel>& camera) {
              P params = p.value_or(P());
              RequireValid(params, "DeckTrackerParams");
-             return std::make_unique<PyTracker>(params);
+             if (!camera) return std::make_unique<PyTracker>(params);
+             RequireValid(*camera, "CameraModel");
+             return std::make_unique<PyTracker>(params, *camera);
            }),
-           py::arg("params") = py::none())
+           py::arg("params") = py::none(), py::arg("camera") = py::none(),
+           "Raises ValueError naming the field when the params (or the camera) are invalid. "
+           "With `camera` (a CameraModel) the detector works through its distortion (frames "
+           "must have its size); the track stays in frame px and each TrackedDeck also carries "
+           "ellipse_undistorted.")
       .def(
           "track",
           [](PyTracker& t, const py::handle& image, double t_s) {

@@ -215,6 +215,40 @@ def test_deck_run_bag_through_a_lens_equals_deckbench_run_folder_with_camera(tmp
     assert metres >= 8  # the deck in metres on most frames
 
 
+def test_deck_run_bag_tracks_through_a_lens(tmp_path, rb, deckbench):
+    """`deck run BAG --camera FISHEYE --track`: the tracker works through the lens. On each
+    detected frame the undistorted ellipse and the deck in metres agree with the per-frame
+    detection of `deckbench run FOLDER --camera` (the same frames, the same lens), and differ
+    from the frame ellipse (the lens is not ignored)."""
+    root = Path(os.environ.get("DECK_REPO_ROOT", Path(__file__).resolve().parents[2]))
+    lens = root / "bench" / "cameras" / "fisheye_150deg.yaml"
+    folder = tmp_path / "fisheye"
+    subprocess.run([str(deckbench), "synth", "--out", str(folder), "--frames", "12", "--seed", "1614",
+                    "--camera", str(lens), "--close-range"], check=True, capture_output=True)
+    jpgs = sorted(folder.glob("frame*.jpg"))
+    ts = rb["ros2"]
+    msgs = [(TOPIC, "sensor_msgs/msg/CompressedImage", STAMP0 + i * PERIOD,
+             _compressed_msg(ts, "ros2", i, f.read_bytes())) for i, f in enumerate(jpgs)]
+    bag = write_bag(tmp_path / "fisheye_bag", "mcap", rb, msgs)
+    out, ref = tmp_path / "bag.csv", tmp_path / "ref.csv"
+    assert _deck("run", bag, "--topic", TOPIC, "--camera", lens, "--track", "--csv", out, "--quiet") == 0
+    subprocess.run([str(deckbench), "run", str(folder), "--camera", str(lens), "--csv", str(ref),
+                    "--quiet"], check=True, capture_output=True)
+    got, want = _rows(out), _rows(ref)
+    assert len(got) == len(want) == 12
+    compared = stretched = 0
+    for i, (g, r) in enumerate(zip(got, want)):
+        if g["track_status"] != "detected" or r["found"] != "1":
+            continue
+        compared += 1
+        for k in ("cx_undist", "cy_undist", "width_undist", "height_undist"):
+            assert abs(float(g[k]) - float(r[k])) < 0.1, f"frame {i} {k}: {g[k]} vs {r[k]}"
+        assert abs(float(g["z_m"]) - float(r["z_m"])) < 0.01 * float(r["z_m"]), f"frame {i}"
+        stretched += abs(float(g["width_undist"]) - float(g["width"])) > 0.01 * float(g["width"])
+    assert compared >= 8
+    assert stretched >= compared // 2  # the undistorted ring is not the frame's
+
+
 def test_topics_lists_image_topics_with_counts_and_rates(tmp_path, rb, frames, capsys):
     bag = _frames_bag(tmp_path, "mcap", rb, frames[:12])
     js = tmp_path / "t.json"

@@ -4266,7 +4266,7 @@ class TrackedDeck:
     Per-frame tracker output.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('input', 'status', 'ellipse', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
+    _fields: typing.ClassVar[tuple] = ('input', 'status', 'ellipse', 'undistorted_valid', 'ellipse_undistorted', 'covariance', 'age_frames', 'missed_frames', 'detection', 'innovation_mahalanobis_sq', 'roi_searched', 'full_frame_searched', 'reacquired', 'refined', 'fast_path', 'roi', 'center_valid', 'center_x_px', 'center_y_px', 'center_source', 'visible_fraction', 'close_range_ran', 'close_range_updated', 'close_range', 'time_ms')
     close_range_ran: bool
     fast_path: bool
     full_frame_searched: bool
@@ -4279,7 +4279,7 @@ class TrackedDeck:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, input: FrameInput = ..., status: TrackStatus = ..., ellipse: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
+    def __init__(self, input: FrameInput = ..., status: TrackStatus = ..., ellipse: Ellipse = ..., undistorted_valid: bool = ..., ellipse_undistorted: Ellipse = ..., covariance: typing.Annotated[list[float], "FixedSize(25)"] = ..., age_frames: int = ..., missed_frames: int = ..., detection: DeckDetection = ..., innovation_mahalanobis_sq: float = ..., roi_searched: typing.Any = ..., full_frame_searched: typing.Any = ..., reacquired: typing.Any = ..., refined: typing.Any = ..., fast_path: typing.Any = ..., roi: RectI = ..., center_valid: bool = ..., center_x_px: float = ..., center_y_px: float = ..., center_source: CenterSource = ..., visible_fraction: float = ..., close_range_ran: typing.Any = ..., close_range_updated: bool = ..., close_range: CloseRangeEstimate = ..., time_ms: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -4368,6 +4368,14 @@ class TrackedDeck:
     def ellipse(self, arg0: Ellipse) -> None:
         ...
     @property
+    def ellipse_undistorted(self) -> Ellipse:
+        """
+        the ring in undistorted px (tracker with a distorting camera: a detected frame measured again and fitted in undistorted px, a prediction mapped); equal to ellipse without a lens
+        """
+    @ellipse_undistorted.setter
+    def ellipse_undistorted(self, arg0: Ellipse) -> None:
+        ...
+    @property
     def innovation_mahalanobis_sq(self) -> float:
         ...
     @innovation_mahalanobis_sq.setter
@@ -4410,6 +4418,14 @@ class TrackedDeck:
         """
     @time_ms.setter
     def time_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def undistorted_valid(self) -> bool:
+        """
+        ellipse_undistorted is set (not LOST, and the outline could be mapped)
+        """
+    @undistorted_valid.setter
+    def undistorted_valid(self, arg0: bool) -> None:
         ...
     @property
     def visible_fraction(self) -> float:
@@ -4525,8 +4541,10 @@ class DeckTracker:
     """
     Temporal tracking of the deck ellipse: feed frames in time order.
     """
-    def __init__(self, params: DeckTrackerParams | None = None) -> None:
-        ...
+    def __init__(self, params: DeckTrackerParams | None = None, camera: CameraModel | None = None) -> None:
+        """
+        Raises ValueError naming the field when the params (or the camera) are invalid. With `camera` (a CameraModel) the detector works through its distortion (frames must have its size); the track stays in frame px and each TrackedDeck also carries ellipse_undistorted.
+        """
     def reset(self) -> None:
         """
         Forgets the track, the counters and the last time stamp.
