@@ -534,6 +534,35 @@ void BindSim(py::module_& m) {
             .done();
     AddValidity(c);
   }
+  py::enum_<Controller>(m, "Controller", "Which onboard pipeline a run flies.")
+      .value("PAPER", Controller::kPaper, "the paper's pipeline (PipelineParams; default)")
+      .value("OURS", Controller::kOurs,
+             "tracker -> deck motion estimator -> rendezvous guidance (OursPipelineParams)");
+  {
+    using P = OursPipelineParams;
+    auto c =
+        StructBinder<P>(m, "OursPipelineParams",
+                        "Our controller (deckbench sim --controller ours): estimator, rendezvous "
+                        "mission, lasers.")
+            .field("tracker", &P::tracker, "DeckTrackerParams (used when own_tracker)")
+            .field("own_tracker", &P::own_tracker,
+                   "use `tracker`; else the paper pipeline's pipeline.tracker")
+            .field("estimator", &P::estimator,
+                   "estimate.DeckEstimatorParams (ring radius and lever arm overwritten)")
+            .field("mission", &P::mission, "guidance.RendezvousMissionParams")
+            .field("lasers", &P::lasers, "mission.LaserParams")
+            .field("command_latency_s", &P::command_latency_s,
+                   "latency the estimate is predicted over, s, >= 0")
+            .field("legs_below_body_m", &P::legs_below_body_m, "contact height, m, > 0")
+            .field("contact_range_margin_m", &P::contact_range_margin_m, "m, >= 0")
+            .field("prior_velocity_sigma_m_s", &P::prior_velocity_sigma_m_s,
+                   "nominal truck velocity as prior (1-sigma, m/s); <= 0: none")
+            .field("velocity_boost_1_s", &P::velocity_boost_1_s,
+                   "acceleration feed-forward gain, 1/s, >= 0")
+            .field("center_sigma_px", &P::center_sigma_px, "close-range centre noise, px, > 0")
+            .done();
+    AddValidity(c);
+  }
   {
     using P = ScenarioParams;
     auto c = StructBinder<P>(m, "ScenarioParams",
@@ -550,6 +579,9 @@ void BindSim(py::module_& m) {
                  .field("camera", &P::camera, "CameraSimParams")
                  .field("deck", &P::deck, "synth.DeckPatternSpec")
                  .field("pipeline", &P::pipeline, "PipelineParams")
+                 .field("controller", &P::controller,
+                        "Controller (PAPER by default; OURS = deckbench sim --controller ours)")
+                 .field("ours", &P::ours, "OursPipelineParams (with controller OURS)")
                  .field("physics_dt_s", &P::physics_dt_s, "integration step, s, (0, 0.01]")
                  .field("max_time_s", &P::max_time_s, "run time-out, s, > 0")
                  .field("randomize", &P::randomize, "randomise the ranges from the seed")

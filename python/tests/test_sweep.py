@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from conftest import (SMALL_ARGS, SMALL_FIXED, SMALL_GRID, SMALL_SEEDS, assert_eval_json_equal,
-                      scored_rows, small_spec)
+                      deckbench, scored_rows, small_spec)
 import deck
 from deck import cli, datasets, scale, sim, sweep
 from deck.cli._common import Exit
@@ -168,6 +168,35 @@ def test_table_identical_for_one_and_two_workers(small_sweep_reference, tmp_path
     assert row["outcome"] == direct.outcome.name and row["detail"] == direct.detail
     assert row["touchdown_error_m"] == direct.touchdown_error_m
     assert row["t_end_s"] == direct.t_end_s
+
+
+def test_controller_ours_equals_deckbench_sim_controller_ours(tmp_path):
+    """`--grid controller=ours,paper` flies both pipelines; the ours run is deckbench sim
+    --controller ours's run for the same seed (both start from ScenarioParams.for_speed)."""
+    seed = 3
+    out = tmp_path / "sweep"
+    assert cli.main(["sweep", "--grid", "controller=ours,paper", "--runs", "1", "--seed",
+                     str(seed), "--jobs", "1", "--out", str(out), "--no-plots",
+                     "--quiet"]) == Exit.OK
+    rows = {r["controller"]: r for r in sweep.read_table(out)}
+    assert set(rows) == {"OURS", "PAPER"}
+    assert rows["OURS"]["pipeline"] == "ours" and rows["PAPER"]["pipeline"] != "ours"
+    bench_json = tmp_path / "sim.json"
+    r = subprocess.run([deckbench(), "sim", "--controller", "ours", "--speed-kmh", "15",
+                        "--runs", "1", "--seed", str(seed), "--json", str(bench_json)],
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    theirs = json.loads(bench_json.read_text())["per_run"][0]
+    ours = rows["OURS"]
+    assert theirs["seed"] == ours["seed"] == seed
+    assert ours["outcome"].lower() == theirs["outcome"] and ours["detail"] == theirs["detail"]
+    for k in ("t_end_s", "frames", "frames_dropped", "frames_skipped", "touchdown_dx_m",
+              "touchdown_dy_m", "touchdown_error_m", "v_rel_vertical_m_s", "t_trigger_s"):
+        assert ours[k] == pytest.approx(theirs[k], rel=1e-12, abs=1e-12), k
+    # The Python parameters fly the same run directly too.
+    p = sim.ScenarioParams.for_speed(15.0)
+    p.controller = sim.Controller.OURS
+    assert sim.run_truck_pass(p, seed).touchdown_error_m == ours["touchdown_error_m"]
 
 
 def test_summary_per_cell(small_sweep_reference):

@@ -4,12 +4,14 @@ Seeded closed-loop truck-pass simulation: the real pipeline on rendered frames.
 from __future__ import annotations
 import collections.abc
 import deck._deck
+import deck._deck.estimate
+import deck._deck.guidance
 import deck._deck.mission
 import deck._deck.servo
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AttitudeSetpoint', 'CameraSimParams', 'GimbalAxes', 'GimbalMode', 'GimbalSimParams', 'KinematicParams', 'KinematicVehicle', 'LaserSimParams', 'MonteCarloSummary', 'Outcome', 'PipelineParams', 'QuadrotorParams', 'QuadrotorVehicle', 'Quantiles', 'RoadParams', 'RunResult', 'ScenarioParams', 'Trace', 'TruckEvent', 'TruckEventKind', 'TruckEventParams', 'TruckParams', 'Turbulence', 'UavParams', 'VehicleEnvironment', 'VehicleKind', 'VehicleModel', 'VehicleState', 'VelocityController', 'VelocityControllerParams', 'VelocitySetpoint', 'WindParams', 'make_vehicle', 'run_monte_carlo', 'run_truck_pass', 'run_truck_pass_traced', 'summarize']
+__all__: list[str] = ['AttitudeSetpoint', 'CameraSimParams', 'Controller', 'GimbalAxes', 'GimbalMode', 'GimbalSimParams', 'KinematicParams', 'KinematicVehicle', 'LaserSimParams', 'MonteCarloSummary', 'OursPipelineParams', 'Outcome', 'PipelineParams', 'QuadrotorParams', 'QuadrotorVehicle', 'Quantiles', 'RoadParams', 'RunResult', 'ScenarioParams', 'Trace', 'TruckEvent', 'TruckEventKind', 'TruckEventParams', 'TruckParams', 'Turbulence', 'UavParams', 'VehicleEnvironment', 'VehicleKind', 'VehicleModel', 'VehicleState', 'VelocityController', 'VelocityControllerParams', 'VelocitySetpoint', 'WindParams', 'make_vehicle', 'run_monte_carlo', 'run_truck_pass', 'run_truck_pass_traced', 'summarize']
 class VehicleState:
     """
     True state of a vehicle: world frame x along the road, y right, z down; body FRD; q_w_body as (w, x, y, z).
@@ -1995,12 +1997,177 @@ class PipelineParams:
     @use_tracker.setter
     def use_tracker(self, arg0: bool) -> None:
         ...
+class Controller:
+    """
+    Which onboard pipeline a run flies.
+    
+    Members:
+    
+      PAPER : the paper's pipeline (PipelineParams; default)
+    
+      OURS : tracker -> deck motion estimator -> rendezvous guidance (OursPipelineParams)
+    """
+    OURS: typing.ClassVar[Controller]
+    PAPER: typing.ClassVar[Controller]
+    __members__: typing.ClassVar[dict[str, Controller]]
+    @typing.overload
+    def __eq__(self, other: Controller) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Controller) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class OursPipelineParams:
+    """
+    Our controller (deckbench sim --controller ours): estimator, rendezvous mission, lasers.
+    """
+    __hash__: typing.ClassVar[None] = None
+    _fields: typing.ClassVar[tuple] = ('tracker', 'own_tracker', 'estimator', 'mission', 'lasers', 'command_latency_s', 'legs_below_body_m', 'contact_range_margin_m', 'prior_velocity_sigma_m_s', 'velocity_boost_1_s', 'center_sigma_px')
+    def __copy__(self) -> OursPipelineParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> OursPipelineParams:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, tracker: deck._deck.DeckTrackerParams = ..., own_tracker: bool = ..., estimator: deck._deck.estimate.DeckEstimatorParams = ..., mission: deck._deck.guidance.RendezvousMissionParams = ..., lasers: deck._deck.mission.LaserParams = ..., command_latency_s: float = ..., legs_below_body_m: float = ..., contact_range_margin_m: float = ..., prior_velocity_sigma_m_s: float = ..., velocity_boost_1_s: float = ..., center_sigma_px: float = ...) -> None:
+        """
+        Fields by position (declaration order) or keyword; the others keep their documented defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def is_valid(self) -> bool:
+        """
+        True when every field is in range.
+        """
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (nested structs as dicts); `Type(**d)` rebuilds it.
+        """
+    def why_invalid(self) -> str:
+        """
+        Empty when valid, else the field and the rule it breaks.
+        """
+    @property
+    def center_sigma_px(self) -> float:
+        """
+        close-range centre noise, px, > 0
+        """
+    @center_sigma_px.setter
+    def center_sigma_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def command_latency_s(self) -> float:
+        """
+        latency the estimate is predicted over, s, >= 0
+        """
+    @command_latency_s.setter
+    def command_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_range_margin_m(self) -> float:
+        """
+        m, >= 0
+        """
+    @contact_range_margin_m.setter
+    def contact_range_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def estimator(self) -> deck._deck.estimate.DeckEstimatorParams:
+        """
+        estimate.DeckEstimatorParams (ring radius and lever arm overwritten)
+        """
+    @estimator.setter
+    def estimator(self, arg0: deck._deck.estimate.DeckEstimatorParams) -> None:
+        ...
+    @property
+    def lasers(self) -> deck._deck.mission.LaserParams:
+        """
+        mission.LaserParams
+        """
+    @lasers.setter
+    def lasers(self, arg0: deck._deck.mission.LaserParams) -> None:
+        ...
+    @property
+    def legs_below_body_m(self) -> float:
+        """
+        contact height, m, > 0
+        """
+    @legs_below_body_m.setter
+    def legs_below_body_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mission(self) -> deck._deck.guidance.RendezvousMissionParams:
+        """
+        guidance.RendezvousMissionParams
+        """
+    @mission.setter
+    def mission(self, arg0: deck._deck.guidance.RendezvousMissionParams) -> None:
+        ...
+    @property
+    def own_tracker(self) -> bool:
+        """
+        use `tracker`; else the paper pipeline's pipeline.tracker
+        """
+    @own_tracker.setter
+    def own_tracker(self, arg0: bool) -> None:
+        ...
+    @property
+    def prior_velocity_sigma_m_s(self) -> float:
+        """
+        nominal truck velocity as prior (1-sigma, m/s); <= 0: none
+        """
+    @prior_velocity_sigma_m_s.setter
+    def prior_velocity_sigma_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tracker(self) -> deck._deck.DeckTrackerParams:
+        """
+        DeckTrackerParams (used when own_tracker)
+        """
+    @tracker.setter
+    def tracker(self, arg0: deck._deck.DeckTrackerParams) -> None:
+        ...
+    @property
+    def velocity_boost_1_s(self) -> float:
+        """
+        acceleration feed-forward gain, 1/s, >= 0
+        """
+    @velocity_boost_1_s.setter
+    def velocity_boost_1_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ScenarioParams:
     """
     A truck-pass scenario. The plain constructor gives the C++ field defaults; ScenarioParams.default() the tuned set-up.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('road', 'truck', 'wind', 'vehicle', 'quadrotor', 'uav', 'gimbal', 'lasers', 'camera', 'deck', 'pipeline', 'physics_dt_s', 'max_time_s', 'randomize')
+    _fields: typing.ClassVar[tuple] = ('road', 'truck', 'wind', 'vehicle', 'quadrotor', 'uav', 'gimbal', 'lasers', 'camera', 'deck', 'pipeline', 'controller', 'ours', 'physics_dt_s', 'max_time_s', 'randomize')
     @staticmethod
     def default() -> ScenarioParams:
         """
@@ -2017,7 +2184,7 @@ class ScenarioParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, road: RoadParams = ..., truck: TruckParams = ..., wind: WindParams = ..., vehicle: VehicleKind = ..., quadrotor: QuadrotorParams = ..., uav: UavParams = ..., gimbal: GimbalSimParams = ..., lasers: LaserSimParams = ..., camera: CameraSimParams = ..., deck: deck._deck.synth.DeckPatternSpec = ..., pipeline: PipelineParams = ..., physics_dt_s: float = ..., max_time_s: float = ..., randomize: bool = ...) -> None:
+    def __init__(self, road: RoadParams = ..., truck: TruckParams = ..., wind: WindParams = ..., vehicle: VehicleKind = ..., quadrotor: QuadrotorParams = ..., uav: UavParams = ..., gimbal: GimbalSimParams = ..., lasers: LaserSimParams = ..., camera: CameraSimParams = ..., deck: deck._deck.synth.DeckPatternSpec = ..., pipeline: PipelineParams = ..., controller: Controller = ..., ours: OursPipelineParams = ..., physics_dt_s: float = ..., max_time_s: float = ..., randomize: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2046,6 +2213,14 @@ class ScenarioParams:
         """
     @camera.setter
     def camera(self, arg0: CameraSimParams) -> None:
+        ...
+    @property
+    def controller(self) -> Controller:
+        """
+        Controller (PAPER by default; OURS = deckbench sim --controller ours)
+        """
+    @controller.setter
+    def controller(self, arg0: Controller) -> None:
         ...
     @property
     def deck(self) -> deck._deck.synth.DeckPatternSpec:
@@ -2078,6 +2253,14 @@ class ScenarioParams:
         """
     @max_time_s.setter
     def max_time_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ours(self) -> OursPipelineParams:
+        """
+        OursPipelineParams (with controller OURS)
+        """
+    @ours.setter
+    def ours(self, arg0: OursPipelineParams) -> None:
         ...
     @property
     def physics_dt_s(self) -> float:
