@@ -95,6 +95,9 @@ class FrameRecord:
     pose: Any = None  #: DeckPose with a camera when found
     width: int = 0  #: frame size (0 when the frame could not be decoded)
     height: int = 0
+    #: FrameError of an image file or a video frame (deck.evaluation); None for a bag's frame,
+    #: whose `error` is a BagProblem kind
+    decode_error: Any = None
 
     @property
     def t_s(self) -> float:
@@ -311,7 +314,13 @@ class _Outcome:
     detected: bool
     failed: bool
     latency_ms: float
-    match: Tuple[bool, float, float, float, float]
+    match: Tuple[Any, ...]  #: MatchResult's field values in its field order (_match_values)
+
+
+def _match_values(m: Optional[MatchResult] = None) -> Tuple[Any, ...]:
+    """A MatchResult as plain values (its tolerances too: the outcome's reason names them)."""
+    m = m if m is not None else MatchResult()
+    return tuple(getattr(m, f) for f in MatchResult._fields)
 
 
 def _to_outcome(o: _Outcome) -> FrameOutcome:
@@ -322,9 +331,7 @@ def _to_outcome(o: _Outcome) -> FrameOutcome:
     f.detected = o.detected
     f.failed = o.failed
     f.latency_ms = o.latency_ms
-    m = MatchResult()
-    m.match, m.center_error_px, m.width_error_pct, m.height_error_pct, m.axis_error_pct = o.match
-    f.match = m
+    f.match = MatchResult(*o.match)
     return f
 
 
@@ -339,6 +346,9 @@ class EvalSequenceResult:
     problems: List[bags.BagProblem]
     unmatched_truth: int  #: truth rows naming no frame of the topic
     seconds: float = 0.0
+    #: False for a folder without ground_truth.txt: its frames count in the overall metrics
+    #: only, as in deckbench eval
+    annotated: bool = True
 
     def accumulator(self) -> MetricsAccumulator:
         acc = MetricsAccumulator()
@@ -386,14 +396,13 @@ def evaluate_bag(spec: EvalSpec) -> EvalSequenceResult:
         truths.append(t)
         failed = r.error not in ("",)
         kind = t.truth if t is not None else "none"
-        match = (False, 0.0, 0.0, 0.0, 0.0)
+        match = _match_values()
         border_cut = False
         if t is not None and t.truth == "positive" and t.ellipse is not None:
             if r.width > 0:
                 border_cut = not inside_image(from_annotation(t.ellipse), r.width, r.height)
             if r.found and r.ellipse is not None:
-                m = match_ellipses(r.ellipse, t.ellipse)
-                match = (m.match, m.center_error_px, m.width_error_pct, m.height_error_pct, m.axis_error_pct)
+                match = _match_values(match_ellipses(r.ellipse, t.ellipse))
         outcomes.append(_Outcome(kind, border_cut, r.found, failed, r.ms, match))
     unmatched = len(truth) - len(used)
     if unmatched:
@@ -405,11 +414,14 @@ def evaluate_bag(spec: EvalSpec) -> EvalSequenceResult:
 
 
 def merge_results(results: Sequence[EvalSequenceResult]) -> Tuple[Any, Dict[str, Any]]:
-    """(overall Metrics, {sequence name: Metrics}) of sequences evaluated apart."""
+    """(overall Metrics, {sequence name: Metrics}) of sequences evaluated apart: the frames'
+    outcomes counted together (never an average of per-sequence ratios); unannotated
+    sequences count in the overall metrics only, as in deckbench eval."""
     overall = MetricsAccumulator()
     per: Dict[str, Any] = {}
     for r in results:
         acc = r.accumulator()
-        per[r.name] = acc.compute()
+        if r.annotated:
+            per[r.name] = acc.compute()
         overall.merge(acc)
     return overall.compute(), per

@@ -151,6 +151,18 @@ void AddStructProtocol(py::handle cls, const std::vector<std::string>& names,
       py::is_method(cls), py::name("__eq__"), py::arg("other"));
   py::setattr(cls, "__eq__", eq);
   py::setattr(cls, "__hash__", py::none());
+
+  // Pickling (worker processes, Ray tasks): rebuilt by the constructor from the field values
+  // in declaration order (nested structs and enums pickle the same way).
+  py::cpp_function reduce(
+      [](py::handle self) {
+        py::tuple fields = self.attr("_fields");
+        py::tuple values(fields.size());
+        for (size_t i = 0; i < fields.size(); ++i) values[i] = self.attr(fields[i]);
+        return py::make_tuple(py::type::of(self), values);
+      },
+      py::is_method(cls), py::name("__reduce__"));
+  py::setattr(cls, "__reduce__", reduce);
 }
 
 // Applies positional and keyword field values to a freshly built struct object `o`.

@@ -15,8 +15,9 @@ from ._common import CliError, Exit
 MAX_PRINTED = 20
 
 
-def add_bag_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("bag", help="ROS 1 .bag, ROS 2 .db3 / .mcap file or rosbag2 folder")
+def add_bag_options(p: argparse.ArgumentParser, positional: bool = True) -> None:
+    if positional:
+        p.add_argument("bag", help="ROS 1 .bag, ROS 2 .db3 / .mcap file or rosbag2 folder")
     p.add_argument("--topic", help="image topic (default: the bag's only image topic)")
     p.add_argument("--track", action="store_true",
                    help="track the deck over the frames in order (header stamps as time)")
@@ -67,7 +68,7 @@ def run_options(args: argparse.Namespace, topic: str):
 class Progress:
     """tqdm when installed and standard error is a terminal; else nothing."""
 
-    def __init__(self, label: str, total: int, quiet: bool):
+    def __init__(self, label: str, total: int, quiet: bool, unit: str = "frame"):
         self.bar = None
         if quiet or not sys.stderr.isatty():
             return
@@ -75,7 +76,7 @@ class Progress:
             from tqdm import tqdm
         except ImportError:
             return
-        self.bar = tqdm(total=total, desc=label, unit="frame", file=sys.stderr, leave=False)
+        self.bar = tqdm(total=total, desc=label, unit=unit, file=sys.stderr, leave=False)
         self.done = 0
 
     def __call__(self, n: int) -> None:

@@ -42,7 +42,16 @@ def frame_error(kind: str) -> FrameError:
     return _ERROR_OF_KIND.get(kind, FrameError.UNREADABLE)
 
 
+def _error(rec: Any) -> FrameError:
+    """The `error` value of a frame: its decode error (a file or a video frame), else the one
+    of its bag problem kind."""
+    de = getattr(rec, "decode_error", None)
+    return de if de is not None else frame_error(rec.error)
+
+
 def _message(rec: Any) -> str:
+    if getattr(rec, "decode_error", None) is not None:  # a file or a video frame: as deckbench
+        return rec.error_message
     if not rec.error:
         return rec.error_message
     # The bag's kind first when deckbench has no name for it (e.g. "camera_size: frame is ...").
@@ -74,7 +83,7 @@ def sequence_name(bag: str, topic: str) -> str:
 
 def run_record(rec: Any, sequence: str) -> RunRecord:
     """A bag frame (deck.bagrun.FrameRecord) as the record `deckbench run` writes."""
-    r = RunRecord(file=rec.file, found=rec.found, ms=rec.ms, error=frame_error(rec.error),
+    r = RunRecord(file=rec.file, found=rec.found, ms=rec.ms, error=_error(rec),
                   sequence=sequence, frame=rec.index, t_s=rec.t_s,
                   track_status=rec.track_status, error_message=_message(rec))
     if rec.found and rec.ellipse is not None:
@@ -129,7 +138,7 @@ def eval_records(res: Any) -> List[EvalRecord]:
         e = EvalRecord(sequence=res.name, file=rec.file, truth=_TRUTH[o.truth],
                        border_cut=o.border_cut, found=rec.found, outcome=classify(fo),
                        ms=rec.ms, track_status=rec.track_status, reason=explain_outcome(fo),
-                       error=frame_error(rec.error), error_message=_message(rec))
+                       error=_error(rec), error_message=_message(rec))
         if rec.found and rec.ellipse is not None:
             e.ellipse = rec.ellipse
             e.confidence = rec.confidence
