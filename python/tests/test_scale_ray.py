@@ -8,8 +8,8 @@ import math
 
 import pytest
 
-from conftest import (SMALL_ARGS, assert_eval_json_equal, require_module, scored_rows,
-                      small_spec)
+from conftest import (SMALL_ARGS, assert_eval_json_equal, assert_eval_matches_deckbench,
+                      require_module, scored_eval, scored_rows, small_spec)
 import deck
 from deck import cli, datasets, scale, sweep
 from deck.cli._common import Exit
@@ -57,3 +57,17 @@ def test_ray_evaluation_per_sequence_equals_deckbench_eval(dataset_dir, deckbenc
     per_seq = scale.map_items(datasets.evaluate_sequence_dir, dirs, scale.Backend.ray("auto"))
     assert [r.dir for r in per_seq] == dirs
     assert_eval_json_equal(datasets.merge_evaluations(per_seq), deckbench_eval_json)
+
+
+def test_cli_eval_on_ray_equals_local_processes(eval_corpus, eval_local_doc, tmp_path):
+    """`deck eval --ray` over folders, a video and a bag: one Ray task per sequence, the same
+    merged JSON (every frame too) as the local processes, and deckbench eval's metrics."""
+    import json
+
+    out = tmp_path / "ray.json"
+    assert cli.main(["eval", *eval_corpus["args"], "--ray", "auto", "--json", str(out),
+                     "--quiet"]) == Exit.OK
+    doc = json.loads(out.read_text())
+    assert doc["backend"] == "ray (auto)"
+    assert scored_eval(doc) == scored_eval(eval_local_doc)
+    assert_eval_matches_deckbench(doc, eval_corpus)
