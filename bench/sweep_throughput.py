@@ -9,7 +9,23 @@ run time, which counts scheduling, transfer, worker start-up and idle workers at
 for Ray, the worker time per empty task (its scheduling cost alone) and the time ray.init took
 (kept out of the throughput).
 
-    nice .venv/bin/python bench/sweep_throughput.py --runs 20 --json bench/results/sweep_throughput_xeon-2vcpu-shared.json
+Ray's overhead per run, the issue's bar (at most 10% of a run's cost), is defined from the
+elapsed times of this one invocation, with N the runs of each backend and W = 2 the workers:
+
+    ray_overhead_per_run_s = W x (T_ray - T_2proc) / N      (worker time Ray adds to a run
+                                                            over 2 local processes)
+    run_cost_s             = T_1 / N                        (one worker, in process: a run's
+                                                            cost with no backend at all)
+    ray_overhead_fraction  = ray_overhead_per_run_s / run_cost_s      (bar: <= 0.10)
+
+T_ray excludes ray.init (reported apart as the time to start Ray); T_2proc includes starting
+the process pool (the local backend's own start-up). The same quantity for the local
+processes against one worker, W x T_2proc / N - T_1 / N, is reported as
+local_overhead_per_run_s.
+
+Quiet rerun on the quadrotor default (ScenarioParams.for_speed, as deck sweep's default base):
+
+    nice .venv/bin/python bench/sweep_throughput.py --runs 30 --json bench/results/sweep_throughput_xeon-2vcpu_quiet.json
 
 Needs deck installed (scripts/python_tests.sh does it) and ray for the third line.
 """
@@ -26,8 +42,9 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any, Dict, List
 
-from deck import scale, sweep
+from deck import scale, sim, sweep
 
 
 def tiny_task_cost(backend: scale.Backend, n: int) -> float:
@@ -44,9 +61,39 @@ def tiny_task_cost(backend: scale.Backend, n: int) -> float:
     return (time.perf_counter() - t0) * backend.jobs / n
 
 
+def bar_figures(results: List[Dict[str, Any]]) -> Dict[str, Any]:
+    """The issue's figures from one invocation's backends (1 worker, 2 processes[, Ray]): see
+    the module docstring for the definitions."""
+    one, procs = results[0], results[1]
+    n, w = one["new_runs"], procs["workers"]
+    cost = one["elapsed_s"] / n
+    out: Dict[str, Any] = {
+        "definition": "ray_overhead_per_run_s = W x (T_ray - T_2proc) / N; run_cost_s = T_1 / N; "
+                      "ray_overhead_fraction = ray_overhead_per_run_s / run_cost_s (bar <= 0.10); "
+                      "T_ray without ray.init",
+        "runs": n, "workers": w, "run_cost_s": cost,
+        "local_overhead_per_run_s": w * procs["elapsed_s"] / n - cost,
+    }
+    lines = [f"run cost (1 worker, in process): T_1 / N = {cost:.3f} s; 2 local processes add "
+             f"{1000 * out['local_overhead_per_run_s']:.0f} ms of worker time per run"]
+    if len(results) > 2:
+        ray = results[2]
+        over = w * (ray["elapsed_s"] - procs["elapsed_s"]) / n
+        out.update(ray_overhead_per_run_s=over, ray_overhead_fraction=over / cost,
+                   ray_overhead_bar_met=over / cost <= 0.10, ray_init_s=ray["ray_init_s"],
+                   ray_tiny_task_s=ray.get("tiny_task_s"))
+        lines.append(f"Ray's overhead per run: W x (T_ray - T_2proc) / N = {w} x "
+                     f"({ray['elapsed_s']:.1f} - {procs['elapsed_s']:.1f}) s / {n} = "
+                     f"{1000 * over:.0f} ms, {100 * over / cost:.1f}% of a run's cost (bar 10%: "
+                     f"{'met' if over / cost <= 0.10 else 'NOT met'}); Ray started in "
+                     f"{ray['ray_init_s']:.1f} s")
+    out["lines"] = lines
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--runs", type=int, default=20, help="seeds per cell (2 cells)")
+    ap.add_argument("--runs", type=int, default=30, help="seeds per cell (2 cells)")
     ap.add_argument("--speeds", default="15,30", help="truck.speed_kmh values")
     ap.add_argument("--json", help="write the figures here")
     ap.add_argument("--no-ray", action="store_true")
@@ -89,6 +136,9 @@ def main() -> int:
         shutil.rmtree(tmp, ignore_errors=True)
     same = all(tb == tables[0] for tb in tables)
     print("tables identical across backends:", same)
+    bars = bar_figures(results)
+    for line in bars.pop("lines"):
+        print(line)
     load1 = os.getloadavg()
     print(f"load average before {load0[0]:.1f}, after {load1[0]:.1f} (2 cores: above ~2 means "
           "other work shared the machine)")
@@ -96,7 +146,8 @@ def main() -> int:
         Path(args.json).write_text(json.dumps({
             "machine": platform.node(), "cpus": os.cpu_count(), "python": sys.version.split()[0],
             "load_before": load0, "load_after": load1, "grid": spec.to_json(),
-            "tables_identical": same, "backends": results}, indent=2) + "\n")
+            "vehicle": sim.ScenarioParams.for_speed(speeds[0]).vehicle.name.lower(),
+            "tables_identical": same, "backends": results, "bars": bars}, indent=2) + "\n")
     return 0 if same else 1
 
 
