@@ -29,6 +29,7 @@ truck-pass simulation), :mod:`deck.datasets` (dataset location and evaluation he
 :mod:`deck.results` (the run/eval results files, the same columns and keys as deckbench's),
 :mod:`deck.bags` (ROS 1 / ROS 2 bags and MCAP through the optional ``rosbags``: image topics
 in, results out), :mod:`deck.bagrun` (detection and evaluation over a bag topic),
+:mod:`deck.evaluation` (``deck eval``'s tasks: one per folder, video or bag sequence),
 :mod:`deck.sweep` (grids of closed-loop runs, the ``deck sweep`` command) and :mod:`deck.scale`
 (local processes or Ray); import the last two explicitly.
 
@@ -139,6 +140,6 @@ from ._deck import (  # noqa: F401
     to_gray,
     visible_fraction,
 )
-from . import bagrun, bags, datasets, estimate, guidance, mission, results, servo, sim, synth  # noqa: E402,F401
+from . import bagrun, bags, datasets, estimate, evaluation, guidance, mission, results, servo, sim, synth  # noqa: E402,F401,E501
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

@@ -90,6 +90,8 @@ def run(args: argparse.Namespace) -> int:
             lambda b: bc.run_options(args, bc.pick_topic(b, args.topic)))
     except FileNotFoundError as e:
         raise CliError(f"{e.strerror or e}", Exit.INPUT) from None
+    except OSError as e:  # a folder that cannot be listed
+        raise CliError(str(e), Exit.INPUT) from None
     except ValueError as e:
         raise CliError(str(e), Exit.INPUT if "--truth" not in str(e) else Exit.USAGE) from None
     for msg in listed:
