@@ -154,6 +154,48 @@ TEST_F(ImageIo, ErrorsCarryTheirKind) {
   EXPECT_FALSE(HasPixels(FrameError::kUnsupported));
 }
 
+// PNG, BMP, TIFF and PNM reach OpenCV's decoders; anything else is refused before OpenCV
+// tries its other decoders (GDCM's DICOM reader aborted the process on the fuzz finding in
+// fuzz/regressions/image, bytes with "DICM" near offset 128).
+TEST_F(ImageIo, OnlyKnownFormatsReachOpenCvAndOthersAreRefusedByName) {
+  const cv::Mat img = test::SynthFrames(1, 7)[0];
+  for (const char* ext : {".png", ".bmp", ".tiff", ".pgm"}) {
+    std::vector<uchar> buf;
+    ASSERT_TRUE(cv::imencode(ext, img, buf)) << ext;
+    cv::Mat gray;
+    DecodeReport r;
+    ASSERT_TRUE(DecodeGray(buf.data(), buf.size(), std::string("frame") + ext, &gray, &r).ok())
+        << ext << ": " << r.message;
+    EXPECT_EQ(cv::norm(gray, img, cv::NORM_INF), 0.0) << ext;
+  }
+  std::string dicom(128, '\0');
+  dicom += "DICM";
+  dicom += std::string(64, '\x0b');
+  std::string finding = "\xff\x10\xc4\xb5\xff\xd8";
+  finding += std::string(119, '\x0b') + "DICM";
+  for (const std::string& bytes : {dicom, finding}) {
+    cv::Mat gray;
+    DecodeReport r;
+    const Status s = DecodeGray(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
+                                "scan.dcm", &gray, &r);
+    EXPECT_FALSE(s.ok());
+    EXPECT_EQ(r.error, FrameError::kUnreadable);
+    EXPECT_TRUE(Contains(s.message(), "scan.dcm: not a readable image (not a JPEG, PNG, BMP"))
+        << s.message();
+  }
+  // A PNG signature followed by DICOM's marker goes to the PNG decoder, which fails cleanly.
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", img, png));
+  ASSERT_GT(png.size(), 140u);
+  std::copy_n("DICM", 4, png.begin() + 128);
+  cv::Mat gray;
+  DecodeReport r;
+  const Status s = DecodeGray(png.data(), png.size(), "forged.png", &gray, &r);
+  if (!s.ok()) {
+    EXPECT_TRUE(Contains(s.message(), "forged.png")) << s.message();
+  }
+}
+
 // A JPEG header claiming a frame beyond kMaxImageSide is refused before any pixel buffer.
 TEST_F(ImageIo, JpegLargerThanTheLimitIsRefusedFromItsHeader) {
   std::string bytes = JpegBytes();

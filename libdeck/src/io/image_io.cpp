@@ -70,6 +70,23 @@ Status Fail(DecodeReport* report, FrameError e, const std::string& message) {
 
 std::string Warnings(int n) { return std::to_string(n) + (n == 1 ? " warning" : " warnings"); }
 
+bool StartsWith(const std::uint8_t* data, std::size_t size, const char* magic, std::size_t n) {
+  return size >= n && std::equal(data, data + n, reinterpret_cast<const std::uint8_t*>(magic));
+}
+
+// The formats handed to cv::imdecode: PNG, BMP, TIFF and PNM (P1-P6), told by the same
+// signatures OpenCV's own decoders check, all of which OpenCV tries before its other decoders.
+// Anything else is refused before OpenCV sees it: OpenCV would otherwise try every decoder it
+// was built with, and some (GDCM's DICOM reader on Debian) abort the process on forged bytes
+// instead of failing (fuzz/regressions/image).
+bool IsDecodableByOpenCv(const std::uint8_t* d, std::size_t size) {
+  if (StartsWith(d, size, "\x89PNG\r\n\x1a\n", 8)) return true;
+  if (StartsWith(d, size, "BM", 2)) return true;
+  if (StartsWith(d, size, "II\x2a\x00", 4) || StartsWith(d, size, "MM\x00\x2a", 4)) return true;
+  return size >= 3 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6' &&
+         std::isspace(static_cast<unsigned char>(d[2]));
+}
+
 }  // namespace
 
 Status DecodeGray(const std::uint8_t* data, std::size_t size, const std::string& what,
@@ -93,6 +110,9 @@ Status DecodeGray(const std::uint8_t* data, std::size_t size, const std::string&
     }
   }
   if (decoded.empty()) {  // not a JPEG, or one libjpeg leaves to OpenCV (CMYK)
+    if (!io_internal::LooksLikeJpeg(data, size) && !IsDecodableByOpenCv(data, size))
+      return Fail(report, FrameError::kUnreadable,
+                  what + ": not a readable image (not a JPEG, PNG, BMP, TIFF or PNM file)");
     try {
       const cv::Mat bytes(1, static_cast<int>(size), CV_8UC1, const_cast<std::uint8_t*>(data));
       decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);

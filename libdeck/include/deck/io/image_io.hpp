@@ -10,7 +10,9 @@
 /// deck's own, so that its warnings ("Corrupt JPEG data: ...", "Premature end of JPEG file")
 /// are counted and reported with the file's name instead of being printed anonymously on
 /// stderr; the pixels are those OpenCV's JPEG decoder gives (same library, same settings).
-/// Other formats go through `cv::imdecode`. Videos are read with FFmpeg (libavformat,
+/// PNG, BMP, TIFF and PNM go through `cv::imdecode`; any other content is refused as
+/// unreadable before OpenCV sees it (some of OpenCV's optional decoders abort on forged
+/// bytes). Videos are read with FFmpeg (libavformat,
 /// libavcodec, libswscale) directly: every frame is converted at its own decoded size, and a
 /// stream whose frames do not have the size its header declares is refused (OpenCV 4.6's
 /// FFmpeg capture sizes its output from the header but its buffer from the decoder, and reads
