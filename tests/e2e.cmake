@@ -5,7 +5,7 @@ if(TARGET deckbench)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/eval_regression.sh $<TARGET_FILE:deckbench>
                    ${DECK_MIN_F1_REAL} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
   set_tests_properties(deckbench_eval_real_regression PROPERTIES
-    ENVIRONMENT "DECK_DATASET_DIR=${DECK_DATASET_DIR}" SKIP_RETURN_CODE 77 LABELS "e2e;data")
+    ENVIRONMENT "DECK_DEFAULT_DATASET_DIR=${DECK_DATASET_DIR}" SKIP_RETURN_CODE 77 LABELS "e2e;data")
   add_test(NAME deckbench_cli
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/deckbench_cli.sh $<TARGET_FILE:deckbench>
                    ${CMAKE_CURRENT_BINARY_DIR}/e2e/cli)

@@ -202,7 +202,7 @@ PY
 # Sim: the touchdown vertical speed in the summary, units in the trace's columns, s and s* in
 # the onboard video.
 expect_rc 0 "$deckbench" sim --runs 1 --seed 1 --trace trace.csv --video sim.avi --frames-dir simfr --plot-opencv --plot sim.png
-grep -Eq "touchdown v_rel med horiz [0-9.]+ vert [0-9.]+ m/s" out.txt || { cat out.txt; fail "sim summary without the touchdown vertical speed"; }
+grep -Eq "touchdown v_rel horiz med [0-9.]+ m/s, vert med [0-9.]+ p95 [0-9.]+ m/s" out.txt || { cat out.txt; fail "sim summary without the touchdown vertical speed"; }
 head -1 trace.csv | grep -q "^t_s,state,track,servo_ok,dx_m,dy_m,dz_m,vrx_m_s,vry_m_s,vrz_m_s,pitch_deg,cmd_vx_m_s" || fail "trace columns without units"
 python3 - <<'PY' || fail "sim video frames do not show s* beside s"
 import glob

@@ -3,7 +3,8 @@
 #   eval_regression.sh DECKBENCH MIN_F1 OUT_DIR
 set -u
 deckbench="$1" min_f1="$2" out="$3"
-data="${DECK_DATASET_DIR:-}"
+# DECK_DATASET_DIR at test time wins; else the path CMake resolved at configure time.
+data="${DECK_DATASET_DIR:-${DECK_DEFAULT_DATASET_DIR:-}}"
 if [ -z "$data" ] || [ ! -d "$data" ]; then
   if [ -n "${CI:-}" ]; then
     echo "FAIL: real frames not found at '${data}' (DECK_DATASET_DIR); required in CI"

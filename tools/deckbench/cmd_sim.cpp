@@ -168,14 +168,14 @@ nlohmann::json RunJson(const deck::sim::RunResult& r) {
 void PrintSummary(const char* label, const deck::sim::MonteCarloSummary& s) {
   std::printf(
       "%-22s runs %4d  landed %5.1f%%  time-to-land med %5.2f s p95 %5.2f s  "
-      "error med %5.3f m p95 %5.3f m  touchdown v_rel med horiz %4.2f vert %4.2f m/s  "
-      "det %5.1f%%\n",
+      "error med %5.3f m p95 %5.3f m  det %5.1f%%\n",
       label, s.runs, 100.0 * s.landed_rate, s.time_to_land_s.median, s.time_to_land_s.p95,
-      s.touchdown_error_m.median, s.touchdown_error_m.p95, s.v_rel_horizontal_m_s.median,
-      s.v_rel_vertical_m_s.median, 100.0 * s.detection_rate.median);
-  std::printf("%26s on deck %5.1f%% (hard %d)  contact v_z med %4.2f p95 %4.2f m/s\n", "",
-              100.0 * s.on_deck_rate, s.hard, s.contact_v_vertical_m_s.median,
-              s.contact_v_vertical_m_s.p95);
+      s.touchdown_error_m.median, s.touchdown_error_m.p95, 100.0 * s.detection_rate.median);
+  std::printf(
+      "%26s on deck %5.1f%% (hard %d)  touchdown v_rel horiz med %4.2f m/s, "
+      "vert med %4.2f p95 %4.2f m/s\n",
+      "", 100.0 * s.on_deck_rate, s.hard, s.v_rel_horizontal_m_s.median,
+      s.contact_v_vertical_m_s.median, s.contact_v_vertical_m_s.p95);
   for (const auto& kv : s.by_detail)
     std::printf("%26s %-28s %d\n", "", kv.first.c_str(), kv.second);
 }
