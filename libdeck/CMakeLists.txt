@@ -187,6 +187,7 @@ if(DECK_WITH_MAVLINK)
   deck_add_library(sim_mavlink
     SOURCES
       src/sim/mavlink_loop.cpp
+      src/sim/remote_companion.cpp
     PUBLIC_DEPS deck::sim
     PRIVATE_DEPS deck::flight deck::autopilot_emulator
   )

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -127,6 +128,146 @@ struct Latency {
   }
 };
 
+// Counts the MAVLink datagrams that left (lockstep: the simulator waits for exactly these).
+class CountingLink final : public deck::flight::ByteSink {
+ public:
+  explicit CountingLink(deck::flight::MavlinkLink* link) : link_(link) {}
+  void Write(const std::uint8_t* data, std::size_t size) noexcept override {
+    const std::uint64_t errors = link_->send_errors();
+    link_->Write(data, size);
+    if (link_->send_errors() == errors) ++sent_;
+  }
+  std::uint64_t sent() const { return sent_; }
+
+ private:
+  deck::flight::MavlinkLink* link_;
+  std::uint64_t sent_ = 0;
+};
+
+// Counts the frames the controller ran on (the companion skips it without telemetry or in hold).
+class CountingController final : public deck::flight::Controller {
+ public:
+  explicit CountingController(deck::flight::PaperController* c) : c_(c) {}
+  void OnLasers(const deck::LaserReading& r) noexcept override { c_->OnLasers(r); }
+  deck::flight::ControllerOutput OnFrame(const deck::flight::OnboardInputs& in) noexcept override {
+    ++frames_;
+    return c_->OnFrame(in);
+  }
+  void Reset() noexcept override { c_->Reset(); }
+  const char* name() const noexcept override { return c_->name(); }
+  std::uint64_t frames() const { return frames_; }
+
+ private:
+  deck::flight::PaperController* c_;
+  std::uint64_t frames_ = 0;
+};
+
+// A fault to inject in lockstep (tests of the simulator's side): after `step` messages, stop
+// answering (stall) or exit (crash).
+struct LockstepFault {
+  std::string kind;  // "", "stall", "exit"
+  long step = -1;
+};
+
+std::uint64_t RxErrors(const deck::flight::MavlinkRxCounters& rx) {
+  return rx.bad_crc + rx.unknown_msgid + rx.invalid_fields + rx.seq_gaps + rx.mavlink1;
+}
+
+// Lockstep with the simulator (deckbench sim --mavlink-udp; the protocol is in
+// deck/flight/transport.hpp): the frame stream carries the simulator's clock, frames and ticks;
+// MAVLink crosses the UDP link. Returns the exit code.
+int RunLockstep(deck::flight::Companion* companion, CountingController* counting,
+                const deck::flight::PaperController* paper, deck::flight::MavlinkLink* link,
+                const CountingLink* sent, deck::flight::FrameStreamClient* client, double timeout_s,
+                const LockstepFault& fault, bool verbose) {
+  const int timeout_ms = static_cast<int>(timeout_s * 1e3);
+  // The hello: one byte that no MAVLink parser takes for a start byte, so that the simulator
+  // learns this link's address.
+  const std::uint8_t hello = 0;
+  link->Write(&hello, 1);
+  std::vector<std::uint8_t> rx(65536);
+  std::uint64_t received = 0;
+  std::int64_t now = 0;
+  for (long step = 0;; ++step) {
+    deck::flight::StreamFrame f;
+    bool have = client->Poll(&f);
+    while (!have && client->connected()) {
+      pollfd pfd{client->fd(), POLLIN, 0};
+      if (::poll(&pfd, 1, timeout_ms) == 0) {
+        std::fprintf(stderr, "deck_companion: lockstep: no message from the simulator for %.1f s\n",
+                     timeout_s);
+        return kInput;
+      }
+      have = client->Poll(&f);
+    }
+    if (!have) {  // the simulator closed the stream: the run is over
+      if (verbose) std::fprintf(stderr, "deck_companion: lockstep: %s\n", client->error().c_str());
+      return kOk;
+    }
+    const deck::flight::FrameHeader& h = f.header;
+    if (!(h.flags & deck::flight::FrameHeader::kFlagLockstep)) {
+      std::fprintf(stderr, "deck_companion: lockstep: the stream is not in lockstep\n");
+      return kInput;
+    }
+    if (fault.step >= 0 && step >= fault.step) {
+      if (fault.kind == "exit") {
+        std::fprintf(stderr, "deck_companion: lockstep: injected exit at step %ld\n", step);
+        std::_Exit(kInput);
+      }
+      while (!g_stop) ::poll(nullptr, 0, 100);  // stall: never answer
+      return kInput;
+    }
+    const bool tick = (h.flags & deck::flight::FrameHeader::kFlagTick) != 0;
+    if (tick) now = h.now_ns;
+    // Everything the simulator sent before this message, stamped with the step's time.
+    while (received < h.mavlink_sent) {
+      const std::size_t n = link->Read(rx.data(), rx.size());
+      if (n > 0) {
+        companion->OnMavlinkBytes(rx.data(), n, now);
+        ++received;
+        continue;
+      }
+      pollfd pfd{link->fd(), POLLIN, 0};
+      if (::poll(&pfd, 1, timeout_ms) == 0) {
+        std::fprintf(stderr,
+                     "deck_companion: lockstep: %llu of %llu MAVLink datagrams after %.1f s\n",
+                     static_cast<unsigned long long>(received),
+                     static_cast<unsigned long long>(h.mavlink_sent), timeout_s);
+        return kInput;
+      }
+    }
+    deck::flight::FrameRelease rel;
+    rel.seq = h.seq;
+    if (tick) {
+      if (h.exposure_ns >= 0) companion->FinishFrame(h.exposure_ns);
+      rel.mavlink_sent_at_finish = sent->sent();
+      companion->Tick(now);
+      rel.done_ns = now;
+    } else {
+      const std::uint64_t before = counting->frames();
+      companion->OnFrame(f.view, h.exposure_ns, h.now_ns);
+      rel.mavlink_sent_at_finish = sent->sent();
+      rel.done_ns = h.now_ns;
+      if (counting->frames() != before) {
+        const deck::sim::PipelineStatus& st = paper->last_pipeline_output().status;
+        rel.ran = 1;
+        rel.mission_state = static_cast<std::uint8_t>(st.state);
+        rel.abort_reason = static_cast<std::uint8_t>(st.abort_reason);
+        rel.trigger = static_cast<std::uint8_t>(st.trigger);
+        rel.t_trigger_s = st.t_trigger_s;
+        rel.deck_detected = st.deck_detected ? 1 : 0;
+      }
+    }
+    rel.mavlink_sent = sent->sent();
+    const deck::flight::CompanionCounters& c = companion->counters();
+    rel.setpoints_tx = c.setpoints_tx;
+    rel.companion_state = static_cast<std::uint8_t>(companion->state());
+    rel.hold_reason = static_cast<std::uint8_t>(companion->hold_reason());
+    rel.rx_errors = RxErrors(c.rx);
+    client->Release(rel);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,9 +280,12 @@ int main(int argc, char** argv) {
   std::vector<double> intrinsics;
   double fps = 30.0, duration_s = 0.0, target_kmh = 15.0, target_course_deg = 0.0,
          deck_radius = 0.525, frame_budget_ms = 50.0, camera_timeout_ms = 250.0,
-         telemetry_timeout_ms = 300.0, max_h = 8.5, max_v = 2.0;
+         telemetry_timeout_ms = 300.0, max_h = 8.5, max_v = 2.0, max_yaw_deg_s = -1.0;
   int width = 640, height = 360;
-  bool verbose = false;
+  bool verbose = false, lockstep = false;
+  double engage_after_s = -1.0, lockstep_timeout_s = 10.0;
+  std::vector<double> camera_offset;
+  LockstepFault fault;
   app.add_option("--autopilot", autopilot,
                  "px4 or ardupilot (sets LANDING_TARGET semantics, modes)")
       ->required()
@@ -198,6 +342,27 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-vertical", max_v, "limit of every vertical set-point, m/s")
       ->capture_default_str();
+  app.add_option("--engage-after", engage_after_s,
+                 "seconds of set-point streaming before the mode request (default 1)")
+      ->check(CLI::Range(0.0, 60.0));
+  app.add_option("--camera-offset", camera_offset,
+                 "camera centre in the body frame (FRD), x y z, m (default 0.10 0 0.10)")
+      ->expected(3);
+  app.add_flag("--lockstep", lockstep,
+               "run in lockstep with a simulator on the frame stream (tcp:// camera; the "
+               "simulator's clock, see docs/flight-stack.md)");
+  app.add_option("--lockstep-timeout", lockstep_timeout_s,
+                 "lockstep: give up when the simulator is silent this long, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
+  app.add_option("--lockstep-fault", fault.kind,
+                 "lockstep fault injection for tests: stall (stop answering) or exit")
+      ->check(CLI::IsMember({"stall", "exit"}));
+  app.add_option("--lockstep-fault-step", fault.step,
+                 "lockstep: inject the fault at this message (frame or tick), from 0");
+  app.add_option("--max-yaw-rate", max_yaw_deg_s,
+                 "limit of every yaw-rate set-point, deg/s (default 57.3)")
+      ->check(CLI::Range(1.0, 720.0));
   app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)");
   app.add_option("--json", json_path, "write the counters and latencies here on exit");
   app.add_flag("-v,--verbose", verbose, "print state changes");
@@ -233,6 +398,11 @@ int main(int argc, char** argv) {
   cp.telemetry_timeout_s = telemetry_timeout_ms * 1e-3;
   cp.limits.max_horizontal_m_s = max_h;
   cp.limits.max_vertical_m_s = max_v;
+  if (max_yaw_deg_s > 0) cp.limits.max_yaw_rate_rad_s = max_yaw_deg_s * M_PI / 180.0;
+  if (engage_after_s >= 0) cp.engage_after_s = engage_after_s;
+  if (camera_offset.size() == 3)
+    cp.t_body_cam_m = {camera_offset[0], camera_offset[1], camera_offset[2]};
+  if (!fault.kind.empty() && fault.step < 0) fault.step = 0;
   std::string why;
   if (!cp.IsValid(&why)) {
     std::fprintf(stderr, "deck_companion: %s\n", why.c_str());
@@ -242,6 +412,7 @@ int main(int argc, char** argv) {
   // the vehicle, legs 0.15 m below the body origin).
   deck::flight::PaperControllerParams pp = deck::flight::PaperControllerParams::Default();
   pp.ibvs.deck_radius_m = deck_radius;
+  pp.ibvs.t_body_cam_m = cp.t_body_cam_m;
   pp.ibvs.limits.max_horizontal_m_s = std::min(pp.ibvs.limits.max_horizontal_m_s, max_h);
   pp.mission.max_horizontal_m_s = std::min(pp.mission.max_horizontal_m_s, max_h);
   pp.mission.max_vertical_m_s = std::min(pp.mission.max_vertical_m_s, max_v);
@@ -259,6 +430,10 @@ int main(int argc, char** argv) {
     return kInput;
   }
   const bool stream = camera.rfind("tcp://", 0) == 0;
+  if (lockstep && !stream) {
+    std::fprintf(stderr, "deck_companion: --lockstep needs a tcp:// frame stream as --camera\n");
+    return kUsage;
+  }
   deck::flight::FrameStreamClient client;
   CvSource cv_source;
   s = stream ? client.Connect(camera, width, height) : cv_source.Open(camera, fps);
@@ -269,6 +444,20 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
+  if (lockstep) {
+    CountingLink sent(&link);
+    CountingController counting(ctl.get());
+    deck::flight::Companion companion(cp, &counting, &sent);
+    const int rc = RunLockstep(&companion, &counting, ctl.get(), &link, &sent, &client,
+                               lockstep_timeout_s, fault, verbose);
+    if (verbose)
+      std::fprintf(stderr, "deck_companion: lockstep: %s, hold %s, %llu frames, %llu set-points\n",
+                   deck::flight::ToString(companion.state()),
+                   deck::flight::ToString(companion.hold_reason()),
+                   static_cast<unsigned long long>(companion.counters().frames),
+                   static_cast<unsigned long long>(companion.counters().setpoints_tx));
+    return rc;
+  }
   deck::flight::Companion companion(cp, ctl.get(), &link);
   Latency frame_to_output, processing;
   std::vector<std::uint8_t> rx(4096);

@@ -68,6 +68,10 @@ struct SimOptions {
   bool mavlink = false, compare_mavlink = false;
   std::string mavlink_autopilot = "px4";
   double mavlink_latency_ms = 1.0;
+  // The companion as its own process on loopback UDP (deck_companion --lockstep).
+  bool mavlink_udp = false, companion_verbose = false;
+  std::string companion, companion_args;
+  double companion_timeout_s = 5.0;
   double max_landed_diff_pts = -1.0, max_error_median_diff_m = -1.0;
 };
 
@@ -194,9 +198,42 @@ deck::sim::MavlinkLoopParams MavlinkParams(const SimOptions& o) {
   deck::sim::MavlinkLoopParams m;
   m.ardupilot = o.mavlink_autopilot == "ardupilot";
   m.link_latency_s = 1e-3 * o.mavlink_latency_ms;
+  if (o.mavlink_udp) {
+    m.companion_executable = o.companion;
+    std::istringstream args(o.companion_args);
+    for (std::string a; args >> a;) m.companion_args.push_back(a);
+    m.companion_timeout_s = o.companion_timeout_s;
+    m.companion_verbose = o.companion_verbose;
+  }
   return m;
 }
 #endif
+
+// deck_companion next to this deckbench (the build tree and an install keep them together).
+std::string DefaultCompanion() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) return "deck_companion";
+  std::string self(buf, static_cast<size_t>(n));
+  const size_t slash = self.rfind('/');
+  return (slash == std::string::npos ? std::string(".") : self.substr(0, slash)) +
+         "/deck_companion";
+}
+
+// A companion process that failed (--mavlink-udp): the first failure, and how many runs.
+bool ReportCompanionErrors(const std::vector<deck::sim::RunResult>& results) {
+  int failed = 0;
+  std::string first;
+  for (const auto& r : results)
+    for (const auto& kv : r.pipeline_report.figures)
+      if (kv.first == "companion_error" && kv.second > 0) {
+        if (failed++ == 0) first = "seed " + std::to_string(r.seed) + ": " + r.pipeline_report.note;
+      }
+  if (failed == 0) return false;
+  std::fprintf(stderr, "deckbench sim: --mavlink-udp: %d of %zu runs failed; %s\n", failed,
+               results.size(), first.c_str());
+  return true;
+}
 
 // The link's figures over the runs of a --mavlink set (frame -> set-point at the vehicle).
 nlohmann::json MavlinkJson(const std::vector<deck::sim::RunResult>& results) {
@@ -747,7 +784,7 @@ int CompareControllers(const SimOptions& o, nlohmann::json* j, double* landed_ra
   return kExitOk;
 }
 
-int RunSim(const SimOptions& o) {
+int RunSim(SimOptions o) {
   if (o.runs < 1 || o.jobs < 1) {
     std::fprintf(stderr, "deckbench sim: --runs and --jobs must be >= 1\n");
     return kExitUsage;
@@ -800,6 +837,8 @@ int RunSim(const SimOptions& o) {
       return kExitOutput;
     }
   }
+  if (o.mavlink_udp && !o.compare_mavlink) o.mavlink = true;
+  if (o.mavlink_udp && o.companion.empty()) o.companion = DefaultCompanion();
   if (o.mavlink || o.compare_mavlink) {
 #ifdef DECK_HAVE_MAVLINK
     if (o.mavlink_autopilot != "px4" && o.mavlink_autopilot != "ardupilot") {
@@ -884,8 +923,10 @@ int RunSim(const SimOptions& o) {
     std::snprintf(label, sizeof(label), "sim %.0f km/h direct", o.speed_kmh);
     const auto sd = RunSet(p, o, label, &direct);
     PrintSummary(label, sd);
-    std::snprintf(label, sizeof(label), "sim %.0f km/h mavlink", o.speed_kmh);
+    std::snprintf(label, sizeof(label), "sim %.0f km/h mavlink%s", o.speed_kmh,
+                  o.mavlink_udp ? " udp" : "");
     const auto sm = RunSet(p, o, label, &link, /*mavlink=*/true);
+    if (ReportCompanionErrors(link)) return kExitInput;
     PrintSummary(label, sm);
     nlohmann::json jm = MavlinkJson(link);
     int same = 0;
@@ -941,8 +982,9 @@ int RunSim(const SimOptions& o) {
     char label[64];
     std::snprintf(label, sizeof(label), "sim %.0f km/h %s%s", o.speed_kmh,
                   o.controller == "ours" ? "ours" : o.features.c_str(),
-                  o.mavlink ? " mavlink" : "");
+                  o.mavlink ? (o.mavlink_udp ? " mavlink udp" : " mavlink") : "");
     const auto s = RunSet(p, o, label, &results, o.mavlink);
+    if (o.mavlink && ReportCompanionErrors(results)) return kExitInput;
     PrintSummary(label, s);
     j = SummaryJson(s);
     if (o.mavlink) j["mavlink"] = MavlinkJson(results);
@@ -970,7 +1012,9 @@ int RunSim(const SimOptions& o) {
   j["config"]["frame_drop_probability"] = p.camera.frame_drop_probability;
   if (o.mavlink || o.compare_mavlink) {
     j["config"]["mavlink"] = {{"autopilot", o.mavlink_autopilot},
-                              {"link_latency_ms", o.mavlink_latency_ms}};
+                              {"link_latency_ms", o.mavlink_latency_ms},
+                              {"transport", o.mavlink_udp ? "udp" : "in-process"}};
+    if (o.mavlink_udp) j["config"]["mavlink"]["companion"] = o.companion;
   }
   if (!o.plot.empty()) {
     // The plots a person studies come from matplotlib (`deck plot`, in the Python package);
@@ -1126,6 +1170,23 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                   "one-way delivery time of each MAVLink message, ms")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 499.0));
+  cmd->add_flag("--mavlink-udp", opt->mavlink_udp,
+                "--mavlink (or --compare-mavlink) with the companion as its own process: "
+                "deck_companion --lockstep per run, on loopback UDP for MAVLink and the frame "
+                "stream for camera frames and the clock, knowing no simulator truth "
+                "(docs/flight-stack.md)");
+  cmd->add_option("--companion", opt->companion,
+                  "--mavlink-udp: the deck_companion to run (default: next to deckbench)");
+  cmd->add_option("--companion-args", opt->companion_args,
+                  "--mavlink-udp: more arguments for deck_companion, space-separated (e.g. its "
+                  "--lockstep-fault options)");
+  cmd->add_option("--companion-timeout-s", opt->companion_timeout_s,
+                  "--mavlink-udp: a run fails (exit 2) when the companion does not answer "
+                  "for this long")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
+  cmd->add_flag("--companion-verbose", opt->companion_verbose,
+                "--mavlink-udp: show deck_companion's messages");
   cmd->add_option("--max-landed-diff-pts", opt->max_landed_diff_pts,
                   "--compare-mavlink: exit 4 when the landed or on-deck rates differ by more");
   cmd->add_option("--max-error-median-diff-m", opt->max_error_median_diff_m,

@@ -191,6 +191,14 @@ std::size_t MavlinkLink::Read(std::uint8_t* buffer, std::size_t capacity) noexce
   return static_cast<std::size_t>(n);
 }
 
+int MavlinkLink::local_port() const noexcept {
+  if (fd_ < 0 || kind_ == Kind::kSerial) return 0;
+  sockaddr_in addr{};
+  socklen_t len = sizeof(addr);
+  if (getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0) return 0;
+  return ntohs(addr.sin_port);
+}
+
 void MavlinkLink::Write(const std::uint8_t* data, std::size_t size) noexcept {
   if (fd_ < 0 || !have_peer_) {
     ++send_errors_;
@@ -239,25 +247,49 @@ bool FrameHeader::Decode(const std::uint8_t in[kSize]) noexcept {
   flags = Get<std::uint32_t>(in + 44);
   mavlink_sent = Get<std::uint64_t>(in + 48);
   now_ns = Get<std::int64_t>(in + 56);
+  const bool tick = (flags & kFlagTick) != 0;
   return format == 1 && width > 0 && height > 0 && width <= 16384 && height <= 16384 &&
          stride >= width && stride <= 65536 &&
-         static_cast<std::uint64_t>(payload) == static_cast<std::uint64_t>(stride) * height;
+         (tick
+              ? payload == 0
+              : static_cast<std::uint64_t>(payload) == static_cast<std::uint64_t>(stride) * height);
 }
 
 void FrameRelease::Encode(std::uint8_t out[kSize]) const noexcept {
   std::memset(out, 0, kSize);
   Put<std::uint32_t>(out + 0, kReleaseMagic);
-  Put<std::uint16_t>(out + 4, 1);
+  Put<std::uint16_t>(out + 4, 2);
   Put<std::uint64_t>(out + 8, seq);
   Put<std::uint64_t>(out + 16, mavlink_sent);
   Put<std::int64_t>(out + 24, done_ns);
+  Put<std::uint64_t>(out + 32, mavlink_sent_at_finish);
+  Put<std::uint64_t>(out + 40, setpoints_tx);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &t_trigger_s, sizeof(bits));
+  Put<std::uint64_t>(out + 48, bits);
+  const std::uint8_t b[7] = {mission_state, abort_reason,    trigger,    deck_detected,
+                             ran,           companion_state, hold_reason};
+  std::memcpy(out + 56, b, sizeof(b));
+  Put<std::uint64_t>(out + 64, rx_errors);
 }
 
 bool FrameRelease::Decode(const std::uint8_t in[kSize]) noexcept {
-  if (Get<std::uint32_t>(in) != kReleaseMagic || Get<std::uint16_t>(in + 4) != 1) return false;
+  if (Get<std::uint32_t>(in) != kReleaseMagic || Get<std::uint16_t>(in + 4) != 2) return false;
   seq = Get<std::uint64_t>(in + 8);
   mavlink_sent = Get<std::uint64_t>(in + 16);
   done_ns = Get<std::int64_t>(in + 24);
+  mavlink_sent_at_finish = Get<std::uint64_t>(in + 32);
+  setpoints_tx = Get<std::uint64_t>(in + 40);
+  const std::uint64_t bits = Get<std::uint64_t>(in + 48);
+  std::memcpy(&t_trigger_s, &bits, sizeof(bits));
+  mission_state = in[56];
+  abort_reason = in[57];
+  trigger = in[58];
+  deck_detected = in[59];
+  ran = in[60];
+  companion_state = in[61];
+  hold_reason = in[62];
+  rx_errors = Get<std::uint64_t>(in + 64);
   return true;
 }
 
@@ -324,7 +356,7 @@ bool FrameStreamClient::Poll(StreamFrame* frame) noexcept {
         break;
       }
       header_ok_ = true;
-      continue;
+      if (pending_.payload > 0) continue;  // a tick has no pixels: complete now
     }
     // A complete frame: keep only the newest.
     if (got) {
@@ -347,10 +379,17 @@ bool FrameStreamClient::Poll(StreamFrame* frame) noexcept {
 
 void FrameStreamClient::Release(std::uint64_t seq, std::uint64_t mavlink_sent,
                                 std::int64_t done_ns) noexcept {
+  FrameRelease r;
+  r.seq = seq;
+  r.mavlink_sent = mavlink_sent;
+  r.done_ns = done_ns;
+  Release(r);
+}
+
+void FrameStreamClient::Release(const FrameRelease& release) noexcept {
   if (fd_ < 0) return;
-  FrameRelease r{seq, mavlink_sent, done_ns};
   std::uint8_t b[FrameRelease::kSize];
-  r.Encode(b);
+  release.Encode(b);
   (void)::send(fd_, b, sizeof(b), MSG_NOSIGNAL | MSG_DONTWAIT);
 }
 

@@ -2,6 +2,8 @@
 // emulator (vehicle side) on one simulated byte link. See deck/sim/mavlink_loop.hpp.
 #include "deck/sim/mavlink_loop.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "deck/flight/controller.hpp"
 #include "deck/sim/autopilot_emulator.hpp"
 #include "geometry.hpp"
+#include "remote_companion.hpp"
 
 namespace deck::sim {
 namespace {
@@ -20,12 +23,15 @@ namespace {
 std::int64_t Ns(double s) { return std::llround(s * 1e9); }
 
 // One direction of the link: messages delivered in order, each `latency` after it was sent.
-class LinkQueue final : public flight::ByteSink {
+class LinkQueue final : public flight::ByteSink, public internal::StampedSink {
  public:
   explicit LinkQueue(std::int64_t latency_ns) : latency_ns_(latency_ns) {}
   void set_clock(std::int64_t now_ns) { now_ns_ = now_ns; }
   void Write(const std::uint8_t* data, std::size_t size) noexcept override {
-    queue_.push_back({now_ns_ + latency_ns_, std::vector<std::uint8_t>(data, data + size)});
+    WriteAt(data, size, now_ns_);
+  }
+  void WriteAt(const std::uint8_t* data, std::size_t size, std::int64_t sent_ns) override {
+    queue_.push_back({sent_ns + latency_ns_, std::vector<std::uint8_t>(data, data + size)});
     ++packets_;
   }
   template <typename F>
@@ -92,6 +98,11 @@ bool MavlinkLoopParams::IsValid(std::string* why) const {
     if (why) *why = "MavlinkLoopParams.link_latency_s must be in [0, 0.5)";
     return false;
   }
+  if (!(std::isfinite(companion_timeout_s) && companion_timeout_s > 0 &&
+        companion_timeout_s <= 600)) {
+    if (why) *why = "MavlinkLoopParams.companion_timeout_s must be in (0, 600]";
+    return false;
+  }
   return true;
 }
 
@@ -104,6 +115,39 @@ struct Loop {
         to_companion(Ns(L.link_latency_s)),
         dt_s(P.physics_dt_s) {
     real = MakeVehicle(P);
+    AutopilotEmulatorParams ap;
+    ap.autopilot = L.ardupilot ? EmulatedAutopilot::kArduPilot : EmulatedAutopilot::kPx4;
+    ap.laser_side_angle_rad = P.lasers.side_angle_rad;
+    ap.laser_max_m = std::min(P.lasers.max_range_m, 599.0);
+    ap.distance_sensor_rate_hz = P.lasers.rate_hz;
+    ap.gimbal_initial_pitch_rad = P.gimbal.hover_pitch_rad;
+    autopilot_params = ap;
+    if (!L.companion_executable.empty()) {
+      // What a user would put on deck_companion's command line for this vehicle.
+      internal::RemoteCompanionSetup rs;
+      rs.executable = L.companion_executable;
+      rs.extra_args = L.companion_args;
+      rs.ardupilot = L.ardupilot;
+      rs.timeout_s = L.companion_timeout_s;
+      rs.verbose = L.companion_verbose;
+      rs.width = setup.K.width;
+      rs.height = setup.K.height;
+      rs.fx = setup.K.fx;
+      rs.fy = setup.K.fy;
+      rs.cx = setup.K.cx;
+      rs.cy = setup.K.cy;
+      rs.target_speed_kmh = P.truck.speed_kmh;
+      rs.deck_radius_m = setup.deck.ring_outer_radius_m;
+      for (int i = 0; i < 3; ++i)
+        rs.camera_offset_m[i] = setup.t_body_cam_m[static_cast<size_t>(i)];
+      rs.max_horizontal_m_s = P.uav.limits.max_horizontal_m_s;
+      rs.max_vertical_m_s = P.uav.limits.max_vertical_m_s;
+      rs.max_yaw_rate_rad_s = P.uav.limits.max_yaw_rate_rad_s;
+      rs.engage_after_s = 0.5;  // as below
+      remote = std::make_unique<internal::RemoteCompanion>();
+      remote->Start(rs);  // a failure is reported by the run (companion_error)
+      return;
+    }
     std::string why;
     auto paper = flight::PaperController::Create(P.pipeline, setup, &why);
     DECK_ENSURE(paper != nullptr, "MavlinkLoop: the paper controller rejected the params");
@@ -123,13 +167,6 @@ struct Loop {
     // comes. Until then the autopilot holds position on its (noisy) estimate.
     cp.engage_after_s = 0.5;
     companion = std::make_unique<flight::Companion>(cp, controller.get(), &to_autopilot);
-    AutopilotEmulatorParams ap;
-    ap.autopilot = L.ardupilot ? EmulatedAutopilot::kArduPilot : EmulatedAutopilot::kPx4;
-    ap.laser_side_angle_rad = P.lasers.side_angle_rad;
-    ap.laser_max_m = std::min(P.lasers.max_range_m, 599.0);
-    ap.distance_sensor_rate_hz = P.lasers.rate_hz;
-    ap.gimbal_initial_pitch_rad = P.gimbal.hover_pitch_rad;
-    autopilot_params = ap;
   }
 
   // After the simulator reset the vehicle: the emulator starts holding where it is.
@@ -151,6 +188,24 @@ struct Loop {
     });
     to_companion.set_clock(now_ns);
     autopilot->Step(dt, env, now_ns);
+    if (remote) {
+      to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t) {
+        remote->SendMavlink(d, n);
+      });
+      std::int64_t finish = -1;
+      if (done_ns >= 0 && done_ns <= now_ns) {
+        finish = done_ns;
+        done_ns = -1;
+      }
+      const std::uint64_t before = remote->to_autopilot();
+      if (remote->Tick(now_ns, finish, &to_autopilot, &remote_release) && finish >= 0 &&
+          remote_release.mavlink_sent_at_finish > before) {
+        awaiting = true;
+        awaiting_sent_ns = finish;
+        awaiting_available_ns = available_ns;
+      }
+      return;
+    }
     to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t t) {
       companion->OnMavlinkBytes(d, n, t);
     });
@@ -161,7 +216,7 @@ struct Loop {
 
   // The outputs of the pending frame leave at its decision time.
   void FinishDue() {
-    if (done_ns < 0 || done_ns > now_ns) return;
+    if (remote || done_ns < 0 || done_ns > now_ns) return;
     to_autopilot.set_clock(done_ns);
     const std::uint64_t before = companion->counters().setpoints_tx;
     companion->FinishFrame(done_ns);
@@ -180,6 +235,9 @@ struct Loop {
   std::unique_ptr<flight::Companion> companion;
   AutopilotEmulatorParams autopilot_params;
   std::unique_ptr<AutopilotEmulator> autopilot;
+  // --mavlink-udp: the companion process (then `controller` and `companion` are null).
+  std::unique_ptr<internal::RemoteCompanion> remote;
+  flight::FrameRelease remote_release;  // its state after the last message
   double dt_s;
   long steps = 0;
   std::int64_t now_ns = 0;
@@ -234,6 +292,32 @@ class LoopPipeline final : public OnboardPipeline {
     l.odom_dpitch = in.odometry.pitch_rad - rp[1];
     l.odom_dyaw = in.odometry.yaw_rad - x.yaw_rad;
 
+    if (l.remote) {
+      l.available_ns = Ns(in.t_available_s);
+      l.done_ns = Ns(in.t_decision_s);
+      PipelineOutput out;
+      out.setpoint_valid = false;
+      flight::FrameRelease& rel = l.remote_release;
+      if (l.remote->Frame(f.image, Ns(f.t_exposure_s), l.done_ns, l.now_ns, &l.to_autopilot,
+                          &rel) &&
+          rel.ran) {
+        PipelineStatus st;
+        st.state = static_cast<MissionState>(rel.mission_state);
+        st.abort_reason = static_cast<AbortReason>(rel.abort_reason);
+        st.trigger = static_cast<TriggerSource>(rel.trigger);
+        st.t_trigger_s = rel.t_trigger_s;
+        st.deck_detected = rel.deck_detected != 0;
+        last_status_ = st;
+        out.status = Status(st);
+      } else {
+        out.status = Status(last_status_);
+        out.status.trigger = TriggerSource::kNone;
+        out.status.t_trigger_s = -1.0;
+        out.status.deck_detected = false;
+      }
+      reported_state_ = out.status.state;
+      return out;
+    }
     const std::uint64_t before = l.controller->frames();
     l.available_ns = Ns(in.t_available_s);
     // In lockstep the processing takes no simulated time: the companion runs the controller
@@ -316,11 +400,27 @@ class LoopPipeline final : public OnboardPipeline {
                  {"added_mean_ms", 1e3 * l.added_sum / n},
                  {"added_max_ms", 1e3 * l.added_max},
                  {"latency_samples", static_cast<double>(l.latency_n)}};
-    const flight::CompanionCounters& c = l.companion->counters();
     const AutopilotEmulatorCounters& a = l.autopilot->counters();
     auto errors = [](const flight::MavlinkRxCounters& rx) {
       return rx.bad_crc + rx.unknown_msgid + rx.invalid_fields + rx.seq_gaps + rx.mavlink1;
     };
+    if (l.remote) {
+      const flight::FrameRelease& rel = l.remote_release;
+      r.figures.emplace_back("to_autopilot_packets", static_cast<double>(l.to_autopilot.packets()));
+      r.figures.emplace_back("to_companion_packets", static_cast<double>(l.remote->to_companion()));
+      r.figures.emplace_back("rx_errors", static_cast<double>(rel.rx_errors + errors(a.rx)));
+      r.figures.emplace_back("setpoints_tx", static_cast<double>(rel.setpoints_tx));
+      const auto state = static_cast<flight::CompanionState>(rel.companion_state);
+      r.figures.emplace_back("companion_hold", state == flight::CompanionState::kHold ? 1.0 : 0.0);
+      r.figures.emplace_back("companion_error", l.remote->failed() ? 1.0 : 0.0);
+      r.note = l.remote->failed()
+                   ? l.remote->error()
+                   : std::string("companion process ") + flight::ToString(state) + ", hold " +
+                         flight::ToString(static_cast<flight::HoldReason>(rel.hold_reason)) +
+                         ", autopilot " + l.autopilot->mode_name();
+      return r;
+    }
+    const flight::CompanionCounters& c = l.companion->counters();
     r.figures.emplace_back("to_autopilot_packets", static_cast<double>(l.to_autopilot.packets()));
     r.figures.emplace_back("to_companion_packets", static_cast<double>(l.to_companion.packets()));
     r.figures.emplace_back("rx_errors", static_cast<double>(errors(c.rx) + errors(a.rx)));
@@ -342,7 +442,11 @@ class LoopPipeline final : public OnboardPipeline {
   PipelineStatus Status(PipelineStatus s) const {
     const Loop& l = *l_;
     if (s.state == MissionState::kDone && l.autopilot->armed()) s.state = MissionState::kTouchdown;
-    if (l.companion->state() == flight::CompanionState::kHold && s.state != MissionState::kAbort) {
+    const bool hold = l.remote ? l.remote->failed() || static_cast<flight::CompanionState>(
+                                                           l.remote_release.companion_state) ==
+                                                           flight::CompanionState::kHold
+                               : l.companion->state() == flight::CompanionState::kHold;
+    if (hold && s.state != MissionState::kAbort) {
       s.state = MissionState::kAbort;
       s.abort_reason = AbortReason::kCommanded;
     }
@@ -369,6 +473,11 @@ bool MakeMavlinkPlugins(const ScenarioParams& params, const MavlinkLoopParams& l
   if (params.road.curvature_1_m != 0.0) {
     if (why)
       *why = "--mavlink needs a straight road: the companion's feed-forward is a constant course";
+    return false;
+  }
+  if (!loop.companion_executable.empty() &&
+      ::access(loop.companion_executable.c_str(), X_OK) != 0) {
+    if (why) *why = "the companion '" + loop.companion_executable + "' is not an executable file";
     return false;
   }
   if (params.pipeline.use_measured_delay) {

@@ -18,13 +18,26 @@
 ///       24    4 width               28  4 height
 ///       32    4 stride (bytes/row)  36  4 format (1 = GRAY8)
 ///       40    4 payload bytes (stride * height)
-///       44    4 flags (bit 0: lockstep, the sender waits for the release)
-///       48    8 mavlink_sent: MAVLink packets the sender's side had sent when the frame left
+///       44    4 flags (bit 0: lockstep, the sender waits for the release; bit 1: tick)
+///       48    8 mavlink_sent: MAVLink datagrams the sender's side had sent when the frame left
 ///       56    8 now_ns: lockstep only, the time the receiver must take as its clock
 ///
-/// The receiver answers each frame with a 32-byte release ("DKFR", version, 2 bytes zero, seq,
-/// mavlink_sent of the receiver, done_ns), like a camera driver getting its buffer back. In
-/// real time the sender may ignore releases; in lockstep it waits for them (docs/flight-stack.md).
+/// The receiver answers each frame with an 80-byte release ("DKFR", version 2, 2 bytes zero,
+/// then the FrameRelease fields in order, see below), like a camera driver getting its buffer
+/// back. In real time the sender may ignore releases; in lockstep it waits for them.
+///
+/// Lockstep (`deckbench sim --mavlink-udp`, docs/flight-stack.md): the simulator is the sender
+/// and owns the clock. It sends one message per physics step and waits for its release:
+/// - a frame (flags = lockstep): the receiver runs it with now_ns as the time its outputs are
+///   due; the MAVLink it sends meanwhile belongs to the previous step;
+/// - a tick (flags = lockstep | tick, payload 0, no pixels): the receiver takes now_ns as its
+///   clock, first finishes the pending frame when exposure_ns >= 0 (then exposure_ns is that
+///   frame's decision time), then runs its timers.
+/// Before answering, the receiver reads MAVLink until it has received `mavlink_sent`
+/// datagrams from the sender; after the release, the sender reads until it has the
+/// receiver's `mavlink_sent`. So nothing is in flight when either side acts, and a run is
+/// the same on every machine. Before the first step the receiver sends one 1-byte datagram
+/// (0x00, not a MAVLink start byte) so that the sender learns its UDP address.
 ///
 /// \code
 ///   deck::flight::MavlinkLink link;
@@ -64,6 +77,8 @@ class MavlinkLink final : public ByteSink {
   void Write(const std::uint8_t* data, std::size_t size) noexcept override;
   /// For poll().
   int fd() const noexcept { return fd_; }
+  /// The local UDP port (0 for serial or before Open): with udpin:HOST:0, the one bound.
+  int local_port() const noexcept;
   std::uint64_t send_errors() const noexcept { return send_errors_; }
   /// A udpin link sends nothing until a peer has spoken.
   bool has_peer() const noexcept { return have_peer_; }
@@ -87,16 +102,29 @@ struct FrameHeader {
   std::uint64_t mavlink_sent = 0;
   std::int64_t now_ns = 0;
   static constexpr std::uint32_t kFlagLockstep = 1;
+  static constexpr std::uint32_t kFlagTick = 2;  ///< lockstep tick: no pixels (payload 0)
   static constexpr std::size_t kSize = 64;
   void Encode(std::uint8_t out[kSize]) const noexcept;
   /// False on a wrong magic, version, size or format, or inconsistent dimensions.
   bool Decode(const std::uint8_t in[kSize]) noexcept;
 };
 struct FrameRelease {
-  std::uint64_t seq = 0;
-  std::uint64_t mavlink_sent = 0;
-  std::int64_t done_ns = 0;
-  static constexpr std::size_t kSize = 32;
+  std::uint64_t seq = 0;           ///< offset 8
+  std::uint64_t mavlink_sent = 0;  ///< 16: MAVLink datagrams the receiver has sent in all
+  std::int64_t done_ns = 0;        ///< 24: when the frame's outputs were ready
+  // --- lockstep: the receiver's state after the message (0 in real time) ---
+  std::uint64_t mavlink_sent_at_finish = 0;  ///< 32: datagrams sent by the end of the finish
+  std::uint64_t setpoints_tx = 0;            ///< 40: set-points the companion has sent
+  double t_trigger_s = -1.0;                 ///< 48: the mission's trigger time, s
+  std::uint8_t mission_state = 0;            ///< 56: deck::MissionState of the last frame run
+  std::uint8_t abort_reason = 0;             ///< 57: deck::AbortReason
+  std::uint8_t trigger = 0;                  ///< 58: deck::TriggerSource (on the trigger step)
+  std::uint8_t deck_detected = 0;            ///< 59: 1: the deck was detected in this frame
+  std::uint8_t ran = 0;                      ///< 60: 1: the controller ran on this frame
+  std::uint8_t companion_state = 0;          ///< 61: deck::flight::CompanionState
+  std::uint8_t hold_reason = 0;              ///< 62: deck::flight::HoldReason
+  std::uint64_t rx_errors = 0;               ///< 64: MAVLink input the receiver rejected
+  static constexpr std::size_t kSize = 80;
   void Encode(std::uint8_t out[kSize]) const noexcept;
   bool Decode(const std::uint8_t in[kSize]) noexcept;
 };
@@ -122,6 +150,7 @@ class FrameStreamClient {
   bool Poll(StreamFrame* frame) noexcept;
   /// Sends the release of frame `seq`.
   void Release(std::uint64_t seq, std::uint64_t mavlink_sent, std::int64_t done_ns) noexcept;
+  void Release(const FrameRelease& release) noexcept;
   int fd() const noexcept { return fd_; }
   bool connected() const noexcept { return fd_ >= 0; }
   std::uint64_t frames() const noexcept { return frames_; }

@@ -36,6 +36,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "deck/sim/truck_pass.hpp"
 
@@ -44,6 +45,18 @@ namespace deck::sim {
 struct MavlinkLoopParams {
   bool ardupilot = false;         ///< false: PX4 (OFFBOARD); true: ArduPilot (GUIDED)
   double link_latency_s = 0.001;  ///< one-way delivery time of each message, s, [0, 0.5)
+  /// The companion as its own process (`deckbench sim --mavlink-udp`): the path of
+  /// deck_companion, started per run with `--lockstep` on loopback UDP (MAVLink) and the frame
+  /// stream (camera frames and the simulator's clock; deck/flight/transport.hpp). It is given
+  /// only what a user's command line gives (intrinsics, camera offset, target speed, limits):
+  /// no truth. Empty: the companion core runs in this process.
+  std::string companion_executable;
+  std::vector<std::string> companion_args;  ///< appended to its command line (fault tests)
+  /// No answer from the companion process this long, s, (0, 600]: the run fails with
+  /// "companion_error" and the reason in its report (a stalled or dead companion never hangs
+  /// the simulator).
+  double companion_timeout_s = 5.0;
+  bool companion_verbose = false;  ///< its stderr to ours, with -v (else /dev/null)
   bool IsValid(std::string* why) const;
 };
 
@@ -54,7 +67,8 @@ struct MavlinkLoopParams {
 /// "_max_ms" (the part MAVLink adds to the in-process run's processing delay),
 /// "to_autopilot_packets", "to_companion_packets", "rx_errors" (bad CRC, unknown or invalid
 /// on either side: 0 expected), "guarded" (commands the guard clipped: 0 expected),
-/// "companion_hold" (1 if it held), and a note with the companion's end state, hold reason
+/// "companion_hold" (1 if it held), "companion_error" (1: the companion process failed; the
+/// note says why; --mavlink-udp only), and a note with the companion's end state, hold reason
 /// and the autopilot's mode. False and `why` when the scenario cannot be flown through
 /// MAVLink (a curved road: the companion's feed-forward is a constant course).
 bool MakeMavlinkPlugins(const ScenarioParams& params, const MavlinkLoopParams& loop,

@@ -1,0 +1,84 @@
+// The companion as its own process (deck_companion --lockstep), seen from the simulator: a
+// child process, a UDP MAVLink link and the frame stream on loopback, stepped in lockstep (the
+// protocol is in deck/flight/transport.hpp). Internal to deck::sim_mavlink.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "deck/core/image_view.hpp"
+#include "deck/flight/mavlink_io.hpp"
+#include "deck/flight/transport.hpp"
+
+namespace deck::sim::internal {
+
+/// What the simulator tells deck_companion about the vehicle (a user's command line: no truth).
+struct RemoteCompanionSetup {
+  std::string executable;               ///< deck_companion
+  std::vector<std::string> extra_args;  ///< appended to its command line (tests: faults)
+  bool ardupilot = false;
+  double timeout_s = 5.0;  ///< no answer this long: the companion stalled
+  bool verbose = false;    ///< its stderr to ours (else /dev/null)
+  int width = 640, height = 360;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  double target_speed_kmh = 15.0;
+  double deck_radius_m = 0.525;
+  double camera_offset_m[3] = {0.10, 0.0, 0.10};
+  double max_horizontal_m_s = 8.5, max_vertical_m_s = 2.0, max_yaw_rate_rad_s = 1.0;
+  double engage_after_s = 0.5;
+};
+
+/// Where the companion's datagrams go: the link model towards the autopilot, with the time
+/// each was sent on the simulator's clock.
+class StampedSink {
+ public:
+  virtual ~StampedSink() = default;
+  virtual void WriteAt(const std::uint8_t* data, std::size_t size, std::int64_t sent_ns) = 0;
+};
+
+/// Not thread-safe; one per run. Every call after a failure does nothing and returns false.
+class RemoteCompanion {
+ public:
+  RemoteCompanion() = default;
+  ~RemoteCompanion();
+  RemoteCompanion(const RemoteCompanion&) = delete;
+  RemoteCompanion& operator=(const RemoteCompanion&) = delete;
+
+  /// Opens the sockets, starts the process and waits for it to connect (timeout_s).
+  bool Start(const RemoteCompanionSetup& setup);
+  /// One MAVLink datagram to the companion (the autopilot's message, delivered now).
+  void SendMavlink(const std::uint8_t* data, std::size_t size);
+  /// A frame; its outputs are due at done_ns. The companion's datagrams go to `to_autopilot`
+  /// stamped now_ns (the last step's time).
+  bool Frame(const ImageView& image, std::int64_t exposure_ns, std::int64_t done_ns,
+             std::int64_t now_ns, StampedSink* to_autopilot, flight::FrameRelease* rel);
+  /// A tick at now_ns, finishing the pending frame first when finish_ns >= 0. Datagrams sent
+  /// by the finish are stamped finish_ns, the others now_ns.
+  bool Tick(std::int64_t now_ns, std::int64_t finish_ns, StampedSink* to_autopilot,
+            flight::FrameRelease* rel);
+
+  bool failed() const { return !error_.empty(); }
+  const std::string& error() const { return error_; }
+  std::uint64_t to_companion() const { return sent_; }
+  std::uint64_t to_autopilot() const { return received_; }
+
+ private:
+  bool Exchange(const flight::FrameHeader& h, const std::uint8_t* pixels, std::int64_t finish_ns,
+                std::int64_t now_ns, StampedSink* to_autopilot, flight::FrameRelease* rel);
+  bool Fail(const std::string& why);
+  std::string ChildStatus(bool wait);
+  void Stop();
+
+  RemoteCompanionSetup setup_;
+  flight::MavlinkLink link_;
+  flight::FrameStreamServer stream_;
+  pid_t pid_ = -1;
+  std::uint64_t seq_ = 0, sent_ = 0, received_ = 0;
+  std::vector<std::uint8_t> pixels_, rx_;
+  std::string error_;
+};
+
+}  // namespace deck::sim::internal
