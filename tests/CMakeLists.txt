@@ -138,5 +138,11 @@ if(TARGET deck_flight)
                      --max-landed-diff-pts 0 --max-error-median-diff-m 0.1
                      --json ${CMAKE_CURRENT_BINARY_DIR}/sim_mavlink.json)
     set_tests_properties(deckbench_sim_mavlink PROPERTIES LABELS "e2e;sim")
+    # The companion as its own process on loopback UDP (--mavlink-udp), two seeds: the same
+    # runs as in-process, and a dying, stalling or missing companion gives a clear error.
+    add_test(NAME deckbench_sim_mavlink_udp
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sim_mavlink_udp.sh $<TARGET_FILE:deckbench>
+                     $<TARGET_FILE:deck_companion> ${CMAKE_CURRENT_BINARY_DIR}/e2e/mavlink_udp)
+    set_tests_properties(deckbench_sim_mavlink_udp PROPERTIES LABELS "e2e;sim" TIMEOUT 300)
   endif()
 endif()

@@ -113,7 +113,8 @@ struct Loop {
   Loop(const ScenarioParams& P, const MavlinkLoopParams& L, const PipelineSetup& setup)
       : to_autopilot(Ns(L.link_latency_s)),
         to_companion(Ns(L.link_latency_s)),
-        dt_s(P.physics_dt_s) {
+        dt_s(P.physics_dt_s),
+        rx_at_step(L.rx_at_step) {
     real = MakeVehicle(P);
     AutopilotEmulatorParams ap;
     ap.autopilot = L.ardupilot ? EmulatedAutopilot::kArduPilot : EmulatedAutopilot::kPx4;
@@ -207,7 +208,7 @@ struct Loop {
       return;
     }
     to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t t) {
-      companion->OnMavlinkBytes(d, n, t);
+      companion->OnMavlinkBytes(d, n, rx_at_step ? now_ns : t);
     });
     FinishDue();
     to_autopilot.set_clock(now_ns);
@@ -239,6 +240,7 @@ struct Loop {
   std::unique_ptr<internal::RemoteCompanion> remote;
   flight::FrameRelease remote_release;  // its state after the last message
   double dt_s;
+  bool rx_at_step;
   long steps = 0;
   std::int64_t now_ns = 0;
   std::int64_t done_ns = -1, available_ns = 0;

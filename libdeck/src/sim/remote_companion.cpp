@@ -24,6 +24,13 @@ std::string Num(double v) {
   return b;
 }
 
+// For messages: a few digits.
+std::string Short(double v) {
+  char b[40];
+  std::snprintf(b, sizeof(b), "%.3g", v);
+  return b;
+}
+
 }  // namespace
 
 RemoteCompanion::~RemoteCompanion() { Stop(); }
@@ -142,7 +149,7 @@ bool RemoteCompanion::Start(const RemoteCompanionSetup& s) {
     const std::string end = ChildStatus(false);
     if (!end.empty()) return Fail("'" + s.executable + "' " + end + " before connecting");
     if (waited > timeout_ms)
-      return Fail("'" + s.executable + "' did not connect within " + Num(s.timeout_s) + " s");
+      return Fail("'" + s.executable + "' did not connect within " + Short(s.timeout_s) + " s");
     ::usleep(2000);
   }
   pollfd pfd{link_.fd(), POLLIN, 0};
