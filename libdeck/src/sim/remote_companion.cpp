@@ -181,7 +181,7 @@ bool RemoteCompanion::Exchange(const flight::FrameHeader& h, const std::uint8_t*
   const int timeout_ms = static_cast<int>(setup_.timeout_s * 1e3);
   if (!stream_.ReadRelease(rel, timeout_ms)) {
     if (stream_.connected())
-      return Fail("no answer within " + Num(setup_.timeout_s) +
+      return Fail("no answer within " + Short(setup_.timeout_s) +
                   " s (stalled) at t = " + Num(1e-9 * static_cast<double>(now_ns)) + " s");
     const std::string end = ChildStatus(true);
     return Fail(end.empty() ? "closed the frame stream" : "'" + setup_.executable + "' " + end);
@@ -201,8 +201,8 @@ bool RemoteCompanion::Exchange(const flight::FrameHeader& h, const std::uint8_t*
     pollfd pfd{link_.fd(), POLLIN, 0};
     if (::poll(&pfd, 1, timeout_ms) <= 0)
       return Fail("sent " + std::to_string(rel->mavlink_sent - before) + " MAVLink datagrams, " +
-                  std::to_string(received_ - before) + " arrived within " + Num(setup_.timeout_s) +
-                  " s");
+                  std::to_string(received_ - before) + " arrived within " +
+                  Short(setup_.timeout_s) + " s");
   }
   return true;
 }
