@@ -182,7 +182,7 @@ bool RemoteCompanion::Exchange(const flight::FrameHeader& h, const std::uint8_t*
   if (!stream_.ReadRelease(rel, timeout_ms)) {
     if (stream_.connected())
       return Fail("no answer within " + Short(setup_.timeout_s) +
-                  " s (stalled) at t = " + Num(1e-9 * static_cast<double>(now_ns)) + " s");
+                  " s (stalled) at t = " + Short(1e-9 * static_cast<double>(now_ns)) + " s");
     const std::string end = ChildStatus(true);
     return Fail(end.empty() ? "closed the frame stream" : "'" + setup_.executable + "' " + end);
   }
