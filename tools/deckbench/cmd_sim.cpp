@@ -238,7 +238,7 @@ bool ReportCompanionErrors(const std::vector<deck::sim::RunResult>& results) {
 
 // The link's figures over the runs of a --mavlink set (frame -> set-point at the vehicle).
 nlohmann::json MavlinkJson(const std::vector<deck::sim::RunResult>& results) {
-  std::vector<double> total, added, added_max;
+  std::vector<double> total, added, added_max, wall_frame, wall_frame_max, wall_tick;
   int holds = 0;
   double rx_errors = 0, guarded = 0;
   for (const auto& r : results) {
@@ -249,6 +249,9 @@ nlohmann::json MavlinkJson(const std::vector<deck::sim::RunResult>& results) {
       if (kv.first == "companion_hold") holds += kv.second > 0 ? 1 : 0;
       if (kv.first == "rx_errors") rx_errors += kv.second;
       if (kv.first == "guarded") guarded += kv.second;
+      if (kv.first == "process_frame_wall_mean_ms") wall_frame.push_back(kv.second);
+      if (kv.first == "process_frame_wall_max_ms") wall_frame_max.push_back(kv.second);
+      if (kv.first == "process_tick_wall_mean_ms") wall_tick.push_back(kv.second);
     }
   }
   const auto t = deck::sim::ComputeQuantiles(total), a = deck::sim::ComputeQuantiles(added),
@@ -257,12 +260,26 @@ nlohmann::json MavlinkJson(const std::vector<deck::sim::RunResult>& results) {
       "%26s MAVLink: frame -> set-point at the vehicle, run means: med %.1f ms; added by the "
       "link: med %.1f ms, worst %.1f ms; companion holds %d; rx errors %.0f; guarded %.0f\n",
       "", t.median, a.median, am.max, holds, rx_errors, guarded);
-  return {{"frame_to_vehicle_mean_ms", QuantilesJson(t)},
-          {"added_mean_ms", QuantilesJson(a)},
-          {"added_max_ms", QuantilesJson(am)},
-          {"companion_holds", holds},
-          {"rx_errors", rx_errors},
-          {"guarded", guarded}};
+  nlohmann::json j = {{"frame_to_vehicle_mean_ms", QuantilesJson(t)},
+                      {"added_mean_ms", QuantilesJson(a)},
+                      {"added_max_ms", QuantilesJson(am)},
+                      {"companion_holds", holds},
+                      {"rx_errors", rx_errors},
+                      {"guarded", guarded}};
+  if (!wall_frame.empty()) {
+    // --mavlink-udp: the real cost of the process boundary, wall clock (machine-dependent).
+    const auto wf = deck::sim::ComputeQuantiles(wall_frame),
+               wfm = deck::sim::ComputeQuantiles(wall_frame_max),
+               wt = deck::sim::ComputeQuantiles(wall_tick);
+    std::printf(
+        "%26s companion process, wall clock: frame -> its release and set-points back, run "
+        "means: med %.2f ms (worst frame %.1f ms); tick round trip med %.3f ms\n",
+        "", wf.median, wfm.max, wt.median);
+    j["process_frame_wall_mean_ms"] = QuantilesJson(wf);
+    j["process_frame_wall_max_ms"] = QuantilesJson(wfm);
+    j["process_tick_wall_mean_ms"] = QuantilesJson(wt);
+  }
+  return j;
 }
 
 deck::sim::MonteCarloSummary RunSet(const deck::sim::ScenarioParams& p, const SimOptions& o,

@@ -415,6 +415,9 @@ class LoopPipeline final : public OnboardPipeline {
       const auto state = static_cast<flight::CompanionState>(rel.companion_state);
       r.figures.emplace_back("companion_hold", state == flight::CompanionState::kHold ? 1.0 : 0.0);
       r.figures.emplace_back("companion_error", l.remote->failed() ? 1.0 : 0.0);
+      r.figures.emplace_back("process_frame_wall_mean_ms", l.remote->frame_wall_mean_ms());
+      r.figures.emplace_back("process_frame_wall_max_ms", l.remote->frame_wall_max_ms());
+      r.figures.emplace_back("process_tick_wall_mean_ms", l.remote->tick_wall_mean_ms());
       r.note = l.remote->failed()
                    ? l.remote->error()
                    : std::string("companion process ") + flight::ToString(state) + ", hold " +

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -174,6 +175,7 @@ bool RemoteCompanion::Exchange(const flight::FrameHeader& h, const std::uint8_t*
                                std::int64_t finish_ns, std::int64_t now_ns,
                                StampedSink* to_autopilot, flight::FrameRelease* rel) {
   if (failed()) return false;
+  const std::int64_t wall0 = flight::MonotonicNowNs();
   if (!stream_.Send(h, pixels)) {
     const std::string end = ChildStatus(true);
     return Fail(end.empty() ? "the frame stream broke" : "'" + setup_.executable + "' " + end);
@@ -203,6 +205,15 @@ bool RemoteCompanion::Exchange(const flight::FrameHeader& h, const std::uint8_t*
       return Fail("sent " + std::to_string(rel->mavlink_sent - before) + " MAVLink datagrams, " +
                   std::to_string(received_ - before) + " arrived within " +
                   Short(setup_.timeout_s) + " s");
+  }
+  const double ms = 1e-6 * static_cast<double>(flight::MonotonicNowNs() - wall0);
+  if (pixels) {
+    ++frames_;
+    frame_wall_ms_ += ms;
+    frame_wall_max_ms_ = std::max(frame_wall_max_ms_, ms);
+  } else {
+    ++ticks_;
+    tick_wall_ms_ += ms;
   }
   return true;
 }

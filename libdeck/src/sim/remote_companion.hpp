@@ -64,6 +64,11 @@ class RemoteCompanion {
   const std::string& error() const { return error_; }
   std::uint64_t to_companion() const { return sent_; }
   std::uint64_t to_autopilot() const { return received_; }
+  /// Wall-clock time of the exchanges, ms: a frame sent -> its release and the companion's
+  /// datagrams received (the companion's processing and the loopback transfer), and a tick.
+  double frame_wall_mean_ms() const { return frames_ ? frame_wall_ms_ / frames_ : 0.0; }
+  double frame_wall_max_ms() const { return frame_wall_max_ms_; }
+  double tick_wall_mean_ms() const { return ticks_ ? tick_wall_ms_ / ticks_ : 0.0; }
 
  private:
   bool Exchange(const flight::FrameHeader& h, const std::uint8_t* pixels, std::int64_t finish_ns,
@@ -78,6 +83,8 @@ class RemoteCompanion {
   pid_t pid_ = -1;
   std::uint64_t seq_ = 0, sent_ = 0, received_ = 0;
   std::vector<std::uint8_t> pixels_, rx_;
+  double frame_wall_ms_ = 0, frame_wall_max_ms_ = 0, tick_wall_ms_ = 0;
+  long frames_ = 0, ticks_ = 0;
   std::string error_;
 };
 
