@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # deckbench sim --mavlink-udp: the companion as its own process (deck_companion --lockstep) on
 # loopback UDP and the frame stream. It must fly the same run as the in-process companion
-# reading its link at each physics step (nothing but MAVLink and frames crosses the boundary),
+# (nothing but MAVLink and frames crosses the boundary, and each message is read when it arrives),
 # and a companion that dies, stalls or is missing must end the command with a clear error, not
 # a hang.
 #   sim_mavlink_udp.sh DECKBENCH DECK_COMPANION WORK_DIR
@@ -17,9 +17,9 @@ expect_rc() {  # expect_rc CODE CMD...
 }
 sim=("$deckbench" sim --speed-kmh 15 --seed 1 --jobs 2)
 
-# 1. Two processes on loopback UDP == the in-process companion stepped the same way.
+# 1. Two processes on loopback UDP == the in-process companion (deckbench sim --mavlink).
 expect_rc 0 "${sim[@]}" --runs 2 --mavlink-udp --companion "$companion" --json "$work/udp.json"
-expect_rc 0 "${sim[@]}" --runs 2 --mavlink --mavlink-rx-at-step --json "$work/inproc.json"
+expect_rc 0 "${sim[@]}" --runs 2 --mavlink --json "$work/inproc.json"
 python3 - "$work/udp.json" "$work/inproc.json" <<'PY' || fail "the UDP run differs from the in-process one"
 import json, sys
 udp, inp = (json.load(open(p)) for p in sys.argv[1:3])

@@ -218,12 +218,14 @@ int RunLockstep(deck::flight::Companion* companion, CountingController* counting
       return kInput;
     }
     const bool tick = (h.flags & deck::flight::FrameHeader::kFlagTick) != 0;
-    if (tick) now = h.now_ns;
+    const bool receive_only = (h.flags & deck::flight::FrameHeader::kFlagReceiveOnly) != 0;
+    // The time the datagrams of this message arrived (a frame brings none).
+    const std::int64_t rx_ns = tick ? h.now_ns : now;
     // Everything the simulator sent before this message, stamped with the step's time.
     while (received < h.mavlink_sent) {
       const std::size_t n = link->Read(rx.data(), rx.size());
       if (n > 0) {
-        companion->OnMavlinkBytes(rx.data(), n, now);
+        companion->OnMavlinkBytes(rx.data(), n, rx_ns);
         ++received;
         continue;
       }
@@ -238,7 +240,11 @@ int RunLockstep(deck::flight::Companion* companion, CountingController* counting
     }
     deck::flight::FrameRelease rel;
     rel.seq = h.seq;
-    if (tick) {
+    if (receive_only) {
+      rel.mavlink_sent_at_finish = sent->sent();
+      rel.done_ns = rx_ns;
+    } else if (tick) {
+      now = h.now_ns;
       if (h.exposure_ns >= 0) companion->FinishFrame(h.exposure_ns);
       rel.mavlink_sent_at_finish = sent->sent();
       companion->Tick(now);

@@ -69,7 +69,7 @@ struct SimOptions {
   std::string mavlink_autopilot = "px4";
   double mavlink_latency_ms = 1.0;
   // The companion as its own process on loopback UDP (deck_companion --lockstep).
-  bool mavlink_udp = false, companion_verbose = false, mavlink_rx_at_step = false;
+  bool mavlink_udp = false, companion_verbose = false;
   std::string companion, companion_args;
   double companion_timeout_s = 5.0;
   double max_landed_diff_pts = -1.0, max_error_median_diff_m = -1.0;
@@ -198,7 +198,6 @@ deck::sim::MavlinkLoopParams MavlinkParams(const SimOptions& o) {
   deck::sim::MavlinkLoopParams m;
   m.ardupilot = o.mavlink_autopilot == "ardupilot";
   m.link_latency_s = 1e-3 * o.mavlink_latency_ms;
-  m.rx_at_step = o.mavlink_rx_at_step;
   if (o.mavlink_udp) {
     m.companion_executable = o.companion;
     std::istringstream args(o.companion_args);
@@ -1031,8 +1030,7 @@ int RunSim(SimOptions o) {
   if (o.mavlink || o.compare_mavlink) {
     j["config"]["mavlink"] = {{"autopilot", o.mavlink_autopilot},
                               {"link_latency_ms", o.mavlink_latency_ms},
-                              {"transport", o.mavlink_udp ? "udp" : "in-process"},
-                              {"rx_at_step", o.mavlink_udp || o.mavlink_rx_at_step}};
+                              {"transport", o.mavlink_udp ? "udp" : "in-process"}};
     if (o.mavlink_udp) j["config"]["mavlink"]["companion"] = o.companion;
   }
   if (!o.plot.empty()) {
@@ -1204,9 +1202,6 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                   "for this long")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 600.0));
-  cmd->add_flag("--mavlink-rx-at-step", opt->mavlink_rx_at_step,
-                "--mavlink in-process: the companion reads the link at each physics step, as "
-                "the --mavlink-udp process does (the two runs are then the same)");
   cmd->add_flag("--companion-verbose", opt->companion_verbose,
                 "--mavlink-udp: show deck_companion's messages");
   cmd->add_option("--max-landed-diff-pts", opt->max_landed_diff_pts,

@@ -113,8 +113,7 @@ struct Loop {
   Loop(const ScenarioParams& P, const MavlinkLoopParams& L, const PipelineSetup& setup)
       : to_autopilot(Ns(L.link_latency_s)),
         to_companion(Ns(L.link_latency_s)),
-        dt_s(P.physics_dt_s),
-        rx_at_step(L.rx_at_step) {
+        dt_s(P.physics_dt_s) {
     real = MakeVehicle(P);
     AutopilotEmulatorParams ap;
     ap.autopilot = L.ardupilot ? EmulatedAutopilot::kArduPilot : EmulatedAutopilot::kPx4;
@@ -190,9 +189,18 @@ struct Loop {
     to_companion.set_clock(now_ns);
     autopilot->Step(dt, env, now_ns);
     if (remote) {
-      to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t) {
+      // The companion reads each message when it arrives (one receive per arrival time); its
+      // answers leave on the link at the clock the in-process companion's would (the last
+      // step's).
+      std::int64_t group_ns = -1;
+      to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t t) {
+        if (group_ns >= 0 && t != group_ns)
+          remote->Receive(group_ns, prev_now_ns, &to_autopilot, &remote_release);
+        group_ns = t;
         remote->SendMavlink(d, n);
       });
+      if (group_ns >= 0) remote->Receive(group_ns, prev_now_ns, &to_autopilot, &remote_release);
+      prev_now_ns = now_ns;
       std::int64_t finish = -1;
       if (done_ns >= 0 && done_ns <= now_ns) {
         finish = done_ns;
@@ -208,7 +216,7 @@ struct Loop {
       return;
     }
     to_companion.Deliver(now_ns, [&](const std::uint8_t* d, std::size_t n, std::int64_t t) {
-      companion->OnMavlinkBytes(d, n, rx_at_step ? now_ns : t);
+      companion->OnMavlinkBytes(d, n, t);
     });
     FinishDue();
     to_autopilot.set_clock(now_ns);
@@ -240,9 +248,8 @@ struct Loop {
   std::unique_ptr<internal::RemoteCompanion> remote;
   flight::FrameRelease remote_release;  // its state after the last message
   double dt_s;
-  bool rx_at_step;
   long steps = 0;
-  std::int64_t now_ns = 0;
+  std::int64_t now_ns = 0, prev_now_ns = 0;
   std::int64_t done_ns = -1, available_ns = 0;
   Eigen::Vector3d odom_dp = Eigen::Vector3d::Zero();
   double odom_droll = 0, odom_dpitch = 0, odom_dyaw = 0;

@@ -240,6 +240,23 @@ bool RemoteCompanion::Frame(const ImageView& image, std::int64_t exposure_ns, st
   return Exchange(h, pixels_.data(), -1, now_ns, to_autopilot, rel);
 }
 
+bool RemoteCompanion::Receive(std::int64_t arrival_ns, std::int64_t stamp_ns,
+                              StampedSink* to_autopilot, flight::FrameRelease* rel) {
+  if (failed()) return false;
+  flight::FrameHeader h;
+  h.seq = seq_++;
+  h.exposure_ns = -1;
+  h.width = static_cast<std::uint32_t>(setup_.width);
+  h.height = static_cast<std::uint32_t>(setup_.height);
+  h.stride = h.width;
+  h.payload = 0;
+  h.flags = flight::FrameHeader::kFlagLockstep | flight::FrameHeader::kFlagTick |
+            flight::FrameHeader::kFlagReceiveOnly;
+  h.mavlink_sent = sent_;
+  h.now_ns = arrival_ns;
+  return Exchange(h, nullptr, -1, stamp_ns, to_autopilot, rel);
+}
+
 bool RemoteCompanion::Tick(std::int64_t now_ns, std::int64_t finish_ns, StampedSink* to_autopilot,
                            flight::FrameRelease* rel) {
   if (failed()) return false;

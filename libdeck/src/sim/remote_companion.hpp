@@ -55,6 +55,11 @@ class RemoteCompanion {
   /// stamped now_ns (the last step's time).
   bool Frame(const ImageView& image, std::int64_t exposure_ns, std::int64_t done_ns,
              std::int64_t now_ns, StampedSink* to_autopilot, flight::FrameRelease* rel);
+  /// The datagrams sent since the last message arrived at arrival_ns: the companion reads them
+  /// then (as a companion reading its socket would). What it sends in answer (e.g. TIMESYNC)
+  /// goes to `to_autopilot` stamped stamp_ns.
+  bool Receive(std::int64_t arrival_ns, std::int64_t stamp_ns, StampedSink* to_autopilot,
+               flight::FrameRelease* rel);
   /// A tick at now_ns, finishing the pending frame first when finish_ns >= 0. Datagrams sent
   /// by the finish are stamped finish_ns, the others now_ns.
   bool Tick(std::int64_t now_ns, std::int64_t finish_ns, StampedSink* to_autopilot,

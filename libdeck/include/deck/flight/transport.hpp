@@ -32,7 +32,10 @@
 ///   due; the MAVLink it sends meanwhile belongs to the previous step;
 /// - a tick (flags = lockstep | tick, payload 0, no pixels): the receiver takes now_ns as its
 ///   clock, first finishes the pending frame when exposure_ns >= 0 (then exposure_ns is that
-///   frame's decision time), then runs its timers.
+///   frame's decision time), then runs its timers;
+/// - a receive (flags = lockstep | tick | receive-only, bit 2): the receiver reads the MAVLink
+///   that arrived at now_ns, stamped so, and nothing else (the sender sends one per arrival
+///   time between two ticks, so the companion sees each message when it arrives).
 /// Before answering, the receiver reads MAVLink until it has received `mavlink_sent`
 /// datagrams from the sender; after the release, the sender reads until it has the
 /// receiver's `mavlink_sent`. So nothing is in flight when either side acts, and a run is
@@ -103,6 +106,8 @@ struct FrameHeader {
   std::int64_t now_ns = 0;
   static constexpr std::uint32_t kFlagLockstep = 1;
   static constexpr std::uint32_t kFlagTick = 2;  ///< lockstep tick: no pixels (payload 0)
+  /// With kFlagTick: only read the MAVLink that arrived at now_ns (no finish, no timers).
+  static constexpr std::uint32_t kFlagReceiveOnly = 4;
   static constexpr std::size_t kSize = 64;
   void Encode(std::uint8_t out[kSize]) const noexcept;
   /// False on a wrong magic, version, size or format, or inconsistent dimensions.

@@ -57,11 +57,6 @@ struct MavlinkLoopParams {
   /// the simulator).
   double companion_timeout_s = 5.0;
   bool companion_verbose = false;  ///< its stderr to ours, with -v (else /dev/null)
-  /// In-process only: the companion takes what the link delivered at each physics step's time
-  /// (as the companion process does, reading its socket when stepped) instead of at each
-  /// message's own arrival time. With it, the in-process run and --mavlink-udp are the same
-  /// run (tested), which shows the process boundary adds nothing and takes no truth across.
-  bool rx_at_step = false;
   bool IsValid(std::string* why) const;
 };
 
