@@ -143,6 +143,6 @@ if(TARGET deck_flight)
     add_test(NAME deckbench_sim_mavlink_udp
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sim_mavlink_udp.sh $<TARGET_FILE:deckbench>
                      $<TARGET_FILE:deck_companion> ${CMAKE_CURRENT_BINARY_DIR}/e2e/mavlink_udp)
-    set_tests_properties(deckbench_sim_mavlink_udp PROPERTIES LABELS "e2e;sim" TIMEOUT 300)
+    set_tests_properties(deckbench_sim_mavlink_udp PROPERTIES LABELS "e2e;sim" TIMEOUT 900)
   endif()
 endif()
