@@ -107,7 +107,7 @@ def _run(tmp_path: Path, autopilot: str, mode: str, seconds: float, ap_args: lis
     ap_json, c_json = tmp_path / "ap.json", tmp_path / "companion.json"
     ap = subprocess.Popen(
         [str(AUTOPILOT), "--autopilot", autopilot, "--mavlink", f"udpout:127.0.0.1:{relay.ap_port}",
-         "--frames", frames, "--duration", str(seconds + 2.0), "--json", str(ap_json), *ap_args],
+         "--frames", frames, "--duration", str(seconds + 3.0), "--json", str(ap_json), *ap_args],
         stderr=subprocess.DEVNULL)
     try:
         time.sleep(0.3)
@@ -191,8 +191,9 @@ def test_visual_servoing_stream(tmp_path: Path, autopilot: str) -> None:
     assert sps[0][0] < first_mode - 0.5
     assert ap["mode_changes"] >= 1
     assert ap["mode_changes_denied"] == 0 and ap["setpoints_rejected"] == 0
-    # The emulator outlives the companion by 1 s: PX4 fails safe from OFFBOARD to AUTO.LOITER once
-    # the set-points stop (COM_OF_LOSS_T = 1 s); ArduPilot stays in GUIDED, its target zeroed.
+    # The emulator outlives the companion by about 2.5 s (more than the companion's start-up on a
+    # loaded machine): PX4 fails safe from OFFBOARD to AUTO.LOITER once the set-points stop
+    # (COM_OF_LOSS_T = 1 s); ArduPilot stays in GUIDED, its target zeroed.
     if autopilot == "px4":
         assert ap["mode"] == "AUTO.LOITER" and ap["failsafe"]
     else:
