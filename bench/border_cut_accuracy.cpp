@@ -4,7 +4,8 @@
 //
 //   bench_border_cut [--frames N] [--seed S] [--thin P] [--blur SIGMA] [--tilt DEG] [--ring-refine
 //   0|1]
-//                    [--csv FILE]
+//                    [--csv FILE] [--dump DIR (frames not matched, PNG)]
+//                    [--index I (frame I only)] [--pattern-fit 0|1]
 //
 // Not a Google Benchmark: it measures accuracy, not time. Frames are rendered by
 // deck::synth::Synthesizer with every positive cut by the border (no occluders, no negatives).
@@ -19,6 +20,8 @@
 #include "deck/detector.hpp"
 #include "deck/eval/matching.hpp"
 #include "deck/synth/synthesizer.hpp"
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace {
 
@@ -80,6 +83,8 @@ int main(int argc, char** argv) {
   double blur = 1.2;
   double tilt = 75.0;
   const char* csv = nullptr;
+  const char* dump = nullptr;  // folder for the frames not matched
+  int only = -1;               // --index I: frame I alone
   deck::DeckDetectorParams dp;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames"))
@@ -94,6 +99,12 @@ int main(int argc, char** argv) {
       tilt = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--csv"))
       csv = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--index"))
+      only = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--dump"))
+      dump = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--pattern-fit"))
+      dp.pattern_fit = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--ring-refine"))
       dp.ring_refine = std::atoi(argv[i + 1]) != 0;
     else {
@@ -125,7 +136,7 @@ int main(int argc, char** argv) {
     std::fprintf(out,
                  "index,thin,visible,found,match,true_cx,true_cy,true_w,true_h,true_deg,"
                  "det_cx,det_cy,det_w,det_h,det_deg\n");
-  for (int i = 0; i < frames; ++i) {
+  for (int i = only >= 0 ? only : 0; i < (only >= 0 ? only + 1 : frames); ++i) {
     if (!synth.Render(i, &f) || !f.truth.annotated || !f.truth.border_cut) continue;
     const cv::Mat& im = f.image;
     const deck::ImageView view(im.data, im.cols, im.rows, static_cast<std::ptrdiff_t>(im.step));
@@ -145,6 +156,10 @@ int main(int argc, char** argv) {
       r.h_err = (a.height - t.height) / t.height;
     }
     rows.push_back(r);
+    if (dump && !r.match)
+      cv::imwrite(std::string(dump) + "/miss" + std::to_string(i) + (d.found ? "_wrong" : "_none") +
+                      ".png",
+                  im);
     if (out)
       std::fprintf(out, "%d,%d,%.3f,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", i,
                    r.thin ? 1 : 0, r.vis, r.found ? 1 : 0, r.match ? 1 : 0, t.cx, t.cy, t.width,

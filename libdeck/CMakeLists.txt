@@ -26,6 +26,7 @@ deck_add_library(detector
     src/ellipses/ellipse_detector.cpp
     src/verify/deck_pattern.cpp
     src/internal/ring_refine.cpp
+    src/internal/pattern_fit.cpp
     src/internal/edge_refit.cpp
     src/internal/image_reduce.cpp
     src/detector/detector.cpp

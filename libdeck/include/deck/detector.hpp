@@ -82,6 +82,15 @@ struct DeckDetectorParams {
   int fallback_max_groups = 60;
   /// Refit border-cut decks jointly with the inner edge of the ring (concentric ellipses).
   bool ring_refine = true;
+  /// Pattern completion of decks mostly out of view: when neither pass verifies a deck, the
+  /// best candidates cut by the image border are fitted as the planar pattern (a homography
+  /// aligning the ring's outer and inner edges and the white square's sides with the image's
+  /// edges), verified through that homography, and the whole ring's ellipse it implies is
+  /// reported (`DeckDetection::completed_from_pattern`). Costs nothing on frames where the
+  /// ring search finds the deck.
+  bool pattern_fit = true;
+  /// Border-cut candidates tried by the pattern fit per frame (bounds its cost). Range >= 1.
+  int pattern_fit_candidates = 3;
   /// The landing pattern (default MBZIRC; the thin gascola variant passes too).
   DeckPattern pattern;
   VerifyParams verify;
@@ -112,6 +121,13 @@ struct DeckDetection {
   double support = 0.0;
   /// True when the ellipse is not wholly inside the image.
   bool border_cut = false;
+  /// The ring's ellipse was completed from the planar pattern fit (`DeckDetectorParams::
+  /// pattern_fit`): too little of the ring was in view for the ring search, and the ellipse is
+  /// the image of the ring through `pattern_homography`.
+  bool completed_from_pattern = false;
+  /// With completed_from_pattern: the deck plane in units of the ring's outer radius (centre at
+  /// the origin, the square's sides along the axes) -> frame px. Zero otherwise.
+  Homography pattern_homography{};
   /// Details of the pattern verification (ring and cross scores).
   DeckVerification verification;
 };
@@ -127,6 +143,7 @@ struct DetectionStats {
   double verify_ms = 0.0;
   double validation_ms = 0.0;  ///< ellipse support validation, refits and merging
   bool used_fallback = false;  ///< the fallback pass (working image without 2x2) ran
+  int pattern_fits = 0;        ///< border-cut candidates fitted as the planar pattern
   int working_factor = 1;      ///< the frame was box-reduced by this factor for the search
   /// The frame's size differs from the camera's (a detector built with a CameraModel): the
   /// frame was not searched.

@@ -9,6 +9,7 @@
 #include "internal/edge_refit.hpp"
 #include "internal/image_reduce.hpp"
 #include "internal/lens.hpp"
+#include "internal/pattern_fit.hpp"
 #include "internal/ring_refine.hpp"
 
 namespace deck {
@@ -24,6 +25,7 @@ bool DeckDetectorParams::IsValid(std::string* why) const {
   if (!(max_verified >= 1)) return fail("max_verified must be >= 1");
   if (!(min_support > 0 && min_support <= 1)) return fail("min_support must be in (0, 1]");
   if (!(fallback_max_groups >= 1)) return fail("fallback_max_groups must be >= 1");
+  if (!(pattern_fit_candidates >= 1)) return fail("pattern_fit_candidates must be >= 1");
   if (!(reference_size_px >= 64 && reference_size_px <= 8192))
     return fail("reference_size_px must be in [64, 8192]");
   if (!(fallback_max_edge_fraction > 0 && fallback_max_edge_fraction <= 1))
@@ -189,6 +191,59 @@ struct DeckDetector::Impl {
     }
     return verified;
   }
+
+  // The planar pattern fit of decks mostly out of view (see DeckDetectorParams::pattern_fit):
+  // the best candidates of `cands` (px of a stage's input, mapped by `frame`) that the image
+  // border cuts, fitted and verified on the full frame. Fills *best and returns true when one
+  // is accepted; *tried counts the fits.
+  bool CompleteFromPattern(const ImageView& image, const std::vector<ScoredEllipse>& cands,
+                           const internal::ReducedFrame& frame, const WorkingScale& ws,
+                           int* tried, DeckDetection* best, double* best_rank) {
+    const double k = ws.factor;
+    const double min_b = params.min_semi_axis_px * ws.scale;
+    internal::PatternFitParams fp;
+    fp.ring_inner_ratio = params.pattern.ring_inner_ratio;
+    fp.square_half_side_ratio = params.pattern.square_half_side_ratio;
+    fp.px_scale = k;
+    fp.min_step = params.verify.min_contrast;
+    bool any = false;
+    for (const ScoredEllipse& c : cands) {
+      if (*tried >= params.pattern_fit_candidates) break;
+      const Ellipse e0 = frame.ToFull(c.ellipse);
+      if (InsideImage(e0, image.width, image.height) || e0.b < min_b) continue;
+      ++*tried;
+      // The cross's direction, when the candidate shows it, starts the square's rotation.
+      const DeckVerification v0 = verifier.Verify(image, e0, k);
+      const double cross = v0.cross_score > 0.3 ? v0.cross_angle_rad : -1.0;
+      internal::PatternFitResult r;
+      if (!internal::FitPattern(image, e0, cross, fp, &r)) continue;
+      // The ring's outer edge where it is in view, and either the square's sides or a clear
+      // cross (judged by the projective verification below).
+      if (r.ring_seen < 6 || r.ring_inliers < 0.6 * r.ring_seen) continue;
+      const bool square = r.square_seen >= 12 && r.square_inliers >= 0.5 * r.square_seen;
+      Ellipse e;
+      if (!ImageOfCircle(r.H, 1.0, &e) || !e.IsValid() || e.b < min_b) continue;
+      e = e.Canonical();
+      if (InsideImage(e, image.width, image.height)) continue;  // the ring search's case
+      const DeckVerification v = verifier.VerifyProjective(image, r.H, k);
+      if (!v.accepted || v.confidence < params.min_confidence) continue;
+      if (!square && v.cross_score < params.verify.min_cross_score) continue;
+      const double support = static_cast<double>(r.ring_inliers) / r.ring_seen;
+      const double rank = v.confidence * support;
+      if (rank > *best_rank) {
+        *best_rank = rank;
+        best->found = true;
+        best->ellipse = e;
+        best->confidence = v.confidence;
+        best->support = support;
+        best->verification = v;
+        best->completed_from_pattern = true;
+        best->pattern_homography = r.H;
+        any = true;
+      }
+    }
+    return any;
+  }
 };
 
 DeckDetector::DeckDetector(const DeckDetectorParams& params) {
@@ -265,9 +320,16 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
   int verified = 0;
   double best_rank = -1;  // of the accepted candidate in *best, over both passes
   double verify_ms = 0;
+  // The candidate lists of both passes (owned by the stages) and their frames, for the pattern
+  // fit.
+  const std::vector<ScoredEllipse>* primary_cands = nullptr;
+  const std::vector<ScoredEllipse>* fallback_cands = nullptr;
+  internal::ReducedFrame primary_frame, fallback_frame;
   if (usable) {
     if (!lens.empty()) ellipses.SetLens(&lens, frame.factor, frame.origin_x, frame.origin_y);
     const std::vector<ScoredEllipse>& cands = ellipses.Detect(in, in_roi, &es);
+    primary_cands = &cands;
+    primary_frame = frame;
     auto tv = std::chrono::steady_clock::now();
     // The prereduced primary pass is as coarse as the native one before its full-image refit
     // (d px of the working image), hence the same band in working px.
@@ -290,6 +352,8 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
       EllipseDetectorStats fs;
       if (!lens.empty()) ellipses_full.SetLens(&lens, frame.factor, frame.origin_x, frame.origin_y);
       const std::vector<ScoredEllipse>& c2 = ellipses_full.Detect(in, in_roi, &fs);
+      fallback_cands = &c2;
+      fallback_frame = frame;
       auto tv = std::chrono::steady_clock::now();
       verified += VerifyCandidates(image, roi, c2, frame, refit_scale,
                                    params.ellipses.refine_search_px, k, &best, &best_rank);
@@ -302,8 +366,24 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
       es.candidates += fs.candidates;
     }
   }
+  // No deck verified: the border-cut candidates fitted as the planar pattern (no lens: the
+  // homography holds in undistorted px only).
+  int pattern_fits = 0;
+  if (!best.found && params.pattern_fit && lens.empty()) {
+    const auto tp = std::chrono::steady_clock::now();
+    if (primary_cands)
+      CompleteFromPattern(image, *primary_cands, primary_frame, ws, &pattern_fits, &best,
+                          &best_rank);
+    if (fallback_cands)
+      CompleteFromPattern(image, *fallback_cands, fallback_frame, ws, &pattern_fits, &best,
+                          &best_rank);
+    verify_ms += MsSince(tp);
+  }
   double refine_ms = 0;
-  if (best.found) {
+  if (best.found && best.completed_from_pattern) {
+    best.border_cut = true;
+    best.ellipse_undistorted = best.ellipse;
+  } else if (best.found) {
     const auto tr = std::chrono::steady_clock::now();
     best.border_cut = !InsideImage(best.ellipse, image.width, image.height);
     // Border-cut decks: refit the outer edge jointly with the ring's inner edge (full frame,
@@ -329,6 +409,7 @@ DeckDetection DeckDetector::Impl::Run(const ImageView& image, const RectI& roi,
     stats->validation_ms = es.validation_ms + refine_ms;
     stats->verify_ms = verify_ms;
     stats->used_fallback = fallback;
+    stats->pattern_fits = pattern_fits;
     stats->working_factor = k;
     stats->edge_pixels = es.edges.edge_pixels;
     stats->chains = es.edges.chains;

@@ -150,6 +150,8 @@ bool DeckPattern::IsValid(std::string* why) const {
     return fail("DeckPattern.ring_inner_ratio must be in (0.4, 0.99)");
   if (!(cross_arm_width_ratio > 0 && cross_arm_width_ratio < 0.5))
     return fail("DeckPattern.cross_arm_width_ratio must be in (0, 0.5)");
+  if (!(square_half_side_ratio > 1 && square_half_side_ratio <= 3))
+    return fail("DeckPattern.square_half_side_ratio must be in (1, 3]");
   if (!(surround_ratio > 1 && surround_ratio <= 2))
     return fail("DeckPattern.surround_ratio must be in (1, 2]");
   if (!(min_cross_angle_rad > 0 && min_cross_angle_rad <= kPi / 2))

@@ -43,6 +43,10 @@ struct DeckPattern {
   /// Width of one cross arm / outer radius. MBZIRC ~0.12; thin variant ~0.03. Informative:
   /// the cross test adapts to the arm width it sees.
   double cross_arm_width_ratio = 0.12;
+  /// Half side of the white square / outer radius of the ring (the square's sides run along the
+  /// cross's bisectors). MBZIRC: 0.75 m / 0.525 m = 1.43. Used by the detector's planar pattern
+  /// fit (`DeckDetectorParams::pattern_fit`). Range (1, 3].
+  double square_half_side_ratio = 1.43;
   /// The white surround extends at least this far (outer radii) on every side. Range (1, 2].
   double surround_ratio = 1.12;
   /// Smallest angle between the two cross lines in the normalised frame, rad (90 deg ideal,
