@@ -157,9 +157,9 @@ int main(int argc, char** argv) {
     }
     rows.push_back(r);
     if (dump && !r.match)
-      cv::imwrite(std::string(dump) + "/miss" + std::to_string(i) + (d.found ? "_wrong" : "_none") +
-                      ".png",
-                  im);
+      cv::imwrite(
+          std::string(dump) + "/miss" + std::to_string(i) + (d.found ? "_wrong" : "_none") + ".png",
+          im);
     if (out)
       std::fprintf(out, "%d,%d,%.3f,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", i,
                    r.thin ? 1 : 0, r.vis, r.found ? 1 : 0, r.match ? 1 : 0, t.cx, t.cy, t.width,

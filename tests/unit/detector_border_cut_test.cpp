@@ -75,5 +75,98 @@ TEST(DetectorBorderCut, SynthesizedBorderCutAccuracyFloor) {
   EXPECT_LT(Median(err_low), 0.011);
 }
 
+// Border-cut synthesized frames (the regression floor's look, another seed).
+synth::SynthParams BorderCutParams(unsigned long long seed, int frames) {
+  synth::SynthParams p;
+  p.seed = seed;
+  p.frames = frames;
+  p.negative_probability = 0.0;
+  p.border_cut_probability = 1.0;
+  p.partial_probability = 0.0;
+  p.thin_pattern_probability = 0.5;
+  p.min_ring_radius_px = 20.0;
+  p.max_tilt_deg = 75.0;
+  return p;
+}
+
+// The planar pattern fit (DeckDetectorParams::pattern_fit) only runs where the ring search
+// verifies no deck: it leaves every other frame as it was, recovers decks with too little ring in
+// view, and what it reports is the ring's image through its homography, matching the truth.
+TEST(DetectorBorderCut, PatternFitCompletesDecksTheRingSearchMisses) {
+  const synth::SynthParams p = BorderCutParams(4242, 300);
+  std::string why;
+  ASSERT_TRUE(p.IsValid(&why)) << why;
+  synth::Synthesizer synth(p);
+  synth::SynthFrame f;
+  DeckDetectorParams off_params;
+  off_params.pattern_fit = false;
+  DeckDetector on, off(off_params);
+  int n = 0, same = 0, recovered = 0, completed = 0, completed_match = 0, fits = 0;
+  for (int i = 0; i < p.frames; ++i) {
+    ASSERT_TRUE(synth.Render(i, &f));
+    if (!f.truth.annotated || !f.truth.border_cut) continue;
+    const ImageView view(f.image.data, f.image.cols, f.image.rows,
+                         static_cast<std::ptrdiff_t>(f.image.step));
+    DetectionStats st;
+    const DeckDetection a = off.Detect(view);
+    const DeckDetection b = on.Detect(view, &st);
+    ++n;
+    fits += st.pattern_fits;
+    const AnnotatedEllipse t = f.truth.annotation.Normalized();
+    if (a.found) {
+      EXPECT_EQ(st.pattern_fits, 0) << "frame " << i;
+      EXPECT_FALSE(b.completed_from_pattern) << "frame " << i;
+      same += b.found && b.ellipse.cx == a.ellipse.cx && b.ellipse.a == a.ellipse.a;
+      continue;
+    }
+    if (!b.found) continue;
+    ASSERT_TRUE(b.completed_from_pattern) << "frame " << i;
+    EXPECT_TRUE(b.border_cut);
+    Ellipse e;
+    ASSERT_TRUE(ImageOfCircle(b.pattern_homography, 1.0, &e));
+    EXPECT_NEAR(e.cx, b.ellipse.cx, 1e-6 * (1 + std::abs(e.cx)));
+    EXPECT_NEAR(std::max(e.a, e.b), std::max(b.ellipse.a, b.ellipse.b), 1e-6 * e.a);
+    ++completed;
+    const bool m = MatchEllipses(ToAnnotation(b.ellipse).Normalized(), t).match;
+    completed_match += m;
+    recovered += m;
+  }
+  ASSERT_GT(n, 250);
+  EXPECT_GT(fits, 0);
+  // Measured (2026-12-15): the pattern fit completes 4 of the decks the ring search misses, 3 of
+  // which match the truth (with the fit off, recovered is 0).
+  EXPECT_GE(recovered, 2);
+  EXPECT_GE(completed_match, 0.6 * completed);
+  EXPECT_GT(same, 0.85 * n);
+}
+
+// On frames with no deck the pattern fit runs (candidates cut by the border) and adds nothing to
+// what the ring search reports.
+TEST(DetectorBorderCut, PatternFitFindsNoDeckOnEmptyFrames) {
+  synth::SynthParams p = BorderCutParams(9191, 200);
+  p.negative_probability = 1.0;
+  std::string why;
+  ASSERT_TRUE(p.IsValid(&why)) << why;
+  synth::Synthesizer synth(p);
+  synth::SynthFrame f;
+  DeckDetectorParams off_params;
+  off_params.pattern_fit = false;
+  DeckDetector det, off(off_params);
+  int fits = 0, found = 0, found_off = 0;
+  for (int i = 0; i < p.frames; ++i) {
+    ASSERT_TRUE(synth.Render(i, &f));
+    const ImageView view(f.image.data, f.image.cols, f.image.rows,
+                         static_cast<std::ptrdiff_t>(f.image.step));
+    DetectionStats st;
+    const DeckDetection d = det.Detect(view, &st);
+    fits += st.pattern_fits;
+    found += d.found;
+    found_off += off.Detect(view).found;
+    EXPECT_FALSE(d.completed_from_pattern) << "frame " << i;
+  }
+  EXPECT_GT(fits, 10);  // the fallback was exercised
+  EXPECT_EQ(found, found_off);
+}
+
 }  // namespace
 }  // namespace deck

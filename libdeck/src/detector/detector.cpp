@@ -87,6 +87,10 @@ EllipseDetectorParams Prereduced(EllipseDetectorParams e) {
   return e;
 }
 
+// Smallest cross score of a pattern fit whose square's sides are not seen: stricter than
+// VerifyParams::min_cross_score, which a dark ring with a dark blob beside it can pass.
+constexpr double kPatternMinCrossScore = 0.9;
+
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -197,8 +201,8 @@ struct DeckDetector::Impl {
   // border cuts, fitted and verified on the full frame. Fills *best and returns true when one
   // is accepted; *tried counts the fits.
   bool CompleteFromPattern(const ImageView& image, const std::vector<ScoredEllipse>& cands,
-                           const internal::ReducedFrame& frame, const WorkingScale& ws,
-                           int* tried, DeckDetection* best, double* best_rank) {
+                           const internal::ReducedFrame& frame, const WorkingScale& ws, int* tried,
+                           DeckDetection* best, double* best_rank) {
     const double k = ws.factor;
     const double min_b = params.min_semi_axis_px * ws.scale;
     internal::PatternFitParams fp;
@@ -227,7 +231,7 @@ struct DeckDetector::Impl {
       if (InsideImage(e, image.width, image.height)) continue;  // the ring search's case
       const DeckVerification v = verifier.VerifyProjective(image, r.H, k);
       if (!v.accepted || v.confidence < params.min_confidence) continue;
-      if (!square && v.cross_score < params.verify.min_cross_score) continue;
+      if (!square && v.cross_score < kPatternMinCrossScore) continue;
       const double support = static_cast<double>(r.ring_inliers) / r.ring_seen;
       const double rank = v.confidence * support;
       if (rank > *best_rank) {

@@ -225,8 +225,8 @@ bool FitPattern(const ImageView& im, const Ellipse& init, double cross_angle_rad
   }
   // Affine frame of the candidate: unit circle -> ellipse.
   const double ct = std::cos(init.theta_rad), st = std::sin(init.theta_rad);
-  const Homography A = {init.a * ct, -init.b * st, init.cx, init.a * st, init.b * ct, init.cy,
-                        0, 0, 1};
+  const Homography A = {
+      init.a * ct, -init.b * st, init.cx, init.a * st, init.b * ct, init.cy, 0, 0, 1};
   const double band0 = std::max(6 * k, std::min(40 * k, 0.25 * init.b));
   auto band_at = [&](int it) { return std::max(2.5 * k, band0 * std::pow(0.75, it)); };
   Obs obs[kMaxSamples];
