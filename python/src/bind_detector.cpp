@@ -174,6 +174,9 @@ void BindDetector(py::module_& m) {
                             "white surround extent, outer radii, (1, 2]")
                      .field("min_cross_angle_rad", &DeckPattern::min_cross_angle_rad,
                             "smallest angle between the cross lines, rad, (0, pi/2]")
+                     .field("square_half_side_ratio", &DeckPattern::square_half_side_ratio,
+                            "half side of the white square / outer radius (MBZIRC 1.43), "
+                            "(1, 3]; used by the pattern fit")
                      .done();
   AddValidity(pattern);
   pattern.def_static("mbzirc", &DeckPattern::Mbzirc, "The MBZIRC 2017 deck (default).")
@@ -192,6 +195,24 @@ void BindDetector(py::module_& m) {
                     .field("min_visible_fraction", &VerifyParams::min_visible_fraction,
                            "share of rays inside the image, (0, 1]")
                     .field("min_cross_score", &VerifyParams::min_cross_score, "[0, 1]")
+                    .field("min_ring_only_fraction", &VerifyParams::min_ring_only_fraction,
+                           "ring fraction when the cross region is out of the image, (0, 1]")
+                    .field("max_occluded_fraction", &VerifyParams::max_occluded_fraction,
+                           "largest share of visible rays left out as hidden, [0, 1); 0 judges "
+                           "every ray")
+                    .field("min_ring_fraction_hidden", &VerifyParams::min_ring_fraction_hidden,
+                           "ring fraction of the rays judged when some were hidden, (0, 1]")
+                    .field("min_cross_score_hidden", &VerifyParams::min_cross_score_hidden,
+                           "cross score when some rays were hidden, [0, 1]")
+                    .field("min_occlusion_contrast", &VerifyParams::min_occlusion_contrast,
+                           "hidden sectors only when the median ring contrast is at least this "
+                           "share of the white, [0, 1]")
+                    .field("min_judged_fraction", &VerifyParams::min_judged_fraction,
+                           "share of visible rays left to judge after the hidden ones, (0, 1]")
+                    .field("min_occluded_sector_rays", &VerifyParams::min_occluded_sector_rays,
+                           "shortest run of hidden rays taken as a sector, [1, rays]")
+                    .field("max_occluded_sectors", &VerifyParams::max_occluded_sectors,
+                           "most hidden sectors left out, >= 0")
                     .done();
   AddValidity(verify);
 
@@ -213,6 +234,21 @@ void BindDetector(py::module_& m) {
                  "EllipseDetectorParams (min_semi_minor_px and polarity are overridden)")
           .field("pattern", &DeckDetectorParams::pattern, "DeckPattern")
           .field("verify", &DeckDetectorParams::verify, "VerifyParams")
+          .field("min_support", &DeckDetectorParams::min_support,
+                 "smallest edge support of a reported deck (hidden sectors left out), (0, 1]")
+          .field("full_res_fallback", &DeckDetectorParams::full_res_fallback,
+                 "search again without the 2x2 reduction when no deck is found")
+          .field("fallback_max_edge_fraction", &DeckDetectorParams::fallback_max_edge_fraction,
+                 "skip that fallback above this edge-pixel share, (0, 1]")
+          .field("fallback_max_groups", &DeckDetectorParams::fallback_max_groups,
+                 "arc groups fitted by that fallback, >= 1")
+          .field("ring_refine", &DeckDetectorParams::ring_refine,
+                 "refit border-cut decks jointly with the ring's inner edge")
+          .field("pattern_fit", &DeckDetectorParams::pattern_fit,
+                 "complete decks mostly out of view from the planar pattern fit (ring edges and "
+                 "the white square) when the ring search finds none")
+          .field("pattern_fit_candidates", &DeckDetectorParams::pattern_fit_candidates,
+                 "border-cut candidates tried by the pattern fit per frame, >= 1")
           .done();
   AddValidity(params);
   params.def("to_list", &DeckDetectorParams::ToList,
@@ -230,6 +266,12 @@ void BindDetector(py::module_& m) {
                  .field("support", &DeckDetection::support, "edge support of the ellipse, [0, 1]")
                  .field("border_cut", &DeckDetection::border_cut,
                         "True when the ellipse is not wholly inside the image")
+                 .field("completed_from_pattern", &DeckDetection::completed_from_pattern,
+                        "True when the ring's ellipse was completed from the planar pattern fit "
+                        "(too little ring in view for the ring search)")
+                 .field("pattern_homography", &DeckDetection::pattern_homography,
+                        "with completed_from_pattern: row-major 3x3, deck plane in outer-ring "
+                        "radii (square sides along the axes) -> frame px; zeros otherwise")
                  .done();
   det.def(
       "to_annotation", [](const DeckDetection& d) { return ToAnnotation(d.ellipse); },
@@ -257,6 +299,10 @@ void BindDetector(py::module_& m) {
                    .field("verified", &DetectionStats::verified, "")
                    .field("frame_size_mismatch", &DetectionStats::frame_size_mismatch,
                           "the frame's size differs from the camera's: not searched")
+                   .field("used_fallback", &DetectionStats::used_fallback,
+                          "the pass without the 2x2 reduction ran")
+                   .field("pattern_fits", &DetectionStats::pattern_fits,
+                          "border-cut candidates fitted as the planar pattern")
                    .done();
   (void)stats;
 
@@ -363,6 +409,10 @@ void BindDetector(py::module_& m) {
                  .field("cross_angle_rad", &DeckVerification::cross_angle_rad,
                         "strongest cross line, normalised frame, rad")
                  .field("visible_rays", &DeckVerification::visible_rays, "")
+                 .field("occluded_rays", &DeckVerification::occluded_rays,
+                        "visible rays left out because the ring's outline is hidden there")
+                 .field("hidden_rays", &DeckVerification::hidden_rays,
+                        "all rays left out as hidden (outline or inner disc)")
                  .done();
   (void)ver;
 
@@ -386,7 +436,17 @@ void BindDetector(py::module_& m) {
             return v.Verify(in.view(), outer);
           },
           py::arg("image"), py::arg("outer"),
-          "Verifies `outer` (candidate outer ring edge, px) on `image`.");
+          "Verifies `outer` (candidate outer ring edge, px) on `image`.")
+      .def(
+          "verify_projective",
+          [](const DeckVerifier& v, const py::handle& image, const Homography& H) {
+            GrayInput in(image, "image");
+            py::gil_scoped_release release;
+            return v.VerifyProjective(in.view(), H);
+          },
+          py::arg("image"), py::arg("H"),
+          "The same tests through H (9 numbers, row-major): the deck plane in outer-ring radii "
+          "-> image px.");
 }
 
 }  // namespace deck::py_bind

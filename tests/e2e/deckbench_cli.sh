@@ -122,6 +122,8 @@ import csv, math, sys
 run, ev = (list(csv.DictReader(open(p))) for p in sys.argv[1:3])
 truth = {l.split()[0]: [float(v) for v in l.split()[7:10]] for l in open(sys.argv[3]).readlines()[1:]}
 block = ["x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "position_std_m", "pose_ambiguity"]
+# the metric block, then the pattern-completion flag, end both files
+block += ["completed_from_pattern"]
 assert list(run[0])[-len(block):] == block and list(ev[0])[-len(block):] == block
 near = 0
 for r, e in zip(run, ev):

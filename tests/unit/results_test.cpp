@@ -13,7 +13,9 @@ TEST(Results, RunColumnsKeepTheDocumentedOrderAndEveryRecordHasThem) {
       // with a camera (issue 16): the stamp of a bag message, the ring in undistorted px, the
       // deck in metres
       "stamp_ns", "cx_undist", "cy_undist", "width_undist", "height_undist", "angle_deg_undist",
-      "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "position_std_m", "pose_ambiguity"};
+      "x_m", "y_m", "z_m", "normal_x", "normal_y", "normal_z", "position_std_m", "pose_ambiguity",
+      // the ring completed from the planar pattern fit (issue 13)
+      "completed_from_pattern"};
   EXPECT_EQ(RunColumns(), expected);
   RunRecord r;
   r.found = true;
@@ -24,7 +26,7 @@ TEST(Results, RunColumnsKeepTheDocumentedOrderAndEveryRecordHasThem) {
             "file,found,cx,cy,width,height,angle_deg,confidence,ms,error,sequence,frame,t_s,"
             "track_status,error_message,stamp_ns,cx_undist,cy_undist,width_undist,height_undist,"
             "angle_deg_undist,x_m,y_m,z_m,normal_x,normal_y,normal_z,position_std_m,"
-            "pose_ambiguity\n");
+            "pose_ambiguity,completed_from_pattern\n");
 }
 
 TEST(Results, RunRowsLeaveMissingValuesEmptyAndQuoteText) {
@@ -35,7 +37,7 @@ TEST(Results, RunRowsLeaveMissingValuesEmptyAndQuoteText) {
   r.error_message = "a/b.jpg: not a readable image (truncated, or \"not\" an image)";
   EXPECT_EQ(CsvRow(RunFields(r)),
             "a/b.jpg,0,,,,,,,,unreadable,b,0,,,\"a/b.jpg: not a readable image (truncated, or "
-            "\"\"not\"\" an image)\",,,,,,,,,,,,,,\n");
+            "\"\"not\"\" an image)\",,,,,,,,,,,,,,,0\n");
   RunRecord d;
   d.file = "v.avi#3";
   d.found = true;
@@ -48,7 +50,7 @@ TEST(Results, RunRowsLeaveMissingValuesEmptyAndQuoteText) {
   d.error = FrameError::kTruncated;
   EXPECT_EQ(CsvRow(RunFields(d)),
             "v.avi#3,1,10.250,20.500,30.000,40.000,12.500,0.900,1.500,truncated,v.avi,3,0.1000,,"
-            ",,,,,,,,,,,,,,\n");
+            ",,,,,,,,,,,,,,,0\n");
 }
 
 TEST(Results, MetricColumnsCarryTheUndistortedEllipseAndTheDeckInMetres) {
@@ -65,7 +67,7 @@ TEST(Results, MetricColumnsCarryTheUndistortedEllipseAndTheDeckInMetres) {
   r.metric.pose_ambiguity = "cross";
   const std::string row = CsvRow(RunFields(r));
   EXPECT_NE(row.find(",1700000000033333333,100.500,50.250,60.000,40.000,10.000,0.1235,-0.5000,"
-                     "4.2500,0.0000,0.6000,-0.8000,0.0125,cross\n"),
+                     "4.2500,0.0000,0.6000,-0.8000,0.0125,cross,0\n"),
             std::string::npos)
       << row;
   // The undistorted ellipse alone (a detection whose pose failed): no metres.

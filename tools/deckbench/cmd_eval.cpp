@@ -299,6 +299,8 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
         r.detection.found = t.status != deck::TrackStatus::kLost;
         r.detection.ellipse = t.ellipse;
         r.detection.confidence = t.detection.confidence;
+        r.detection.completed_from_pattern =
+            t.status == deck::TrackStatus::kDetected && t.detection.completed_from_pattern;
         ScoreFrame(f, truth, gray, r.detection.found, r.detection.ellipse, &r.outcome);
         const deck::DeckDetection pf = alone.Detect(deck::ViewOf(gray));
         deck::FrameOutcome pfo;
@@ -625,6 +627,7 @@ deck::EvalRecord RecordOf(const EvalOptions& opt, const deck::Sequence& seq,
   if (rec.found) {
     rec.ellipse = deck::ToAnnotation(r.detection.ellipse);
     rec.confidence = r.detection.confidence;
+    rec.completed_from_pattern = r.detection.completed_from_pattern;
   }
   rec.outcome = deck::Classify(r.outcome);
   rec.scored_match = r.detection.found && f.truth == deck::Truth::kPositive;

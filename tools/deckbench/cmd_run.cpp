@@ -212,6 +212,7 @@ class FrameProcessor {
     if (d.found) {
       r->ellipse = deck::ToAnnotation(d.ellipse);
       r->confidence = d.confidence;
+      r->completed_from_pattern = d.completed_from_pattern;
       if (camera_) FillMetric(d, Pose(gray, d.ellipse_undistorted), &r->metric);
     }
     if (picture) {
@@ -626,8 +627,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
                   "file,found,cx,cy,width,height,angle_deg,confidence,ms,error,sequence,frame,t_s,"
                   "track_status,error_message, then (with --camera) stamp_ns, the undistorted "
                   "ellipse cx_undist..angle_deg_undist and the deck in metres x_m,y_m,z_m,"
-                  "normal_x,normal_y,normal_z,position_std_m,pose_ambiguity (README: Results "
-                  "files)");
+                  "normal_x,normal_y,normal_z,position_std_m,pose_ambiguity, then "
+                  "completed_from_pattern (README: Results files)");
   cmd->add_option("--json", opt->json_path,
                   "per-frame results and the summary as JSON, '-' for standard output");
   cmd->add_option("--video", opt->video_path,

@@ -103,6 +103,7 @@ FieldList RunFields(const RunRecord& r) {
   f.push_back({"track_status", Text(r.track_status)});
   f.push_back({"error_message", Text(r.error_message)});
   AddMetric(&f, r.metric);
+  f.push_back({"completed_from_pattern", FieldValue(r.completed_from_pattern)});
   return f;
 }
 
@@ -173,6 +174,7 @@ FieldList EvalFields(const EvalRecord& r) {
   f.push_back({"error", Text(ToString(r.error))});
   f.push_back({"error_message", Text(r.error_message)});
   AddMetric(&f, r.metric);
+  f.push_back({"completed_from_pattern", FieldValue(r.completed_from_pattern)});
   return f;
 }
 

@@ -86,6 +86,9 @@ struct RunRecord {
   std::string track_status;   ///< with --track: detected | predicted | lost; else empty
   std::string error_message;  ///< what the decoder or reader said, naming the file
   MetricRecord metric;        ///< with a camera, and the stamp of a bag message
+  /// Found, and the ring's ellipse completed from the planar pattern fit (too little ring in
+  /// view; `DeckDetection::completed_from_pattern`).
+  bool completed_from_pattern = false;
 };
 /// The `run` columns, in order.
 const std::vector<std::string>& RunColumns();
@@ -122,7 +125,8 @@ struct EvalRecord {
   std::string reason;        ///< why a wrong frame is wrong (ExplainOutcome)
   FrameError error = FrameError::kNone;
   std::string error_message;
-  MetricRecord metric;  ///< with a camera, and the stamp of a bag message
+  MetricRecord metric;                  ///< with a camera, and the stamp of a bag message
+  bool completed_from_pattern = false;  ///< as RunRecord's
 };
 /// The `eval` per-frame columns, in order.
 const std::vector<std::string>& EvalColumns();
