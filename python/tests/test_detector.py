@@ -35,7 +35,9 @@ def test_detection_is_plain_data(deck_image):
     img, _ = deck_image
     d = deck.DeckDetector().detect(img)
     dd = d.to_dict()
-    assert set(dd) == {"found", "ellipse", "ellipse_undistorted", "confidence", "support", "border_cut"}
+    assert set(dd) == {"found", "ellipse", "ellipse_undistorted", "confidence", "support", "border_cut",
+                       "completed_from_pattern", "pattern_homography"}
+    assert not d.completed_from_pattern and list(d.pattern_homography) == [0.0] * 9
     assert set(dd["ellipse"]) == {"cx", "cy", "a", "b", "theta_rad"}
     assert deck.DeckDetection(**dd) == d
     assert repr(d).startswith("DeckDetection(found=True, ellipse=Ellipse(cx=")
@@ -174,6 +176,32 @@ def test_ellipse_detector_and_verifier(deck_image):
     v = deck.DeckVerifier().verify(img, truth)
     assert v.accepted and v.confidence > 0.5
     assert not deck.DeckVerifier().verify(img, truth.scaled(0.5)).accepted
+
+
+def test_verify_projective_matches_the_affine_verifier(deck_image):
+    """Through the homography of the ellipse's own affine frame the two verifiers agree."""
+    img, truth = deck_image
+    c, s = np.cos(truth.theta_rad), np.sin(truth.theta_rad)
+    H = [truth.a * c, -truth.b * s, truth.cx, truth.a * s, truth.b * c, truth.cy, 0.0, 0.0, 1.0]
+    ver = deck.DeckVerifier()
+    a, p = ver.verify(img, truth), ver.verify_projective(img, H)
+    assert p.accepted and p.visible_rays == a.visible_rays
+    assert p.confidence == pytest.approx(a.confidence, abs=0.02)
+    shrunk = [0.5 * v for v in H[:2]] + [H[2]] + [0.5 * v for v in H[3:5]] + H[5:]
+    assert not ver.verify_projective(img, shrunk).accepted
+
+
+def test_new_params_reach_python():
+    v = deck.VerifyParams(max_occluded_fraction=0.0, max_occluded_sectors=1)
+    assert v.max_occluded_fraction == 0.0 and v.min_ring_fraction_hidden == pytest.approx(0.85)
+    assert v.is_valid()
+    assert not deck.VerifyParams(min_occluded_sector_rays=0).is_valid()
+    p = deck.DeckDetectorParams(pattern_fit=False, pattern_fit_candidates=2)
+    assert not p.pattern_fit and p.pattern_fit_candidates == 2 and p.ring_refine
+    assert deck.DeckPattern().square_half_side_ratio == pytest.approx(1.43)
+    assert not deck.DeckDetectorParams(pattern_fit_candidates=0).is_valid()
+    _, stats = deck.DeckDetector(p).detect_with_stats(np.full((360, 640), 128, np.uint8))
+    assert stats.pattern_fits == 0
 
 
 def test_refiner_on_image(deck_image):
