@@ -1425,7 +1425,7 @@ class DeckPattern:
     Geometry of the landing pattern, in outer-ring radii.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('ring_inner_ratio', 'cross_arm_width_ratio', 'surround_ratio', 'min_cross_angle_rad')
+    _fields: typing.ClassVar[tuple] = ('ring_inner_ratio', 'cross_arm_width_ratio', 'surround_ratio', 'min_cross_angle_rad', 'square_half_side_ratio')
     @staticmethod
     def mbzirc() -> DeckPattern:
         """
@@ -1442,7 +1442,7 @@ class DeckPattern:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, ring_inner_ratio: float = ..., cross_arm_width_ratio: float = ..., surround_ratio: float = ..., min_cross_angle_rad: float = ...) -> None:
+    def __init__(self, ring_inner_ratio: float = ..., cross_arm_width_ratio: float = ..., surround_ratio: float = ..., min_cross_angle_rad: float = ..., square_half_side_ratio: float = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1485,6 +1485,14 @@ class DeckPattern:
     def ring_inner_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def square_half_side_ratio(self) -> float:
+        """
+        half side of the white square / outer radius (MBZIRC 1.43), (1, 3]; used by the pattern fit
+        """
+    @square_half_side_ratio.setter
+    def square_half_side_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def surround_ratio(self) -> float:
         """
         white surround extent, outer radii, (1, 2]
@@ -1497,14 +1505,14 @@ class VerifyParams:
     Thresholds of the deck verifier.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('rays', 'cross_angles', 'min_contrast', 'min_relative_contrast', 'min_ring_fraction', 'min_visible_fraction', 'min_cross_score')
+    _fields: typing.ClassVar[tuple] = ('rays', 'cross_angles', 'min_contrast', 'min_relative_contrast', 'min_ring_fraction', 'min_visible_fraction', 'min_cross_score', 'min_ring_only_fraction', 'max_occluded_fraction', 'min_ring_fraction_hidden', 'min_cross_score_hidden', 'min_occlusion_contrast', 'min_judged_fraction', 'min_occluded_sector_rays', 'max_occluded_sectors')
     def __copy__(self) -> VerifyParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> VerifyParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, rays: int = ..., cross_angles: int = ..., min_contrast: float = ..., min_relative_contrast: float = ..., min_ring_fraction: float = ..., min_visible_fraction: float = ..., min_cross_score: float = ...) -> None:
+    def __init__(self, rays: int = ..., cross_angles: int = ..., min_contrast: float = ..., min_relative_contrast: float = ..., min_ring_fraction: float = ..., min_visible_fraction: float = ..., min_cross_score: float = ..., min_ring_only_fraction: float = ..., max_occluded_fraction: float = ..., min_ring_fraction_hidden: float = ..., min_cross_score_hidden: float = ..., min_occlusion_contrast: float = ..., min_judged_fraction: float = ..., min_occluded_sector_rays: int = ..., max_occluded_sectors: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1531,6 +1539,22 @@ class VerifyParams:
     def cross_angles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def max_occluded_fraction(self) -> float:
+        """
+        largest share of visible rays left out as hidden, [0, 1); 0 judges every ray
+        """
+    @max_occluded_fraction.setter
+    def max_occluded_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_occluded_sectors(self) -> int:
+        """
+        most hidden sectors left out, >= 0
+        """
+    @max_occluded_sectors.setter
+    def max_occluded_sectors(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def min_contrast(self) -> float:
         """
         white - ring contrast, grey levels, >= 0
@@ -1547,6 +1571,38 @@ class VerifyParams:
     def min_cross_score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def min_cross_score_hidden(self) -> float:
+        """
+        cross score when some rays were hidden, [0, 1]
+        """
+    @min_cross_score_hidden.setter
+    def min_cross_score_hidden(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_judged_fraction(self) -> float:
+        """
+        share of visible rays left to judge after the hidden ones, (0, 1]
+        """
+    @min_judged_fraction.setter
+    def min_judged_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_occluded_sector_rays(self) -> int:
+        """
+        shortest run of hidden rays taken as a sector, [1, rays]
+        """
+    @min_occluded_sector_rays.setter
+    def min_occluded_sector_rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_occlusion_contrast(self) -> float:
+        """
+        hidden sectors only when the median ring contrast is at least this share of the white, [0, 1]
+        """
+    @min_occlusion_contrast.setter
+    def min_occlusion_contrast(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def min_relative_contrast(self) -> float:
         """
         contrast / white, [0, 1)
@@ -1561,6 +1617,22 @@ class VerifyParams:
         """
     @min_ring_fraction.setter
     def min_ring_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_ring_fraction_hidden(self) -> float:
+        """
+        ring fraction of the rays judged when some were hidden, (0, 1]
+        """
+    @min_ring_fraction_hidden.setter
+    def min_ring_fraction_hidden(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_ring_only_fraction(self) -> float:
+        """
+        ring fraction when the cross region is out of the image, (0, 1]
+        """
+    @min_ring_only_fraction.setter
+    def min_ring_only_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def min_visible_fraction(self) -> float:
@@ -1583,14 +1655,14 @@ class DeckDetectorParams:
     Parameters of the deck detector; defaults suit the MBZIRC deck in 640x360 frames.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('reference_size_px', 'min_semi_axis_px', 'min_confidence', 'max_verified', 'ellipses', 'pattern', 'verify')
+    _fields: typing.ClassVar[tuple] = ('reference_size_px', 'min_semi_axis_px', 'min_confidence', 'max_verified', 'ellipses', 'pattern', 'verify', 'min_support', 'full_res_fallback', 'fallback_max_edge_fraction', 'fallback_max_groups', 'ring_refine', 'pattern_fit', 'pattern_fit_candidates')
     def __copy__(self) -> DeckDetectorParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckDetectorParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, reference_size_px: float = ..., min_semi_axis_px: float = ..., min_confidence: float = ..., max_verified: int = ..., ellipses: EllipseDetectorParams = ..., pattern: DeckPattern = ..., verify: VerifyParams = ...) -> None:
+    def __init__(self, reference_size_px: float = ..., min_semi_axis_px: float = ..., min_confidence: float = ..., max_verified: int = ..., ellipses: EllipseDetectorParams = ..., pattern: DeckPattern = ..., verify: VerifyParams = ..., min_support: float = ..., full_res_fallback: bool = ..., fallback_max_edge_fraction: float = ..., fallback_max_groups: int = ..., ring_refine: bool = ..., pattern_fit: bool = ..., pattern_fit_candidates: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1621,6 +1693,30 @@ class DeckDetectorParams:
     def ellipses(self, arg0: EllipseDetectorParams) -> None:
         ...
     @property
+    def fallback_max_edge_fraction(self) -> float:
+        """
+        skip that fallback above this edge-pixel share, (0, 1]
+        """
+    @fallback_max_edge_fraction.setter
+    def fallback_max_edge_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fallback_max_groups(self) -> int:
+        """
+        arc groups fitted by that fallback, >= 1
+        """
+    @fallback_max_groups.setter
+    def fallback_max_groups(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def full_res_fallback(self) -> bool:
+        """
+        search again without the 2x2 reduction when no deck is found
+        """
+    @full_res_fallback.setter
+    def full_res_fallback(self, arg0: bool) -> None:
+        ...
+    @property
     def max_verified(self) -> int:
         """
         candidates verified per frame, >= 1
@@ -1645,6 +1741,14 @@ class DeckDetectorParams:
     def min_semi_axis_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def min_support(self) -> float:
+        """
+        smallest edge support of a reported deck (hidden sectors left out), (0, 1]
+        """
+    @min_support.setter
+    def min_support(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def pattern(self) -> DeckPattern:
         """
         DeckPattern
@@ -1653,12 +1757,36 @@ class DeckDetectorParams:
     def pattern(self, arg0: DeckPattern) -> None:
         ...
     @property
+    def pattern_fit(self) -> bool:
+        """
+        complete decks mostly out of view from the planar pattern fit (ring edges and the white square) when the ring search finds none
+        """
+    @pattern_fit.setter
+    def pattern_fit(self, arg0: bool) -> None:
+        ...
+    @property
+    def pattern_fit_candidates(self) -> int:
+        """
+        border-cut candidates tried by the pattern fit per frame, >= 1
+        """
+    @pattern_fit_candidates.setter
+    def pattern_fit_candidates(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reference_size_px(self) -> float:
         """
         longer image side, px, that the size-like params refer to (scaled by max(width, height) / this), [64, 8192]
         """
     @reference_size_px.setter
     def reference_size_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ring_refine(self) -> bool:
+        """
+        refit border-cut decks jointly with the ring's inner edge
+        """
+    @ring_refine.setter
+    def ring_refine(self, arg0: bool) -> None:
         ...
     @property
     def verify(self) -> VerifyParams:
@@ -1673,14 +1801,14 @@ class DeckDetection:
     One deck found in a frame.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'ellipse_undistorted', 'confidence', 'support', 'border_cut')
+    _fields: typing.ClassVar[tuple] = ('found', 'ellipse', 'ellipse_undistorted', 'confidence', 'support', 'border_cut', 'completed_from_pattern', 'pattern_homography')
     def __copy__(self) -> DeckDetection:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DeckDetection:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., ellipse_undistorted: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ...) -> None:
+    def __init__(self, found: bool = ..., ellipse: Ellipse = ..., ellipse_undistorted: Ellipse = ..., confidence: float = ..., support: float = ..., border_cut: bool = ..., completed_from_pattern: bool = ..., pattern_homography: typing.Annotated[list[float], "FixedSize(9)"] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1701,6 +1829,14 @@ class DeckDetection:
         """
     @border_cut.setter
     def border_cut(self, arg0: bool) -> None:
+        ...
+    @property
+    def completed_from_pattern(self) -> bool:
+        """
+        True when the ring's ellipse was completed from the planar pattern fit (too little ring in view for the ring search)
+        """
+    @completed_from_pattern.setter
+    def completed_from_pattern(self, arg0: bool) -> None:
         ...
     @property
     def confidence(self) -> float:
@@ -1735,6 +1871,14 @@ class DeckDetection:
     def found(self, arg0: bool) -> None:
         ...
     @property
+    def pattern_homography(self) -> typing.Annotated[list[float], "FixedSize(9)"]:
+        """
+        with completed_from_pattern: row-major 3x3, deck plane in outer-ring radii (square sides along the axes) -> frame px; zeros otherwise
+        """
+    @pattern_homography.setter
+    def pattern_homography(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> None:
+        ...
+    @property
     def support(self) -> float:
         """
         edge support of the ellipse, [0, 1]
@@ -1747,14 +1891,14 @@ class DetectionStats:
     Per-frame counts and times (ms) of each stage.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified', 'frame_size_mismatch')
+    _fields: typing.ClassVar[tuple] = ('total_ms', 'reduce_ms', 'working_factor', 'edges_ms', 'arcs_ms', 'grouping_ms', 'fitting_ms', 'verify_ms', 'validation_ms', 'edge_pixels', 'chains', 'arcs', 'groups', 'candidates', 'verified', 'frame_size_mismatch', 'used_fallback', 'pattern_fits')
     def __copy__(self) -> DetectionStats:
         ...
     def __deepcopy__(self, memo: typing.Any) -> DetectionStats:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ..., frame_size_mismatch: bool = ...) -> None:
+    def __init__(self, total_ms: float = ..., reduce_ms: float = ..., working_factor: int = ..., edges_ms: float = ..., arcs_ms: float = ..., grouping_ms: float = ..., fitting_ms: float = ..., verify_ms: float = ..., validation_ms: float = ..., edge_pixels: int = ..., chains: int = ..., arcs: int = ..., groups: int = ..., candidates: int = ..., verified: int = ..., frame_size_mismatch: bool = ..., used_fallback: bool = ..., pattern_fits: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1827,6 +1971,14 @@ class DetectionStats:
     def groups(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def pattern_fits(self) -> int:
+        """
+        border-cut candidates fitted as the planar pattern
+        """
+    @pattern_fits.setter
+    def pattern_fits(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reduce_ms(self) -> float:
         """
         box reduction to the working image (0 at factor 1)
@@ -1839,6 +1991,14 @@ class DetectionStats:
         ...
     @total_ms.setter
     def total_ms(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def used_fallback(self) -> bool:
+        """
+        the pass without the 2x2 reduction ran
+        """
+    @used_fallback.setter
+    def used_fallback(self, arg0: bool) -> None:
         ...
     @property
     def validation_ms(self) -> float:
@@ -1997,7 +2157,7 @@ class DeckVerification:
     Result of verifying one candidate ellipse.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('accepted', 'confidence', 'ring_score', 'cross_score', 'ring_contrast', 'cross_angle_rad', 'visible_rays')
+    _fields: typing.ClassVar[tuple] = ('accepted', 'confidence', 'ring_score', 'cross_score', 'ring_contrast', 'cross_angle_rad', 'visible_rays', 'occluded_rays', 'hidden_rays')
     accepted: bool
     def __copy__(self) -> DeckVerification:
         ...
@@ -2005,7 +2165,7 @@ class DeckVerification:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, accepted: typing.Any = ..., confidence: float = ..., ring_score: float = ..., cross_score: float = ..., ring_contrast: float = ..., cross_angle_rad: float = ..., visible_rays: int = ...) -> None:
+    def __init__(self, accepted: typing.Any = ..., confidence: float = ..., ring_score: float = ..., cross_score: float = ..., ring_contrast: float = ..., cross_angle_rad: float = ..., visible_rays: int = ..., occluded_rays: int = ..., hidden_rays: int = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -2040,6 +2200,22 @@ class DeckVerification:
     def cross_score(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def hidden_rays(self) -> int:
+        """
+        all rays left out as hidden (outline or inner disc)
+        """
+    @hidden_rays.setter
+    def hidden_rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def occluded_rays(self) -> int:
+        """
+        visible rays left out because the ring's outline is hidden there
+        """
+    @occluded_rays.setter
+    def occluded_rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def ring_contrast(self) -> float:
         """
         median white - ring, grey levels
@@ -2070,6 +2246,10 @@ class DeckVerifier:
     def verify(self, image: typing.Any, outer: Ellipse) -> DeckVerification:
         """
         Verifies `outer` (candidate outer ring edge, px) on `image`.
+        """
+    def verify_projective(self, image: typing.Any, H: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(9)"]) -> DeckVerification:
+        """
+        The same tests through H (9 numbers, row-major): the deck plane in outer-ring radii -> image px.
         """
     @property
     def params(self) -> VerifyParams:
@@ -4705,6 +4885,6 @@ def visible_fraction(ellipse: Ellipse, width: typing.SupportsInt | typing.Suppor
     Fraction of the ellipse's outline inside a width x height image.
     """
 ANNOTATION_FILE: str = 'ground_truth.txt'
-EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity']
-RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity']
+EVAL_COLUMNS: list = ['sequence', 'file', 'truth', 'border_cut', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'outcome', 'center_error_px', 'axis_error_pct', 'ms', 'track_status', 'reason', 'error', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity', 'completed_from_pattern']
+RUN_COLUMNS: list = ['file', 'found', 'cx', 'cy', 'width', 'height', 'angle_deg', 'confidence', 'ms', 'error', 'sequence', 'frame', 't_s', 'track_status', 'error_message', 'stamp_ns', 'cx_undist', 'cy_undist', 'width_undist', 'height_undist', 'angle_deg_undist', 'x_m', 'y_m', 'z_m', 'normal_x', 'normal_y', 'normal_z', 'position_std_m', 'pose_ambiguity', 'completed_from_pattern']
 __version__: str = '0.1.0'
