@@ -73,9 +73,11 @@ TEST(Results, MetricColumnsCarryTheUndistortedEllipseAndTheDeckInMetres) {
   // The undistorted ellipse alone (a detection whose pose failed): no metres.
   r.metric.pose = false;
   const FieldList f = RunFields(r);
-  for (const Field& x : f)
-    if (x.name == "x_m" || x.name == "pose_ambiguity" || x.name == "position_std_m")
+  for (const Field& x : f) {
+    if (x.name == "x_m" || x.name == "pose_ambiguity" || x.name == "position_std_m") {
       EXPECT_TRUE(std::holds_alternative<std::monostate>(x.value)) << x.name;
+    }
+  }
   // eval has the same block at its end.
   const std::vector<std::string>& e = EvalColumns();
   const std::vector<std::string>& c = RunColumns();
