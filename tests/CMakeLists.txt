@@ -118,6 +118,9 @@ deck_test(ours_pipeline LIBS deck::sim LABELS sim)
 deck_test(vehicles LIBS deck::sim LABELS sim)
 deck_test(world LIBS deck::sim LABELS sim)
 deck_test(sensors LIBS deck::sim LABELS sim)
+# The lens (issue 16): barrel k1 = -0.3 at 15 km/h on two seeds, with and without the
+# calibration (about 15 s).
+deck_test(sim_lens LIBS deck::sim LABELS sim)
 
 # --- end-to-end: deckbench and the installed package ---------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)

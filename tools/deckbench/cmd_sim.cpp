@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "deck/io/calibration.hpp"
 #include "deck/servo/ibvs.hpp"
 #include "deck/sim/truck_pass.hpp"
 #ifdef DECK_HAVE_MAVLINK
@@ -45,6 +46,11 @@ struct SimOptions {
   bool measured_delay = false;
   bool no_randomize = false;
   bool apriltag = false;
+  // Lens (issue 16): a calibration file rendered through; the pipeline is given it unless
+  // --camera-uncalibrated.
+  std::string camera;
+  bool camera_uncalibrated = false;
+  deck::CameraModel camera_model;  // loaded from `camera` by RunSim
   double min_landed_rate = -1.0;
   int plot_runs = 12;
   bool plot_opencv = false;
@@ -725,6 +731,15 @@ deck::sim::ScenarioParams MakeScenario(const SimOptions& o, double speed_kmh) {
   p.pipeline.use_measured_delay = o.measured_delay;
   p.randomize = !o.no_randomize;
   p.camera.apriltag_placeholder = o.apriltag;
+  if (o.camera_model.K.width > 0) {
+    // The sim's K uses the pixel-corner convention (OpenCV's cx, cy + 0.5).
+    p.camera.K = o.camera_model.K;
+    p.camera.K.cx += 0.5;
+    p.camera.K.cy += 0.5;
+    p.camera.distortion = o.camera_model.model;
+    p.camera.distortion_coeffs = o.camera_model.coeffs;
+    p.camera.pipeline_knows_distortion = !o.camera_uncalibrated;
+  }
   if (o.lambda > 0) p.pipeline.ibvs.lambda = o.lambda;
   if (o.landing_pitch_deg < 1e8)
     p.pipeline.ibvs.landing_gimbal.pitch_rad = o.landing_pitch_deg * M_PI / 180.0;
@@ -806,7 +821,30 @@ int RunSim(SimOptions o) {
     std::fprintf(stderr, "deckbench sim: --runs and --jobs must be >= 1\n");
     return kExitUsage;
   }
+  if (!o.camera.empty()) {
+    const deck::Status cs = deck::LoadCameraModel(o.camera, &o.camera_model);
+    if (!cs.ok()) {
+      std::fprintf(stderr, "deckbench sim: --camera: %s\n", cs.message().c_str());
+      return kExitUsage;
+    }
+    if (o.mavlink || o.compare_mavlink) {
+      std::fprintf(stderr,
+                   "deckbench sim: --camera is not supported with --mavlink (the "
+                   "companion has no lens option yet)\n");
+      return kExitUsage;
+    }
+  } else if (o.camera_uncalibrated) {
+    std::fprintf(stderr, "deckbench sim: --camera-uncalibrated needs --camera\n");
+    return kExitUsage;
+  }
   deck::sim::ScenarioParams p = MakeScenario(o, o.speed_kmh);
+  {
+    std::string bad;
+    if (!p.camera.IsValid(&bad)) {
+      std::fprintf(stderr, "deckbench sim: --camera %s: %s\n", o.camera.c_str(), bad.c_str());
+      return kExitUsage;
+    }
+  }
   {
     deck::sim::ScenarioParams check = p;
     std::string bad;
@@ -1027,6 +1065,8 @@ int RunSim(SimOptions o) {
   j["config"]["gear_max_vertical_m_s"] = p.uav.gear_max_vertical_m_s;
   j["config"]["camera_latency_s"] = {p.camera.latency_min_s, p.camera.latency_max_s};
   j["config"]["frame_drop_probability"] = p.camera.frame_drop_probability;
+  j["config"]["camera"] = o.camera;
+  j["config"]["camera_calibration_given"] = !o.camera.empty() && !o.camera_uncalibrated;
   if (o.mavlink || o.compare_mavlink) {
     j["config"]["mavlink"] = {{"autopilot", o.mavlink_autopilot},
                               {"link_latency_ms", o.mavlink_latency_ms},
@@ -1119,6 +1159,13 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                 "use the measured pipeline time as processing delay (not reproducible)");
   cmd->add_flag("--no-randomize", opt->no_randomize, "nominal scenario for every seed");
   cmd->add_flag("--apriltag", opt->apriltag, "draw an AprilTag-sized placeholder in the deck");
+  cmd->add_option("--camera", opt->camera,
+                  "camera calibration (OpenCV YAML/XML or ROS camera_info YAML, as deckbench run "
+                  "--camera): its intrinsics replace the default camera and the frames are "
+                  "rendered through its distortion; the pipeline's detector is given it");
+  cmd->add_flag("--camera-uncalibrated", opt->camera_uncalibrated,
+                "with --camera: render through the lens but do not give the pipeline the "
+                "calibration (it sees the distorted frames as a pinhole's)");
   cmd->add_option("--lambda", opt->lambda, "IBVS gain, 1/s (default: the sim's tuned value)");
   cmd->add_option("--landing-pitch-deg", opt->landing_pitch_deg,
                   "gimbal pitch at the landing pose and during the servo phase, deg");

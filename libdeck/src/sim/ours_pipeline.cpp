@@ -102,6 +102,7 @@ AbortReason ToAbortReason(LandingAbortReason r) {
 struct OursPipeline::Impl {
   OursPipelineParams P;
   PipelineSetup S;
+  CameraModel camera;  // the lens calibration (K.width == 0: none)
   std::unique_ptr<DeckTracker> tracker;
   std::unique_ptr<DeckEstimator> estimator;
   std::unique_ptr<RendezvousMission> mission;
@@ -184,7 +185,9 @@ OursPipeline::OursPipeline(const OursPipelineParams& params, const PipelineSetup
   mp.search_pitch_rad = setup.gimbal_search_pitch_rad;
   DECK_ENSURE(ep.IsValid(&why), "OursPipeline: the estimator rejected the set-up");
   DECK_ENSURE(mp.IsValid(&why), "OursPipeline: the mission rejected the set-up");
-  m.tracker = std::make_unique<DeckTracker>(m.P.tracker);
+  m.camera = setup.camera;
+  m.tracker = setup.camera.K.width > 0 ? std::make_unique<DeckTracker>(m.P.tracker, setup.camera)
+                                       : std::make_unique<DeckTracker>(m.P.tracker);
   m.estimator = std::make_unique<DeckEstimator>(ep);
   m.mission = std::make_unique<RendezvousMission>(mp);
   m.laser_det = std::make_unique<PassingVehicleDetector>(m.P.lasers);
@@ -230,13 +233,20 @@ PipelineOutput OursPipeline::OnTrack(const TrackedDeck& td, const CameraFrame& f
   m.estimator->Predict(t, v_exp);
   const Eigen::Matrix3d R_w_cam = CameraAttitude(R_w_body, f.gimbal_encoder_rad);
   if (detected) {
-    m.estimator->UpdateEllipse(td.detection.ellipse, td.visible_fraction, R_w_cam, R_w_body);
+    // Through a lens the estimator (pinhole K) takes the ring in undistorted px.
+    const bool lens = m.camera.K.width > 0 && td.detection.ellipse_undistorted.a > 0.0;
+    m.estimator->UpdateEllipse(lens ? td.detection.ellipse_undistorted : td.detection.ellipse,
+                               td.visible_fraction, R_w_cam, R_w_body);
   } else if (td.status != TrackStatus::kLost && td.close_range_ran && td.close_range.found &&
              td.center_valid && td.center_source != CenterSource::kRing) {
     // The close-range detector's own centre (cross, square, tag); not the tracker's coasted
     // ellipse (its prediction is no measurement).
-    m.estimator->UpdateCenter(td.center_x_px, td.center_y_px, m.P.center_sigma_px, R_w_cam,
-                              R_w_body);
+    double cu = td.center_x_px, cv = td.center_y_px;
+    if (m.camera.K.width > 0 && !m.camera.UndistortPixel(cu, cv, &cu, &cv)) {
+      cu = td.center_x_px;
+      cv = td.center_y_px;
+    }
+    m.estimator->UpdateCenter(cu, cv, m.P.center_sigma_px, R_w_cam, R_w_body);
   }
   // The nominal speed: the laser hand-off's prior (and optionally the estimator's).
   if (m.P.prior_velocity_sigma_m_s > 0.0)

@@ -93,9 +93,12 @@ PaperPipeline::PaperPipeline(const PipelineParams& params, const PipelineSetup& 
   m.P = params;
   m.S = setup;
   if (m.P.use_tracker) {
-    m.tracker = std::make_unique<DeckTracker>(m.P.tracker);
+    m.tracker = setup.camera.K.width > 0 ? std::make_unique<DeckTracker>(m.P.tracker, setup.camera)
+                                         : std::make_unique<DeckTracker>(m.P.tracker);
   } else {
-    m.detector = std::make_unique<DeckDetector>(m.P.tracker.detector);
+    m.detector = setup.camera.K.width > 0
+                     ? std::make_unique<DeckDetector>(m.P.tracker.detector, setup.camera)
+                     : std::make_unique<DeckDetector>(m.P.tracker.detector);
   }
   m.ibp = m.P.ibvs;
   m.ibp.deck_radius_m = setup.deck.ring_outer_radius_m;
@@ -127,7 +130,12 @@ PipelineOutput PaperPipeline::OnFrame(const CameraFrame& f, const OnboardInput& 
     td.detection = m.detector->Detect(f.image);
     td.status = td.detection.found ? TrackStatus::kDetected : TrackStatus::kLost;
     td.ellipse = td.detection.ellipse;
+    td.undistorted_valid = td.detection.found && m.S.camera.K.width > 0;
+    td.ellipse_undistorted = td.detection.ellipse_undistorted;
   }
+  // The servo and the gimbal law work in the pinhole image of K: through a lens, the ring
+  // in undistorted px.
+  const Ellipse& ring = td.undistorted_valid ? td.ellipse_undistorted : td.ellipse;
   const bool detected = td.status == TrackStatus::kDetected;
   const bool have = detected || (m.P.servo_on_prediction && td.status == TrackStatus::kPredicted);
   // The camera's pitch relative to the horizon: encoder (relative to the body) + IMU pitch.
@@ -140,13 +148,13 @@ PipelineOutput PaperPipeline::OnFrame(const CameraFrame& f, const OnboardInput& 
   GimbalCommand gc;
   if (have) {
     IbvsInput ii;
-    ii.deck_px = td.ellipse;
+    ii.deck_px = ring;
     ii.gimbal = GimbalAngles{0.0, pitch_meas, 0.0};
     ii.v_ff_body_m_s = v_ff_body;
     ii.yaw_rate_ff_rad_s = in.yaw_rate_nominal_rad_s;
     sc_cmd = m.ibvs->Compute(ii);
     const double gdt = m.last_frame_t >= 0 ? t - m.last_frame_t : m.S.frame_period_s;
-    gc = m.gimbal->Compute(td.ellipse, pitch_meas, gdt);
+    gc = m.gimbal->Compute(ring, pitch_meas, gdt);
   }
   MissionInput mi;
   mi.t_s = in.t_decision_s;

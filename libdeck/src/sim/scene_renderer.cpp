@@ -121,6 +121,9 @@ SceneRenderer::SceneRenderer(const SceneConfig& config, std::uint64_t seed)
     : c_(config), seed_(seed), rng_(seed * 2654435761ULL + 1ULL) {
   texture_ = MakeGroundTexture(c_, seed);
   const int w = c_.K.width, h = c_.K.height;
+  Kc_ = c_.K;
+  lens_ = c_.lens.K.width > 0 && c_.lens.HasDistortion();
+  if (lens_) BuildLensMap();
   noise_.create(2 * h, 2 * w, CV_32F);
   rng_.fill(noise_, cv::RNG::NORMAL, 0.0, 1.0);
   vignette_.create(h, w, CV_32F);
@@ -132,6 +135,39 @@ SceneRenderer::SceneRenderer(const SceneConfig& config, std::uint64_t seed)
       row[x] = static_cast<float>(1.0 - 0.22 * (dx * dx + dy * dy) / r2max);
     }
   }
+}
+
+void SceneRenderer::BuildLensMap() {
+  // Frame px (OpenCV centres) -> undistorted px, once; the canvas holds their bounding box
+  // (at most one frame size of margin each side: a wide fisheye's far periphery takes the
+  // canvas's border pixels). Where the model has no inverse the canvas's corner is used.
+  const CameraModel& cam = c_.lens;
+  const int w = c_.K.width, h = c_.K.height;
+  map_x_.create(h, w, CV_32F);
+  map_y_.create(h, w, CV_32F);
+  double u0 = 0, u1 = w - 1, v0 = 0, v1 = h - 1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double uu, vu;
+      if (!cam.UndistortPixel(x, y, &uu, &vu) || !std::isfinite(uu) || !std::isfinite(vu)) {
+        uu = -1e6;
+        vu = -1e6;
+      } else {
+        u0 = std::min(u0, uu), u1 = std::max(u1, uu), v0 = std::min(v0, vu), v1 = std::max(v1, vu);
+      }
+      map_x_.at<float>(y, x) = static_cast<float>(uu);
+      map_y_.at<float>(y, x) = static_cast<float>(vu);
+    }
+  const int px0 = std::min(w, static_cast<int>(std::ceil(-u0)) + 2);
+  const int px1 = std::min(w, static_cast<int>(std::ceil(u1 - (w - 1))) + 2);
+  const int py0 = std::min(h, static_cast<int>(std::ceil(-v0)) + 2);
+  const int py1 = std::min(h, static_cast<int>(std::ceil(v1 - (h - 1))) + 2);
+  Kc_.cx += px0;
+  Kc_.cy += py0;
+  Kc_.width = w + px0 + px1;
+  Kc_.height = h + py0 + py1;
+  map_x_ += cv::Scalar(px0);
+  map_y_ += cv::Scalar(py0);
 }
 
 void SceneRenderer::DrawTruck(const SceneState& s, cv::Mat* img) {
@@ -156,12 +192,12 @@ void SceneRenderer::DrawTruck(const SceneState& s, cv::Mat* img) {
     if (d.dot(f.n) <= 0.0) continue;
     poly.clear();
     for (const Vec3& v : f.v) poly.push_back(ToCam(s.T_w_cam, s.T_w_truck * v));
-    FillPolygonCam(c_.K, poly, f.level, img);
+    FillPolygonCam(Kc_, poly, f.level, img);
   }
 }
 
 void SceneRenderer::DrawShadow(const SceneState& s) {
-  shadow_mask_.create(c_.K.height, c_.K.width, CV_8U);
+  shadow_mask_.create(Kc_.height, Kc_.width, CV_8U);
   shadow_mask_.setTo(cv::Scalar(0));
   const Vec3& sun = c_.sun_dir_w;
   if (!(sun[2] < -0.05)) return;
@@ -186,7 +222,7 @@ void SceneRenderer::DrawShadow(const SceneState& s) {
       const Vec3 p_w(h[0] + cy * bx - sy * by, h[1] + sy * bx + cy * by, h[2]);
       poly.push_back(ToCam(s.T_w_cam, p_w));
     }
-    FillPolygonCam(c_.K, poly, 255.0, &shadow_mask_);
+    FillPolygonCam(Kc_, poly, 255.0, &shadow_mask_);
   };
   disc(0.0, 0.0, 0.16);
   for (int i = 0; i < 4; ++i) {
@@ -197,7 +233,8 @@ void SceneRenderer::DrawShadow(const SceneState& s) {
 }
 
 void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
-  const CameraIntrinsics& K = c_.K;
+  const CameraIntrinsics& Kf = c_.K;  // the frame
+  const CameraIntrinsics& K = Kc_;    // the pinhole canvas (the frame without a lens)
   const cv::Size size(K.width, K.height);
   // --- ground: homography from texture pixels to image pixels ---
   const Eigen::Matrix3d& R = s.T_w_cam.R;  // camera -> world
@@ -241,6 +278,15 @@ void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
       coverage_.setTo(cv::Scalar(0));
     }
   }
+  // --- through the lens: the canvas remapped into the frame ---
+  cv::Mat* img = &frame_;
+  cv::Mat* cov = &coverage_;
+  if (lens_) {
+    cv::remap(frame_, canvas_, map_x_, map_y_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::remap(coverage_, canvas_cov_, map_x_, map_y_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    img = &canvas_;
+    cov = &canvas_cov_;
+  }
   // --- motion blur along the image motion during the exposure ---
   std::array<double, 2> blur = s.blur_px;
   double blur_len = std::hypot(blur[0], blur[1]);
@@ -263,34 +309,45 @@ void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
     const double sum = cv::sum(kernel_)[0];
     if (sum > 0) {
       kernel_ /= sum;
-      cv::filter2D(frame_, frame_, -1, kernel_, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+      cv::filter2D(*img, *img, -1, kernel_, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
     }
   }
   // --- light: gain, vignetting, shadow, glare, noise ---
-  frame_.convertTo(lit_, CV_32F, s.illumination);
+  img->convertTo(lit_, CV_32F, s.illumination);
   lit_ = lit_.mul(vignette_);
   if (c_.shadow) {
     DrawShadow(s);
+    cv::Mat* mask = &shadow_mask_;
+    if (lens_) {
+      cv::remap(shadow_mask_, canvas_shadow_, map_x_, map_y_, cv::INTER_LINEAR,
+                cv::BORDER_CONSTANT);
+      mask = &canvas_shadow_;
+    }
     cv::Mat sh;
-    shadow_mask_.convertTo(sh, CV_32F, -0.5 / 255.0, 1.0);
+    mask->convertTo(sh, CV_32F, -0.5 / 255.0, 1.0);
     lit_ = lit_.mul(sh);
   }
   if (s.glare_level > 0.0) {
     const Vec3& sun = c_.sun_dir_w;
     const Vec3 m_c = R.transpose() * Vec3(sun[0], sun[1], -sun[2]);  // mirror image of the sun
     if (m_c[2] > 0.05) {
-      const cv::Point2d g = Project(K, m_c);
+      cv::Point2d g = Project(K, m_c);
+      if (lens_) {  // canvas px -> undistorted px -> frame px
+        g.x -= K.cx - Kf.cx;
+        g.y -= K.cy - Kf.cy;
+        c_.lens.DistortPixel(g.x, g.y, &g.x, &g.y);
+      }
       const double sigma = 30.0;
       const int x0 = std::max(0, static_cast<int>(g.x - 3 * sigma));
-      const int x1 = std::min(K.width, static_cast<int>(g.x + 3 * sigma));
+      const int x1 = std::min(Kf.width, static_cast<int>(g.x + 3 * sigma));
       const int y0 = std::max(0, static_cast<int>(g.y - 3 * sigma));
-      const int y1 = std::min(K.height, static_cast<int>(g.y + 3 * sigma));
+      const int y1 = std::min(Kf.height, static_cast<int>(g.y + 3 * sigma));
       for (int y = y0; y < y1; ++y) {
         float* row = lit_.ptr<float>(y);
-        const unsigned char* cov = coverage_.ptr<unsigned char>(y);
+        const unsigned char* cv_row = cov->ptr<unsigned char>(y);
         for (int x = x0; x < x1; ++x) {
           const double d2 = ((x - g.x) * (x - g.x) + (y - g.y) * (y - g.y)) / (sigma * sigma);
-          const double shine = 0.15 + 0.85 * cov[x] / 255.0;
+          const double shine = 0.15 + 0.85 * cv_row[x] / 255.0;
           row[x] += static_cast<float>(s.glare_level * shine * std::exp(-0.5 * d2));
         }
       }
@@ -298,9 +355,9 @@ void SceneRenderer::Render(const SceneState& s, cv::Mat* out) {
   }
   if (s.noise_sigma > 0.0) {
     // Unit-variance noise drawn once; each frame takes a random window of it.
-    const int ox = static_cast<int>(rng_.uniform(0, noise_.cols - K.width + 1));
-    const int oy = static_cast<int>(rng_.uniform(0, noise_.rows - K.height + 1));
-    cv::scaleAdd(noise_(cv::Rect(ox, oy, K.width, K.height)), s.noise_sigma, lit_, lit_);
+    const int ox = static_cast<int>(rng_.uniform(0, noise_.cols - Kf.width + 1));
+    const int oy = static_cast<int>(rng_.uniform(0, noise_.rows - Kf.height + 1));
+    cv::scaleAdd(noise_(cv::Rect(ox, oy, Kf.width, Kf.height)), s.noise_sigma, lit_, lit_);
   }
   lit_.convertTo(*out, CV_8U);
   if (c_.jpeg_quality > 0) {

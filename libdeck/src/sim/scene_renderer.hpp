@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "deck/core/camera.hpp"
+#include "deck/core/camera_model.hpp"
 #include "deck/synth/deck_pattern_render.hpp"
 #include "sim/geometry.hpp"
 
@@ -31,6 +32,12 @@ struct SceneState {
 
 struct SceneConfig {
   CameraIntrinsics K;
+  /// Optional lens (K.width > 0 and a distortion model): its K must be `K` in OpenCV's pixel
+  /// convention (cx, cy 0.5 less, same fx, fy and size). The scene is rendered through a
+  /// pinhole on a canvas large enough to hold the undistorted image of the whole frame, then
+  /// remapped into the frame with a table built once; the light effects, noise and JPEG are
+  /// applied to the distorted frame.
+  CameraModel lens;
   double road_width_m = 3.0;
   double road_curvature_1_m = 0.0;
   double truck_length_m = 3.0, truck_width_m = 1.5, truck_height_m = 1.5;
@@ -55,7 +62,12 @@ class SceneRenderer {
  private:
   void DrawTruck(const SceneState& s, cv::Mat* img);
   void DrawShadow(const SceneState& s);
+  void BuildLensMap();
   SceneConfig c_;
+  CameraIntrinsics Kc_;  // the pinhole canvas (= K without a lens)
+  bool lens_ = false;
+  cv::Mat map_x_, map_y_;  // frame px -> canvas px (CV_32F), with a lens
+  cv::Mat canvas_, canvas_cov_, canvas_shadow_;
   std::uint64_t seed_;
   cv::RNG rng_;
   cv::Mat texture_;  // CV_8UC1 ground texture

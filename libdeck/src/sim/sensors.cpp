@@ -156,6 +156,16 @@ double CastRay(const Eigen::Vector3d& o_w, const Eigen::Vector3d& d_w,
   return std::min(best, t0);
 }
 
+CameraModel CameraSimParams::Lens() const {
+  CameraModel m;
+  m.K = K;
+  m.K.cx -= 0.5;
+  m.K.cy -= 0.5;
+  m.model = distortion;
+  m.coeffs = distortion_coeffs;
+  return m;
+}
+
 bool CameraSimParams::IsValid(std::string* why) const {
   std::string w;
   if (!K.IsValid(&w)) return Fail(why, "CameraSimParams.K: " + w);
@@ -182,6 +192,14 @@ bool CameraSimParams::IsValid(std::string* why) const {
     return Fail(why, "CameraSimParams.latency_jitter_s must be in [0, 0.1]");
   if (!(NonNeg(frame_drop_probability) && frame_drop_probability < 1))
     return Fail(why, "CameraSimParams.frame_drop_probability must be in [0, 1)");
+  if (distortion != DistortionModel::kNone) {
+    const CameraModel lens = Lens();
+    if (!lens.IsValid(&w)) return Fail(why, "CameraSimParams lens (distortion): " + w);
+  } else {
+    for (double c : distortion_coeffs)
+      if (c != 0.0)
+        return Fail(why, "CameraSimParams.distortion_coeffs must be 0 without a distortion model");
+  }
   if (!(std::isfinite(frame_drop_burst) && frame_drop_burst >= 1.0 && frame_drop_burst <= 100))
     return Fail(why, "CameraSimParams.frame_drop_burst must be in [1, 100]");
   return true;

@@ -197,6 +197,8 @@ std::unique_ptr<VehicleModel> MakeVehicle(const ScenarioParams& P) {
 PipelineSetup MakePipelineSetup(const ScenarioParams& P) {
   PipelineSetup s;
   s.K = P.camera.K;
+  if (P.camera.distortion != DistortionModel::kNone && P.camera.pipeline_knows_distortion)
+    s.camera = P.camera.Lens();
   const int steps_per_frame =
       std::max(1, static_cast<int>(std::lround(1.0 / (P.camera.fps * P.physics_dt_s))));
   s.frame_period_s = steps_per_frame * P.physics_dt_s;
@@ -288,6 +290,7 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
   // --- sensors: renderer, gimbal, lasers ---
   internal::SceneConfig sc;
   sc.K = P.camera.K;
+  if (P.camera.distortion != DistortionModel::kNone) sc.lens = P.camera.Lens();
   sc.road_width_m = P.road.width_m;
   sc.road_curvature_1_m = P.road.curvature_1_m;
   sc.truck_length_m = L;

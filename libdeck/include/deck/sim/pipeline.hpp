@@ -62,7 +62,11 @@ namespace deck::sim {
 
 /// Fixed for a run, known before it starts (calibration and configuration).
 struct PipelineSetup {
-  CameraIntrinsics K;                  ///< the camera's intrinsics
+  CameraIntrinsics K;  ///< the camera's intrinsics
+  /// The lens calibration (K.width == 0: none, the frames are a pinhole's). With one the
+  /// pipelines' trackers see through it (DeckTracker with a CameraModel) and the servo and the
+  /// estimator are fed the ring in undistorted px, where K holds.
+  CameraModel camera;
   double frame_period_s = 1.0 / 30.0;  ///< nominal time between frames, s
   double exposure_s = 0.008;           ///< exposure time of each frame, s
   synth::DeckPatternSpec deck;         ///< the deck's pattern and size (known target)

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "deck/core/camera.hpp"
+#include "deck/core/camera_model.hpp"
 #include "deck/servo/frames.hpp"
 
 namespace deck::sim {
@@ -133,6 +134,17 @@ struct CameraSimParams {
   double frame_drop_probability = 0.01;
   /// ... and drops come in bursts of this mean length (frames), >= 1 (Gilbert model).
   double frame_drop_burst = 2.0;
+  /// Lens distortion (deck::CameraModel's models and coefficient order; kNone: a pinhole).
+  /// The frames are rendered through it (docs/sim.md, "Lens"): K is then the calibration's
+  /// intrinsics in this struct's pixel-corner convention (OpenCV's cx, cy + 0.5).
+  DistortionModel distortion = DistortionModel::kNone;
+  std::array<double, 8> distortion_coeffs{};
+  /// The pipeline is given the calibration (PipelineSetup::camera) so its detector undistorts
+  /// the edge points; false: it sees the distorted frames as if from a pinhole (to measure what
+  /// the calibration buys).
+  bool pipeline_knows_distortion = true;
+  /// The lens as a deck::CameraModel (OpenCV's pixel-centre convention: K.cx, K.cy - 0.5).
+  CameraModel Lens() const;
   bool IsValid(std::string* why) const;
 };
 
