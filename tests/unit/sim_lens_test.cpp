@@ -97,6 +97,19 @@ TEST(SimLens, FramesAreRenderedThroughTheLensWithOrWithoutTheCalibration) {
   EXPECT_EQ(raw.undistorted, 0);
 }
 
+// The ours controller (issue 15) through the lens: seed 7 missed the deck when the estimator
+// was fed the detection's own undistorted ellipse (not set on the tracker's probe path).
+TEST(SimLens, OursControllerLandsThroughTheLensAsThroughThePinhole) {
+  ScenarioParams pin_p = Scenario(0.0, true), cal_p = Scenario(-0.3, true);
+  pin_p.controller = cal_p.controller = deck::sim::Controller::kOurs;
+  const RunResult pin = deck::sim::RunTruckPass(pin_p, 7);
+  const RunResult cal = deck::sim::RunTruckPass(cal_p, 7);
+  SCOPED_TRACE(std::string("pinhole ") + ToString(pin.outcome) + " " + pin.detail + ", lens " +
+               ToString(cal.outcome) + " " + cal.detail);
+  EXPECT_EQ(pin.outcome, Outcome::kLanded);
+  EXPECT_EQ(cal.outcome, pin.outcome);
+}
+
 TEST(SimLens, BarrelLensWithCalibrationEndsOnDeckAsThePinholeRun) {
   for (std::uint64_t seed : {1u, 2u}) {
     const RunResult pin = deck::sim::RunTruckPass(Scenario(0.0, true), seed);

@@ -233,9 +233,11 @@ PipelineOutput OursPipeline::OnTrack(const TrackedDeck& td, const CameraFrame& f
   m.estimator->Predict(t, v_exp);
   const Eigen::Matrix3d R_w_cam = CameraAttitude(R_w_body, f.gimbal_encoder_rad);
   if (detected) {
-    // Through a lens the estimator (pinhole K) takes the ring in undistorted px.
-    const bool lens = m.camera.K.width > 0 && td.detection.ellipse_undistorted.a > 0.0;
-    m.estimator->UpdateEllipse(lens ? td.detection.ellipse_undistorted : td.detection.ellipse,
+    // Through a lens the estimator (pinhole K) takes the ring in undistorted px: the tracker's
+    // refit of this frame's measurement (the detection's own undistorted ellipse is not set on
+    // every path, e.g. a pattern completion or the tracker's probe).
+    const bool lens = m.camera.K.width > 0 && td.undistorted_valid;
+    m.estimator->UpdateEllipse(lens ? td.ellipse_undistorted : td.detection.ellipse,
                                td.visible_fraction, R_w_cam, R_w_body);
   } else if (td.status != TrackStatus::kLost && td.close_range_ran && td.close_range.found &&
              td.center_valid && td.center_source != CenterSource::kRing) {
