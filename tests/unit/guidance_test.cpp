@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "deck/estimate/level_view.hpp"
@@ -323,6 +324,51 @@ TEST(RendezvousMission, LaserHandOffTimeBudgetAndBadInput) {
   m2.RequestAbort();
   EXPECT_EQ(m2.Step(in).state, LandingState::kAbort);
   EXPECT_EQ(m2.last().abort_reason, LandingAbortReason::kCommanded);
+}
+
+TEST(RendezvousMission, SearchHoldsItsPointAndOnlyTheCrossTrackDuringTheHandOff) {
+  RendezvousMissionParams p;
+  p.hold_gain_1_s = 1.0;
+  p.hold_max_speed_m_s = 2.0;
+  RendezvousMission m(p);
+  RendezvousMissionInput in;
+  in.yaw_rad = 0.5 * kPi;  // nose along world +y: body x = world y, body y = -world x
+  in.p_uav_w_m = Eigen::Vector3d(10.0, 20.0, -4.0);
+  in.t_s = 0.0;
+  EXPECT_NEAR(m.Step(in).v_body_m_s.norm(), 0.0, 1e-12);  // the hold point is where it starts
+  // Blown 0.5 m to world +x and 0.3 m to world +y: back towards the point, world (-0.5, -0.3).
+  in.p_uav_w_m = Eigen::Vector3d(10.5, 20.3, -4.0);
+  in.t_s = 0.1;
+  const Eigen::Vector3d v = m.Step(in).v_body_m_s;
+  EXPECT_NEAR(v.x(), -0.3, 1e-9);  // body x = world y
+  EXPECT_NEAR(v.y(), 0.5, 1e-9);   // body y = -world x
+  EXPECT_EQ(v.z(), 0.0);
+  // Far off: capped at hold_max_speed_m_s.
+  in.p_uav_w_m = Eigen::Vector3d(20.0, 20.0, -4.0);
+  in.t_s = 0.2;
+  EXPECT_NEAR(m.Step(in).v_body_m_s.norm(), 2.0, 1e-9);
+  // Laser hand-off along world +x: the along-track part is the acceleration profile, the
+  // cross-track offset (0.4 m to world +y) is still held.
+  in.p_uav_w_m = Eigen::Vector3d(15.0, 20.4, -4.0);
+  in.laser_triggered = true;
+  in.v_prior_w_m_s = Eigen::Vector3d(4.0, 0.0, 0.0);
+  in.t_s = 0.3;
+  m.Step(in);
+  in.t_s = 0.8;
+  const RendezvousMissionOutput& o = m.Step(in);
+  const double a = std::min(p.laser_start_accel_m_s2, 16.0 / (2.0 * p.deck_behind_at_trigger_m));
+  EXPECT_NEAR(-o.v_body_m_s.y(), a * 0.5, 1e-9);  // world x: the profile, not pulled back
+  EXPECT_NEAR(o.v_body_m_s.x(), -0.4, 1e-9);      // world y: held
+  // Without an odometry position the hover is a zero-velocity set-point, as before.
+  RendezvousMission m2(p);
+  RendezvousMissionInput in2;
+  in2.t_s = 0.0;
+  m2.Step(in2);
+  in2.t_s = 0.1;
+  EXPECT_EQ(m2.Step(in2).v_body_m_s.norm(), 0.0);
+  RendezvousMissionParams bad = p;
+  bad.hold_gain_1_s = -1.0;
+  EXPECT_FALSE(bad.IsValid(nullptr));
 }
 
 }  // namespace

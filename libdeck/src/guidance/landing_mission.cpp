@@ -103,6 +103,10 @@ bool RendezvousMissionParams::IsValid(std::string* why) const {
     return Fail(why, "RendezvousMissionParams.ground_margin_m must be > 0");
   if (!Pos(abort_climb_m_s))
     return Fail(why, "RendezvousMissionParams.abort_climb_m_s must be > 0");
+  if (!NonNeg(hold_gain_1_s))
+    return Fail(why, "RendezvousMissionParams.hold_gain_1_s must be >= 0");
+  if (!Pos(hold_max_speed_m_s))
+    return Fail(why, "RendezvousMissionParams.hold_max_speed_m_s must be > 0");
   if (!(std::isfinite(min_pitch_rad) && std::isfinite(max_pitch_rad) &&
         min_pitch_rad < max_pitch_rad))
     return Fail(why, "RendezvousMissionParams.min_pitch_rad must be < max_pitch_rad");
@@ -132,6 +136,7 @@ void RendezvousMission::Enter(LandingState s, double t_s) {
   t_enter_s_ = t_s;
   t_in_cone_s_ = -1.0;
   contact_run_ = 0;
+  hold_set_ = false;  // a new SEARCH holds where it starts
   if (s == LandingState::kDescend) ++out_.attempts;
 }
 
@@ -277,19 +282,36 @@ const RendezvousMissionOutput& RendezvousMission::Step(const RendezvousMissionIn
     case LandingState::kSearch: {
       // Hover, or the laser hand-off: accelerate along the prior so that the deck, still
       // behind, arrives under the UAV as the UAV reaches the prior speed.
+      // With an odometry position, hold the point where SEARCH began (all of it while
+      // hovering, the cross-track part during the hand-off).
       const Eigen::Vector3d& vp = in.v_prior_w_m_s;
+      Eigen::Vector2d hold = Eigen::Vector2d::Zero();
+      if (p_.hold_gain_1_s > 0.0 && in.p_uav_w_m.head<2>().allFinite()) {
+        if (!hold_set_) {
+          hold_set_ = true;
+          hold_w_m_ = in.p_uav_w_m.head<2>();
+        }
+        hold = -p_.hold_gain_1_s * (in.p_uav_w_m.head<2>() - hold_w_m_);
+      }
+      Eigen::Vector2d vw = Eigen::Vector2d::Zero();
       if (p_.laser_start && in.laser_triggered && vp.allFinite() && vp.head<2>().norm() > 0.5 &&
           out_.t_first_track_s < 0) {
         if (out_.t_laser_start_s < 0) out_.t_laser_start_s = t;
         const double v = vp.head<2>().norm();
+        const Eigen::Vector2d dir = vp.head<2>() / v;
         const double a =
             std::min(p_.laser_start_accel_m_s2, v * v / (2.0 * p_.deck_behind_at_trigger_m));
         const double s = std::min(v, a * (t - out_.t_laser_start_s));
-        const Eigen::Vector2d vw = vp.head<2>() / v * s;
-        const double cy = std::cos(in.yaw_rad), sy = std::sin(in.yaw_rad);
-        out_.v_body_m_s =
-            Eigen::Vector3d(cy * vw.x() + sy * vw.y(), -sy * vw.x() + cy * vw.y(), 0.0);
+        vw = dir * s + (hold - dir * dir.dot(hold));
+      } else {
+        vw = hold;
       }
+      const double n = vw.norm();
+      const double cap =
+          out_.t_laser_start_s >= 0 ? p_.guidance.max_horizontal_m_s : p_.hold_max_speed_m_s;
+      if (n > cap) vw *= cap / n;
+      const double cy = std::cos(in.yaw_rad), sy = std::sin(in.yaw_rad);
+      out_.v_body_m_s = Eigen::Vector3d(cy * vw.x() + sy * vw.y(), -sy * vw.x() + cy * vw.y(), 0.0);
       break;
     }
     case LandingState::kApproach:

@@ -263,14 +263,17 @@ PipelineOutput OursPipeline::OnTrack(const TrackedDeck& td, const CameraFrame& f
   mi.nadir_range_m = m.laser_last[kNadirLaser];
   mi.laser_triggered = m.laser_det->last().triggered;
   mi.v_prior_w_m_s = in.v_vehicle_nominal_w_m_s;
+  mi.p_uav_w_m = od.p_w_m;
   const RendezvousMissionOutput& mo = m.mission->Step(mi);
 
   out.setpoint.v_control_m_s = mo.v_body_m_s;
   out.setpoint.yaw_rate_rad_s = mo.yaw_rate_rad_s;
   out.setpoint.motors_off = mo.motors_off;
+  // The boost also stiffens the position hold while waiting (in wind and turbulence).
+  const bool holding = mo.state == LandingState::kSearch && m.P.mission.hold_gain_1_s > 0.0;
   if (m.P.velocity_boost_1_s > 0.0 && !mo.motors_off &&
       (mo.state == LandingState::kApproach || mo.state == LandingState::kDescend ||
-       mo.state == LandingState::kGoAround)) {
+       mo.state == LandingState::kGoAround || holding)) {
     // The velocity error in the levelled body frame (the set-point's).
     const double c = std::cos(od.yaw_rad), sn = std::sin(od.yaw_rad);
     const Eigen::Vector2d v_body(c * od.v_w_m_s.x() + sn * od.v_w_m_s.y(),

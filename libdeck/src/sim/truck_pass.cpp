@@ -119,6 +119,11 @@ ScenarioParams ScenarioParams::Default() {
   g.descent_speed_m_s = 2.0;
   g.integral_gain_1_s2 = 1.0;
   o.mission.max_blind_s = 2.0;
+  // Hold the hover point while waiting (a zero-velocity hover walks off the road in wind), and
+  // start the estimator from the nominal road speed (a few pass-under frames leave metres per
+  // second of lateral velocity error otherwise, which a blind chase then follows).
+  o.mission.hold_gain_1_s = 1.0;
+  o.prior_velocity_sigma_m_s = 0.5;
   return p;
 }
 

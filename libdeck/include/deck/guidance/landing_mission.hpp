@@ -103,6 +103,13 @@ struct RendezvousMissionParams {
   double min_altitude_m = 1.0;
   double ground_margin_m = 0.5;
   double abort_climb_m_s = 1.0;  ///< climb in ABORT, m/s, > 0
+  /// Position hold while waiting (SEARCH), when the input carries an odometry position
+  /// (RendezvousMissionInput::p_uav_w_m): a zero-velocity hover walks off the road in wind and
+  /// turbulence before the vehicle comes. The hold point is where SEARCH was entered; the
+  /// command is -gain x (p - hold), at most hold_max_speed_m_s. During the laser hand-off only
+  /// the cross-track part (perpendicular to the prior velocity) is held. 0 disables. 1/s, >= 0.
+  double hold_gain_1_s = 0.0;
+  double hold_max_speed_m_s = 2.0;  ///< m/s, > 0
   // --- gimbal (pitch-only, relative to the horizon) ---
   double search_pitch_rad = -1.5;  ///< while no estimate: nearly straight down
   /// Below this height of the camera above the deck, with the horizontal error under
@@ -128,6 +135,9 @@ struct RendezvousMissionInput {
   /// Prior deck velocity for the laser hand-off (world, m/s); NaN: none.
   Eigen::Vector3d v_prior_w_m_s =
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Odometry position of the UAV (world, m), for the position hold while waiting
+  /// (RendezvousMissionParams::hold_gain_1_s); NaN: none (a zero-velocity hover).
+  Eigen::Vector3d p_uav_w_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 struct RendezvousMissionOutput {
@@ -171,6 +181,8 @@ class RendezvousMission {
   double t_in_cone_s_ = -1.0;  // when the current in-cone run began, -1: not in the cone
   int contact_run_ = 0;        // consecutive steps with the contact condition
   Eigen::Vector2d integral_m_s_ = Eigen::Vector2d::Zero();  // integral correction, world
+  bool hold_set_ = false;                                   // the SEARCH hold point is set
+  Eigen::Vector2d hold_w_m_ = Eigen::Vector2d::Zero();      // SEARCH hold point, world
 };
 
 }  // namespace deck
