@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   if (out)
     std::fprintf(out,
                  "index,thin,visible,found,match,true_cx,true_cy,true_w,true_h,true_deg,"
-                 "det_cx,det_cy,det_w,det_h,det_deg\n");
+                 "det_cx,det_cy,det_w,det_h,det_deg,completed_from_pattern\n");
   for (int i = only >= 0 ? only : 0; i < (only >= 0 ? only + 1 : frames); ++i) {
     if (!synth.Render(i, &f) || !f.truth.annotated || !f.truth.border_cut) continue;
     const cv::Mat& im = f.image;
@@ -161,9 +161,10 @@ int main(int argc, char** argv) {
           std::string(dump) + "/miss" + std::to_string(i) + (d.found ? "_wrong" : "_none") + ".png",
           im);
     if (out)
-      std::fprintf(out, "%d,%d,%.3f,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", i,
-                   r.thin ? 1 : 0, r.vis, r.found ? 1 : 0, r.match ? 1 : 0, t.cx, t.cy, t.width,
-                   t.height, t.angle_deg, a.cx, a.cy, a.width, a.height, a.angle_deg);
+      std::fprintf(out, "%d,%d,%.3f,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d\n",
+                   i, r.thin ? 1 : 0, r.vis, r.found ? 1 : 0, r.match ? 1 : 0, t.cx, t.cy, t.width,
+                   t.height, t.angle_deg, a.cx, a.cy, a.width, a.height, a.angle_deg,
+                   d.completed_from_pattern ? 1 : 0);
   }
   if (out) std::fclose(out);
   std::vector<Row> std_rows, thin_rows;

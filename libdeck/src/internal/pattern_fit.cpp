@@ -10,12 +10,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kRingSamples = 72;  // per circle
 constexpr int kSideSamples = 20;  // per side of the square
-constexpr int kMaxSamples = 2 * kRingSamples + 4 * kSideSamples;
+constexpr int kArmSamples = 8;    // per arm of the cross
+constexpr int kMaxSamples = 2 * kRingSamples + 4 * kSideSamples + 4 * kArmSamples;
 constexpr int kMaxProfile = 161;
 constexpr int kIterations = 10;
 constexpr int kProbeIterations = 4;  // per starting rotation, before the best one goes on
 
-enum Group { kOuter = 0, kInner = 1, kSquare = 2 };
+// kCross: the centre line of a cross arm (a dark bar on white, found by its two edges).
+enum Group { kOuter = 0, kInner = 1, kSquare = 2, kCross = 3 };
 
 // One edge point of the pattern in the deck plane (ring units): position, unit normal, the sign
 // of the intensity change along the normal (+1: brighter outward) and its group.
@@ -108,10 +110,44 @@ void Measure(const ImageView& im, const Model& m, const Homography& H, double ba
       continue;
     }
     o.seen = true;
-    for (int j = -half; j <= half; ++j) {
+    // A cross arm's centre line is found by both edges of the bar: the profile reaches half the
+    // widest arm (0.3 ring radii) beyond the band.
+    int maxw = 0, hp = half;
+    if (mp.group == kCross) {
+      double u2, v2;
+      if (!Project(H, mp.x + 0.3 * mp.nx, mp.y + 0.3 * mp.ny, &u2, &v2)) continue;
+      maxw = std::max(2, static_cast<int>(std::hypot(u2 - o.u, v2 - o.v) / step));
+      hp = std::min((kMaxProfile - 1) / 2, half + maxw / 2 + 2);
+    }
+    for (int j = -hp; j <= hp; ++j) {
       const double x = o.u + j * step * o.nu, y = o.v + j * step * o.nv;
-      ok[j + half] = Inside(im, x, y);
-      prof[j + half] = ok[j + half] ? Sample(im, x, y) : 0.0;
+      ok[j + hp] = Inside(im, x, y);
+      prof[j + hp] = ok[j + hp] ? Sample(im, x, y) : 0.0;
+    }
+    if (mp.group == kCross) {
+      // The bar: a falling step then a rising one at most `maxw` samples apart (the arm's width
+      // is not known), strongest pair with its middle within the band.
+      int bj1 = -1, bj2 = -1;
+      double bs = p.min_step;
+      for (int j2 = 2; j2 + 1 < 2 * hp + 1; ++j2) {
+        if (!ok[j2 - 1] || !ok[j2 + 1]) continue;
+        const double g2 = prof[j2 + 1] - prof[j2 - 1];
+        if (!(g2 > bs)) continue;
+        for (int j1 = std::max(1, j2 - maxw); j1 < j2; ++j1) {
+          if (!ok[j1 - 1] || !ok[j1 + 1]) continue;
+          if (std::abs(j1 + j2 - 2 * hp) > 2 * half) continue;
+          const double sc = std::min(prof[j1 - 1] - prof[j1 + 1], g2);
+          if (sc > bs) {
+            bs = sc;
+            bj1 = j1;
+            bj2 = j2;
+          }
+        }
+      }
+      if (bj1 < 0) continue;
+      o.offset = (0.5 * (bj1 + bj2) - hp) * step;
+      o.found = true;
+      continue;
     }
     int best = -1;
     double bg = p.min_step;
@@ -181,10 +217,15 @@ bool Step(const Model& m, const Obs* obs, double band, double prior_weight, Homo
 // Counts the samples seen and on an edge (|offset| <= tol) per group.
 void Count(const Model& m, const Obs* obs, double tol, PatternFitResult* r) {
   r->ring_seen = r->ring_inliers = r->square_seen = r->square_inliers = r->score = 0;
+  r->cross_seen = r->cross_inliers = 0;
   for (int i = 0; i < m.n; ++i) {
     if (!obs[i].seen) continue;
     const bool in = obs[i].found && std::abs(obs[i].offset) <= tol;
-    if (m.pt[i].group == kSquare) {
+    if (m.pt[i].group == kCross) {
+      ++r->cross_seen;
+      r->cross_inliers += in;
+      r->score += in;
+    } else if (m.pt[i].group == kSquare) {
       ++r->square_seen;
       r->square_inliers += in;
     } else {
@@ -223,6 +264,16 @@ bool FitPattern(const ImageView& im, const Ellipse& init, double cross_angle_rad
       m.Add(nx * h - ny * t, ny * h + nx * t, nx, ny, -1, kSquare);  // white inside
     }
   }
+  // The cross's arms along the square's diagonals, from near the centre to within the shortest
+  // arm of the known patterns.
+  if (p.cross_arms)
+    for (int arm = 0; arm < 4; ++arm) {
+      const double t0 = kPi / 4 + arm * kPi / 2, dx = std::cos(t0), dy = std::sin(t0);
+      for (int i = 0; i < kArmSamples; ++i) {
+        const double t = 0.15 + 0.45 * (i + 0.5) / kArmSamples;
+        m.Add(t * dx, t * dy, -dy, dx, -1, kCross);
+      }
+    }
   // Affine frame of the candidate: unit circle -> ellipse.
   const double ct = std::cos(init.theta_rad), st = std::sin(init.theta_rad);
   const Homography A = {

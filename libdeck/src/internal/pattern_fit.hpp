@@ -28,6 +28,11 @@ struct PatternFitParams {
   /// homography's perspective part poorly fixed, and the arc's own ellipse is the best guess
   /// for the rest of the ring. 0: free fit.
   double prior_weight = 0.25;
+  /// Fit the centre lines of the cross's arms too (dark bars along the square's diagonals, each
+  /// found by both of its edges). Off: measured on bench_border_cut seeds 3, 5, 7 and 11 it moved
+  /// the match rate by -0.002..+0.003 and made one false positive on the 98 empty shared frames
+  /// (session 4, issue 13); kept for the corner/arm seeding that should follow.
+  bool cross_arms = false;
 };
 
 struct PatternFitResult {
@@ -38,6 +43,7 @@ struct PatternFitResult {
   /// the fit.
   int ring_seen = 0, ring_inliers = 0;
   int square_seen = 0, square_inliers = 0;
+  int cross_seen = 0, cross_inliers = 0;
   /// Fit score: inliers over all groups.
   int score = 0;
 };
