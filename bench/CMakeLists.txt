@@ -17,7 +17,7 @@ deck_set_warnings(bench_detector)
 # Accuracy (not time) on synthesized border-cut frames, per visible fraction of the ring.
 add_executable(bench_border_cut border_cut_accuracy.cpp)
 target_link_libraries(bench_border_cut PRIVATE deck::detector deck::io deck::synth opencv_core
-                      opencv_imgcodecs)
+                      opencv_imgcodecs opencv_imgproc)
 deck_set_warnings(bench_border_cut)
 # Accuracy on synthesized frames against the fraction of the ring hidden, per occluder kind.
 add_executable(bench_occlusion occlusion_accuracy.cpp)
