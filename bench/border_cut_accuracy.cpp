@@ -92,19 +92,20 @@ void Report(const char* name, const std::vector<Row>& rows) {
               tn ? double(tm) / tn : 0.0);
 }
 
-// The frames not matched by class, with under 45% of the ring in view and in all.
+// The frames not matched by class: with 30-45% of the ring in view (the row of the bar)
+// and in all.
 void ReportMisses(const std::vector<Row>& rows) {
   int low[kMissKinds] = {0}, all[kMissKinds] = {0};
   int nlow = 0;
   for (const Row& r : rows) {
     ++all[r.miss];
-    if (r.vis < 0.45) {
+    if (r.vis >= 0.3 && r.vis < 0.45) {
       ++nlow;
       ++low[r.miss];
     }
   }
   std::printf("\nframes not matched, by class (share of the frames)\n");
-  std::printf("%-36s %16s %16s\n", "class", "visible < 0.45", "all");
+  std::printf("%-36s %16s %16s\n", "class", "[0.30,0.45)", "all");
   for (int k = 1; k < kMissKinds; ++k)
     std::printf("%-36s %5d (%6.3f) %7d (%6.3f)\n", kMissNames[k], low[k],
                 nlow ? double(low[k]) / nlow : 0.0, all[k],
