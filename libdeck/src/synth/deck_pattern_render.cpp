@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace deck::synth {
 namespace {
@@ -140,95 +139,157 @@ double Level(const DeckShading& sh, DeckPaint p, double X, double Y, double csq)
   return 0.0;
 }
 
-// The deck through a lens: each pixel sample of the original frame is undistorted through the
-// table, then mapped to the deck plane by Hi. Adaptive like the pinhole path: a pixel whose
-// footprint stays clear of every pattern edge takes one sample.
-bool RenderDistorted(const DeckPatternSpec& spec, const Homography& Hi, const Homography& H,
-                     const DeckShading& shading, const deck::UndistortMap& map, cv::Mat* image,
-                     cv::Mat* coverage) {
-  const int W = image->cols, Ht = image->rows;
-  const deck::CameraModel& cam = map.camera();
-  // Region: the distorted image of the outer square's outline, sampled densely (straight
-  // edges bow under distortion); the whole frame when part of it is behind the camera.
-  const double hs = spec.OuterHalfSide();
-  int x0 = 0, y0 = 0, x1 = W - 1, y1 = Ht - 1;
-  {
+// How image pixels reach the deck plane. Each view gives the pixel region the deck can cover,
+// the deck point of an image sample, and the reach of a pixel's footprint in the deck plane
+// (false when it cannot be bounded cheaply: the pixel is then supersampled).
+class PinholeView {
+ public:
+  PinholeView(const Homography& H, const Homography& Hi) : H_(H), Hi_(Hi) {}
+
+  // The projected outer square when it is wholly in front, widened by a pixel.
+  bool Region(double hs, int W, int Ht, int* x0, int* y0, int* x1, int* y1) const {
     double minu = 1e300, minv = 1e300, maxu = -1e300, maxv = -1e300;
-    bool all_front = true;
+    for (int k = 0; k < 4; ++k) {
+      double u, v;
+      if (!ProjectPoint(H_, (k & 1) ? hs : -hs, (k & 2) ? hs : -hs, &u, &v)) return true;
+      minu = std::min(minu, u), maxu = std::max(maxu, u);
+      minv = std::min(minv, v), maxv = std::max(maxv, v);
+    }
+    return ClipRegion(minu, minv, maxu, maxv, 1, W, Ht, x0, y0, x1, y1);
+  }
+
+  bool ToDeck(double u, double v, double* X, double* Y) const {
+    const double w = Hi_[6] * u + Hi_[7] * v + Hi_[8];
+    if (!(w > 0)) return false;  // the ray meets the plane behind the camera
+    *X = (Hi_[0] * u + Hi_[1] * v + Hi_[2]) / w;
+    *Y = (Hi_[3] * u + Hi_[4] * v + Hi_[5]) / w;
+    return true;
+  }
+
+  // The deck point under the pixel centre and the Jacobian of pixels -> deck metres there.
+  bool Footprint(int x, int y, double* X, double* Y, double* reach) const {
+    const double w = Hi_[6] * x + Hi_[7] * y + Hi_[8];
+    const double dw = 0.5 * (std::abs(Hi_[6]) + std::abs(Hi_[7]));
+    if (!(w > 0 && dw < 0.05 * w)) return false;
+    *X = (Hi_[0] * x + Hi_[1] * y + Hi_[2]) / w;
+    *Y = (Hi_[3] * x + Hi_[4] * y + Hi_[5]) / w;
+    const double j00 = (Hi_[0] - *X * Hi_[6]) / w, j01 = (Hi_[1] - *X * Hi_[7]) / w;
+    const double j10 = (Hi_[3] - *Y * Hi_[6]) / w, j11 = (Hi_[4] - *Y * Hi_[7]) / w;
+    // Samples lie within 0.71 px of the centre; 1.25 covers the Jacobian's variation.
+    *reach = 1.25 * 0.7072 * std::sqrt(j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11);
+    return true;
+  }
+
+  // Pixel box [floor(min) - margin, ceil(max) + margin] within the frame; false when the
+  // outline lies out of view.
+  static bool ClipRegion(double minu, double minv, double maxu, double maxv, int margin, int W,
+                         int Ht, int* x0, int* y0, int* x1, int* y1) {
+    if (maxu < -1 || maxv < -1 || minu > W || minv > Ht) return false;
+    *x0 = std::max(0, static_cast<int>(std::floor(minu)) - margin);
+    *y0 = std::max(0, static_cast<int>(std::floor(minv)) - margin);
+    *x1 = std::min(W - 1, static_cast<int>(std::ceil(maxu)) + margin);
+    *y1 = std::min(Ht - 1, static_cast<int>(std::ceil(maxv)) + margin);
+    return true;
+  }
+
+ private:
+  const Homography& H_;
+  const Homography& Hi_;
+};
+
+// The deck through a lens: each sample of the original (distorted) frame is undistorted
+// through the table, then mapped to the deck plane.
+class LensView {
+ public:
+  LensView(const Homography& H, const Homography& Hi, const deck::UndistortMap& map)
+      : pinhole_(H, Hi), H_(H), map_(map) {}
+
+  // The distorted image of the outer square's outline, sampled densely (straight edges bow
+  // under distortion), widened by two pixels.
+  bool Region(double hs, int W, int Ht, int* x0, int* y0, int* x1, int* y1) const {
+    double minu = 1e300, minv = 1e300, maxu = -1e300, maxv = -1e300;
     const double cs[4][2] = {{-hs, -hs}, {hs, -hs}, {hs, hs}, {-hs, hs}};
-    for (int k = 0; k < 4 && all_front; ++k) {
+    for (int k = 0; k < 4; ++k) {
       for (int i = 0; i < 64; ++i) {
         const double t = i / 64.0;
         const double X = cs[k][0] + t * (cs[(k + 1) % 4][0] - cs[k][0]);
         const double Y = cs[k][1] + t * (cs[(k + 1) % 4][1] - cs[k][1]);
         double uu, vu, u, v;
-        if (!ProjectPoint(H, X, Y, &uu, &vu)) {
-          all_front = false;
-          break;
-        }
-        cam.DistortPixel(uu, vu, &u, &v);
+        if (!ProjectPoint(H_, X, Y, &uu, &vu)) return true;
+        map_.camera().DistortPixel(uu, vu, &u, &v);
         minu = std::min(minu, u), maxu = std::max(maxu, u);
         minv = std::min(minv, v), maxv = std::max(maxv, v);
       }
     }
-    if (all_front) {
-      if (maxu < -1 || maxv < -1 || minu > W || minv > Ht) return true;  // out of view
-      x0 = std::max(0, static_cast<int>(std::floor(minu)) - 2);
-      y0 = std::max(0, static_cast<int>(std::floor(minv)) - 2);
-      x1 = std::min(W - 1, static_cast<int>(std::ceil(maxu)) + 2);
-      y1 = std::min(Ht - 1, static_cast<int>(std::ceil(maxv)) + 2);
-    }
+    return PinholeView::ClipRegion(minu, minv, maxu, maxv, 2, W, Ht, x0, y0, x1, y1);
   }
+
+  bool ToDeck(double u, double v, double* X, double* Y) const {
+    double uu, vu;
+    return map_.Map(u, v, &uu, &vu) && pinhole_.ToDeck(uu, vu, X, Y);
+  }
+
+  // Deck points under the pixel's corners bound its footprint.
+  bool Footprint(int x, int y, double* X, double* Y, double* reach) const {
+    if (!ToDeck(x, y, X, Y)) return false;
+    double r = 0;
+    for (int k = 0; k < 4; ++k) {
+      double cX, cY;
+      if (!ToDeck(x + ((k & 1) ? 0.5 : -0.5), y + ((k & 2) ? 0.5 : -0.5), &cX, &cY)) return false;
+      r = std::max(r, std::hypot(cX - *X, cY - *Y));
+    }
+    *reach = 1.25 * r;
+    return true;
+  }
+
+ private:
+  PinholeView pinhole_;
+  const Homography& H_;
+  const deck::UndistortMap& map_;
+};
+
+// Draws the deck seen through `view`. A pixel whose footprint stays clear of every pattern
+// edge takes its paint from one point (same arithmetic as the full path with every sample on
+// that paint); the others average shading.supersample^2 samples, blended with what the image
+// held where samples miss the deck.
+template <class View>
+void RenderThrough(const View& view, const DeckPatternSpec& spec, const DeckShading& shading,
+                   cv::Mat* image, cv::Mat* coverage) {
+  const int W = image->cols, Ht = image->rows;
+  int x0 = 0, y0 = 0, x1 = W - 1, y1 = Ht - 1;
+  if (!view.Region(spec.OuterHalfSide(), W, Ht, &x0, &y0, &x1, &y1)) return;  // out of view
   const int ss = shading.supersample;
   const double inv_n = 1.0 / (ss * ss);
-  std::vector<double> offs(ss);
+  double offs[16];
   for (int i = 0; i < ss; ++i) offs[i] = (i + 0.5) / ss - 0.5;
   const double csq = spec.center_square_side_m;
   const bool is8u = image->type() == CV_8UC1;
   const double cos_a = std::cos(spec.cross_angle_rad), sin_a = std::sin(spec.cross_angle_rad);
-  auto to_deck = [&Hi](double uu, double vu, double* X, double* Y) {
-    const double w = Hi[6] * uu + Hi[7] * vu + Hi[8];
-    if (!(w > 0)) return false;
-    *X = (Hi[0] * uu + Hi[1] * vu + Hi[2]) / w;
-    *Y = (Hi[3] * uu + Hi[4] * vu + Hi[5]) / w;
-    return true;
-  };
   for (int y = y0; y <= y1; ++y) {
     std::uint8_t* row8 = is8u ? image->ptr<std::uint8_t>(y) : nullptr;
     float* rowf = is8u ? nullptr : image->ptr<float>(y);
     std::uint8_t* cov = coverage ? coverage->ptr<std::uint8_t>(y) : nullptr;
     for (int x = x0; x <= x1; ++x) {
-      if (shading.adaptive) {
-        // Deck points under the pixel's corners bound its footprint.
-        double X, Y, uu, vu;
-        bool ok = map.Map(x, y, &uu, &vu) && to_deck(uu, vu, &X, &Y);
-        double reach = 0;
-        for (int k = 0; k < 4 && ok; ++k) {
-          double cu, cv2, cX, cY;
-          ok = map.Map(x + ((k & 1) ? 0.5 : -0.5), y + ((k & 2) ? 0.5 : -0.5), &cu, &cv2) &&
-               to_deck(cu, cv2, &cX, &cY);
-          if (ok) reach = std::max(reach, std::hypot(cX - X, cY - Y));
-        }
-        if (ok && EdgeClearance(spec, cos_a, sin_a, X, Y) > 1.25 * reach) {
-          const DeckPaint p = PaintAt(spec, X, Y);
-          if (p == DeckPaint::kNone) continue;
-          if (p != DeckPaint::kMarker || !shading.center_marker) {
-            const double val = (Level(shading, p, X, Y, csq) * (ss * ss)) * inv_n;
-            if (is8u)
-              row8[x] = cv::saturate_cast<std::uint8_t>(val);
-            else
-              rowf[x] = static_cast<float>(val);
-            if (cov) cov[x] = 255;
-            continue;
-          }
+      double X, Y, reach;
+      if (shading.adaptive && view.Footprint(x, y, &X, &Y, &reach) &&
+          EdgeClearance(spec, cos_a, sin_a, X, Y) > reach) {
+        const DeckPaint p = PaintAt(spec, X, Y);
+        if (p == DeckPaint::kNone) continue;
+        if (p != DeckPaint::kMarker || !shading.center_marker) {
+          const double val = (Level(shading, p, X, Y, csq) * (ss * ss)) * inv_n;
+          if (is8u)
+            row8[x] = cv::saturate_cast<std::uint8_t>(val);
+          else
+            rowf[x] = static_cast<float>(val);
+          if (cov) cov[x] = 255;
+          continue;
         }
       }
       int hits = 0;
       double sum = 0;
       for (int j = 0; j < ss; ++j) {
         for (int i = 0; i < ss; ++i) {
-          double uu, vu, X, Y;
-          if (!map.Map(x + offs[i], y + offs[j], &uu, &vu) || !to_deck(uu, vu, &X, &Y)) continue;
+          if (!view.ToDeck(x + offs[i], y + offs[j], &X, &Y)) continue;
           const DeckPaint p = PaintAt(spec, X, Y);
           if (p == DeckPaint::kNone) continue;
           sum += Level(shading, p, X, Y, csq);
@@ -245,7 +306,6 @@ bool RenderDistorted(const DeckPatternSpec& spec, const Homography& Hi, const Ho
       if (cov) cov[x] = cv::saturate_cast<std::uint8_t>(255.0 * hits * inv_n);
     }
   }
-  return true;
 }
 
 }  // namespace
@@ -261,120 +321,11 @@ bool RenderDeck(const DeckPatternSpec& spec, const Homography& H, const DeckShad
   if (distortion && !distortion->camera().HasDistortion()) distortion = nullptr;
   Homography Hi;
   if (!Invert3(H, &Hi)) return false;
-  const int W = image->cols, Ht = image->rows;
-  if (coverage) coverage->create(Ht, W, CV_8UC1), coverage->setTo(0);
-  if (distortion) return RenderDistorted(spec, Hi, H, shading, *distortion, image, coverage);
-
-  // Pixel region to visit: the projected outer square when it is wholly in front.
-  const double hs = spec.OuterHalfSide();
-  int x0 = 0, y0 = 0, x1 = W - 1, y1 = Ht - 1;
-  {
-    double minu = 1e300, minv = 1e300, maxu = -1e300, maxv = -1e300;
-    bool all_front = true;
-    for (int k = 0; k < 4; ++k) {
-      double u, v;
-      if (!ProjectPoint(H, (k & 1) ? hs : -hs, (k & 2) ? hs : -hs, &u, &v)) {
-        all_front = false;
-        break;
-      }
-      minu = std::min(minu, u), maxu = std::max(maxu, u);
-      minv = std::min(minv, v), maxv = std::max(maxv, v);
-    }
-    if (all_front) {
-      if (maxu < -1 || maxv < -1 || minu > W || minv > Ht) return true;  // out of view
-      x0 = std::max(0, static_cast<int>(std::floor(minu)) - 1);
-      y0 = std::max(0, static_cast<int>(std::floor(minv)) - 1);
-      x1 = std::min(W - 1, static_cast<int>(std::ceil(maxu)) + 1);
-      y1 = std::min(Ht - 1, static_cast<int>(std::ceil(maxv)) + 1);
-    }
-  }
-
-  const int ss = shading.supersample;
-  const double inv_n = 1.0 / (ss * ss);
-  std::vector<double> offs(ss);
-  for (int i = 0; i < ss; ++i) offs[i] = (i + 0.5) / ss - 0.5;
-  const double csq = spec.center_square_side_m;
-  const bool is8u = image->type() == CV_8UC1;
-  const double cos_a = std::cos(spec.cross_angle_rad), sin_a = std::sin(spec.cross_angle_rad);
-
-  for (int y = y0; y <= y1; ++y) {
-    std::uint8_t* row8 = is8u ? image->ptr<std::uint8_t>(y) : nullptr;
-    float* rowf = is8u ? nullptr : image->ptr<float>(y);
-    std::uint8_t* cov = coverage ? coverage->ptr<std::uint8_t>(y) : nullptr;
-    for (int x = x0; x <= x1; ++x) {
-      int hits = 0;
-      double sum = 0;
-      if (shading.adaptive) {
-        // Deck point under the pixel centre and the Jacobian of pixels -> deck metres there.
-        const double w = Hi[6] * x + Hi[7] * y + Hi[8];
-        const double dw = 0.5 * (std::abs(Hi[6]) + std::abs(Hi[7]));
-        if (w > 0 && dw < 0.05 * w) {
-          const double X = (Hi[0] * x + Hi[1] * y + Hi[2]) / w;
-          const double Y = (Hi[3] * x + Hi[4] * y + Hi[5]) / w;
-          const double j00 = (Hi[0] - X * Hi[6]) / w, j01 = (Hi[1] - X * Hi[7]) / w;
-          const double j10 = (Hi[3] - Y * Hi[6]) / w, j11 = (Hi[4] - Y * Hi[7]) / w;
-          // Samples lie within 0.71 px of the centre; 1.25 covers the Jacobian's variation.
-          const double reach =
-              1.25 * 0.7072 * std::sqrt(j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11);
-          if (EdgeClearance(spec, cos_a, sin_a, X, Y) > reach) {
-            const DeckPaint p = PaintAt(spec, X, Y);
-            if (p == DeckPaint::kNone) continue;
-            if (p != DeckPaint::kMarker || !shading.center_marker) {
-              const double level = p == DeckPaint::kWhite    ? shading.white_level
-                                   : p == DeckPaint::kBlack  ? shading.black_level
-                                   : p == DeckPaint::kBorder ? shading.border_level
-                                                             : shading.marker_level;
-              // Same arithmetic as the full path with every sample on this paint.
-              const double val = (level * (ss * ss)) * inv_n;
-              if (is8u)
-                row8[x] = cv::saturate_cast<std::uint8_t>(val);
-              else
-                rowf[x] = static_cast<float>(val);
-              if (cov) cov[x] = 255;
-              continue;
-            }
-          }
-        }
-      }
-      for (int j = 0; j < ss; ++j) {
-        const double v = y + offs[j];
-        for (int i = 0; i < ss; ++i) {
-          const double u = x + offs[i];
-          const double w = Hi[6] * u + Hi[7] * v + Hi[8];
-          if (!(w > 0)) continue;  // ray meets the plane behind the camera
-          const double X = (Hi[0] * u + Hi[1] * v + Hi[2]) / w;
-          const double Y = (Hi[3] * u + Hi[4] * v + Hi[5]) / w;
-          const DeckPaint p = PaintAt(spec, X, Y);
-          switch (p) {
-            case DeckPaint::kNone:
-              continue;
-            case DeckPaint::kWhite:
-              sum += shading.white_level;
-              break;
-            case DeckPaint::kBlack:
-              sum += shading.black_level;
-              break;
-            case DeckPaint::kBorder:
-              sum += shading.border_level;
-              break;
-            case DeckPaint::kMarker:
-              sum += shading.center_marker ? shading.center_marker(X / csq + 0.5, Y / csq + 0.5)
-                                           : shading.marker_level;
-              break;
-          }
-          ++hits;
-        }
-      }
-      if (hits == 0) continue;
-      const double bg = is8u ? row8[x] : rowf[x];
-      const double val = (sum + (ss * ss - hits) * bg) * inv_n;
-      if (is8u)
-        row8[x] = cv::saturate_cast<std::uint8_t>(val);
-      else
-        rowf[x] = static_cast<float>(val);
-      if (cov) cov[x] = cv::saturate_cast<std::uint8_t>(255.0 * hits * inv_n);
-    }
-  }
+  if (coverage) coverage->create(image->rows, image->cols, CV_8UC1), coverage->setTo(0);
+  if (distortion)
+    RenderThrough(LensView(H, Hi, *distortion), spec, shading, image, coverage);
+  else
+    RenderThrough(PinholeView(H, Hi), spec, shading, image, coverage);
   return true;
 }
 
