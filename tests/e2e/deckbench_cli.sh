@@ -138,6 +138,12 @@ printf '%%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\ncamera_matrix: !!o
 expect_rc 2 "$deckbench" run "$work/lens" --camera "$work/small.yaml" --quiet --csv "$work/ls.csv"
 [ "$(grep -c ',unsupported,.*but the camera calibration is for 320x240' "$work/ls.csv")" -eq 8 ] ||
   fail "frames of another size than the calibration's not refused by name"
+for mode in "" --track; do  # eval, per frame and tracked, refuses them the same way
+  expect_rc 2 "$deckbench" eval "$work/lens" --camera "$work/small.yaml" $mode --quiet \
+    --csv "$work/es.csv"
+  [ "$(grep -c ',unsupported,.*but the camera calibration is for 320x240' "$work/es.csv")" -eq 8 ] ||
+    fail "eval $mode: frames of another size than the calibration's not refused by name"
+done
 sed 's/image_width: 320/image_width: -3/' "$work/small.yaml" >"$work/bad.yaml"
 expect_rc 1 "$deckbench" run "$work/lens" --camera "$work/bad.yaml"
 grep -q "image_width" "$work/err.txt" || fail "a broken calibration's error does not name the field"

@@ -174,11 +174,18 @@ void ScoreFrame(const deck::FrameEntry& f, const deck::AnnotatedEllipse& truth, 
   if (found) o->match = deck::MatchEllipses(deck::ToAnnotation(ellipse), truth);
 }
 
-// Reads a frame into `gray`; false (the frame counted as failed) when it has no pixels.
-bool ReadFrame(const deck::FrameEntry& f, cv::Mat* gray, FrameResult* r) {
+// Reads a frame into `gray`; false (the frame counted as failed, and named) when it has no
+// pixels, or when `camera` is given and the frame is not of its size (not searched).
+bool ReadFrame(const deck::FrameEntry& f, const deck::CameraModel* camera, cv::Mat* gray,
+               FrameResult* r) {
   r->outcome.truth = f.truth;
   deck::LoadGray(f.path, gray, &r->decode);
-  if (deck::HasPixels(r->decode.error)) return true;
+  if (deck::HasPixels(r->decode.error)) {
+    if (camera == nullptr || (gray->cols == camera->K.width && gray->rows == camera->K.height))
+      return true;
+    r->decode.error = deck::FrameError::kUnsupported;
+    r->decode.message = CameraSizeMessage(f.path, *gray, *camera);
+  }
   r->outcome.failed = true;
   r->timeline.failed = true;
   return false;
@@ -212,16 +219,7 @@ void DetectFrames(const EvalOptions& opt, Evaluation* ev) {
       const deck::Sequence& seq = ev->data.sequences[ev->items[k].seq];
       const deck::FrameEntry& f = seq.frames[ev->items[k].frame];
       FrameResult& r = ev->results[k];
-      if (!ReadFrame(f, &gray, &r)) {
-        ++done;
-        continue;
-      }
-      if (ev->use_camera && (gray.cols != camera.K.width || gray.rows != camera.K.height)) {
-        // Not searched: counted as a frame that could not be used, named.
-        r.decode.error = deck::FrameError::kUnsupported;
-        r.decode.message = CameraSizeMessage(f.path, gray, camera);
-        r.outcome.failed = true;
-        r.timeline.failed = true;
+      if (!ReadFrame(f, ev->use_camera ? &camera : nullptr, &gray, &r)) {
         const size_t d = ++done;
         if (opt.jobs == 1 && !opt.quiet) progress.Step(d);
         continue;
@@ -290,16 +288,7 @@ void TrackSequences(const EvalOptions& opt, Evaluation* ev) {
       for (size_t fi = 0; fi < seq.frames.size(); ++fi) {
         const deck::FrameEntry& f = seq.frames[fi];
         FrameResult& r = ev->results[ev->seq_begin[si] + fi];
-        if (!ReadFrame(f, &gray, &r)) {
-          ++done;
-          continue;
-        }
-        if (ev->use_camera && (gray.cols != camera.K.width || gray.rows != camera.K.height)) {
-          // Not searched: counted as a frame that could not be used, named.
-          r.decode.error = deck::FrameError::kUnsupported;
-          r.decode.message = CameraSizeMessage(f.path, gray, camera);
-          r.outcome.failed = true;
-          r.timeline.failed = true;
+        if (!ReadFrame(f, ev->use_camera ? &camera : nullptr, &gray, &r)) {
           ++done;
           continue;
         }
