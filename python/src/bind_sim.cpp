@@ -505,7 +505,16 @@ void BindSim(py::module_& m) {
             .field("latency_jitter_s", &P::latency_jitter_s, "+ per frame, s")
             .field("frame_drop_probability", &P::frame_drop_probability, "[0, 1)")
             .field("frame_drop_burst", &P::frame_drop_burst, "mean burst length, frames, >= 1")
+            .field("distortion", &P::distortion,
+                   "DistortionModel the frames are rendered through (NONE: a pinhole)")
+            .field("distortion_coeffs", &P::distortion_coeffs,
+                   "8 coefficients in the model's order (CameraModel.coeffs)")
+            .field("pipeline_knows_distortion", &P::pipeline_knows_distortion,
+                   "the pipeline is given the calibration (False: it sees the frames as a "
+                   "pinhole's)")
             .done();
+    c.def("lens", &P::Lens,
+          "The lens as a CameraModel (OpenCV's pixel-centre convention: K.cx, K.cy - 0.5).");
     AddValidity(c);
   }
   py::enum_<GimbalMode>(m, "GimbalMode", "How the gimbal is driven during the servo phase.")

@@ -103,6 +103,29 @@ def test_bad_params_raise_value_error_naming_the_field(params):
         sim.run_truck_pass_traced(params, 1, sample_every=0)
 
 
+def test_lens_fields_reach_the_run():
+    import deck
+
+    p = sim.ScenarioParams.for_speed(15.0)
+    cam = p.camera
+    assert cam.distortion == deck.DistortionModel.NONE and cam.pipeline_knows_distortion
+    cam.distortion_coeffs = [0.05, 0, 0, 0, 0, 0, 0, 0]
+    assert not cam.is_valid() and "distortion_coeffs" in cam.why_invalid()
+    cam.distortion = deck.DistortionModel.EQUIDISTANT
+    cam.distortion_coeffs = [0.08, -0.02, 0.004, 0.0, 0, 0, 0, 0]
+    assert cam.is_valid(), cam.why_invalid()
+    lens = cam.lens()
+    assert lens.model == deck.DistortionModel.EQUIDISTANT
+    assert lens.K.cx == pytest.approx(cam.K.cx - 0.5) and lens.K.cy == pytest.approx(cam.K.cy - 0.5)
+    assert list(lens.coeffs)[:3] == pytest.approx([0.08, -0.02, 0.004])
+    p.camera = cam
+    assert p.is_valid(), p.why_invalid()
+    pinhole = sim.run_truck_pass(sim.ScenarioParams.for_speed(15.0), 3)
+    through = sim.run_truck_pass(p, 3)
+    assert scored(through) != scored(pinhole)  # the frames were rendered through the lens
+    assert scored(through) == scored(sim.run_truck_pass(p, 3))
+
+
 class PyKinematic(sim.VehicleModel):
     """A vehicle written in Python: velocity follows the command at first order, level."""
 

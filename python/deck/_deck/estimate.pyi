@@ -24,6 +24,8 @@ class LevelCircle:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -78,6 +80,8 @@ class EllipseNoiseParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -196,6 +200,8 @@ class DeckFix:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -267,6 +273,8 @@ class DeckEstimatorParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -519,6 +527,8 @@ class EstimatorUpdateResult:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -558,6 +568,8 @@ class DeckEstimate:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def height_above_deck_m(self) -> float:
@@ -663,6 +675,8 @@ class DeckEstimatorCounters:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:

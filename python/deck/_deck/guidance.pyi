@@ -24,6 +24,8 @@ class RendezvousParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -348,6 +350,8 @@ class GuidanceInput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -405,6 +409,8 @@ class GuidanceCommand:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -497,6 +503,8 @@ class LevelServoParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -574,6 +582,8 @@ class LevelServoInput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -629,6 +639,8 @@ class LevelServoCommand:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -837,6 +849,8 @@ class RendezvousMissionParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1054,6 +1068,8 @@ class RendezvousMissionInput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -1140,6 +1156,8 @@ class RendezvousMissionOutput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:

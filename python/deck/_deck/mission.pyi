@@ -21,6 +21,8 @@ class LaserParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -93,6 +95,8 @@ class LaserReading:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -131,6 +135,8 @@ class LaserEvent:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -489,6 +495,8 @@ class MissionParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -688,6 +696,8 @@ class MissionInput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -772,6 +782,8 @@ class MissionOutput:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -840,6 +852,8 @@ class CommandCandidates:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:

@@ -159,6 +159,8 @@ class KinematicParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -229,6 +231,8 @@ class VelocityControllerParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -363,6 +367,8 @@ class QuadrotorParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -782,6 +788,8 @@ class WindParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -908,6 +916,8 @@ class TruckEventParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1056,6 +1066,8 @@ class TruckEvent:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -1134,6 +1146,8 @@ class RoadParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1180,6 +1194,8 @@ class TruckParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1306,6 +1322,8 @@ class UavParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1496,6 +1514,8 @@ class GimbalSimParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1590,6 +1610,8 @@ class LaserSimParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -1649,22 +1671,28 @@ class CameraSimParams:
     Onboard camera and image effects.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('K', 'fps', 'exposure_s', 'noise_sigma_min', 'noise_sigma_max', 'illumination_min', 'illumination_max', 'illumination_drift', 'glare_probability', 'glare_max_level', 'shadow', 'jpeg_quality', 'deck_supersample', 'apriltag_placeholder', 'latency_min_s', 'latency_max_s', 'latency_jitter_s', 'frame_drop_probability', 'frame_drop_burst')
+    _fields: typing.ClassVar[tuple] = ('K', 'fps', 'exposure_s', 'noise_sigma_min', 'noise_sigma_max', 'illumination_min', 'illumination_max', 'illumination_drift', 'glare_probability', 'glare_max_level', 'shadow', 'jpeg_quality', 'deck_supersample', 'apriltag_placeholder', 'latency_min_s', 'latency_max_s', 'latency_jitter_s', 'frame_drop_probability', 'frame_drop_burst', 'distortion', 'distortion_coeffs', 'pipeline_knows_distortion')
     def __copy__(self) -> CameraSimParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> CameraSimParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, K: deck._deck.CameraIntrinsics = ..., fps: float = ..., exposure_s: float = ..., noise_sigma_min: float = ..., noise_sigma_max: float = ..., illumination_min: float = ..., illumination_max: float = ..., illumination_drift: float = ..., glare_probability: float = ..., glare_max_level: float = ..., shadow: bool = ..., jpeg_quality: int = ..., deck_supersample: int = ..., apriltag_placeholder: bool = ..., latency_min_s: float = ..., latency_max_s: float = ..., latency_jitter_s: float = ..., frame_drop_probability: float = ..., frame_drop_burst: float = ...) -> None:
+    def __init__(self, K: deck._deck.CameraIntrinsics = ..., fps: float = ..., exposure_s: float = ..., noise_sigma_min: float = ..., noise_sigma_max: float = ..., illumination_min: float = ..., illumination_max: float = ..., illumination_drift: float = ..., glare_probability: float = ..., glare_max_level: float = ..., shadow: bool = ..., jpeg_quality: int = ..., deck_supersample: int = ..., apriltag_placeholder: bool = ..., latency_min_s: float = ..., latency_max_s: float = ..., latency_jitter_s: float = ..., frame_drop_probability: float = ..., frame_drop_burst: float = ..., distortion: deck._deck.DistortionModel = ..., distortion_coeffs: typing.Annotated[list[float], "FixedSize(8)"] = ..., pipeline_knows_distortion: bool = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
         """
         True when every field is in range.
+        """
+    def lens(self) -> deck._deck.CameraModel:
+        """
+        The lens as a CameraModel (OpenCV's pixel-centre convention: K.cx, K.cy - 0.5).
         """
     def to_dict(self) -> dict:
         """
@@ -1697,6 +1725,22 @@ class CameraSimParams:
         """
     @deck_supersample.setter
     def deck_supersample(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def distortion(self) -> deck._deck.DistortionModel:
+        """
+        DistortionModel the frames are rendered through (NONE: a pinhole)
+        """
+    @distortion.setter
+    def distortion(self, arg0: deck._deck.DistortionModel) -> None:
+        ...
+    @property
+    def distortion_coeffs(self) -> typing.Annotated[list[float], "FixedSize(8)"]:
+        """
+        8 coefficients in the model's order (CameraModel.coeffs)
+        """
+    @distortion_coeffs.setter
+    def distortion_coeffs(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(8)"]) -> None:
         ...
     @property
     def exposure_s(self) -> float:
@@ -1817,6 +1861,14 @@ class CameraSimParams:
     def noise_sigma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def pipeline_knows_distortion(self) -> bool:
+        """
+        the pipeline is given the calibration (False: it sees the frames as a pinhole's)
+        """
+    @pipeline_knows_distortion.setter
+    def pipeline_knows_distortion(self, arg0: bool) -> None:
+        ...
+    @property
     def shadow(self) -> bool:
         """
         draw the UAV's shadow
@@ -1887,6 +1939,8 @@ class PipelineParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -2060,6 +2114,8 @@ class OursPipelineParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -2188,6 +2244,8 @@ class ScenarioParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def disable_new_effects(self) -> ScenarioParams:
@@ -2406,6 +2464,8 @@ class RunResult:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def landed(self) -> bool:
@@ -2692,6 +2752,8 @@ class Quantiles:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
@@ -2744,6 +2806,8 @@ class MonteCarloSummary:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:

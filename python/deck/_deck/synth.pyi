@@ -33,6 +33,8 @@ class DeckPatternSpec:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -131,6 +133,8 @@ class DeckShading:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -255,6 +259,8 @@ class CloseRangeParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -315,6 +321,8 @@ class SynthParams:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def is_valid(self) -> bool:
@@ -533,6 +541,8 @@ class FrameTruth:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
+    def __reduce__(self) -> tuple[type, tuple]:
+        ...
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
