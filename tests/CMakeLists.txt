@@ -50,6 +50,9 @@ deck_test(detector LIBS deck::detector opencv_imgproc)
 deck_test(detector_data LIBS deck::detector opencv_imgcodecs LABELS data)
 # Accuracy floor on synthesized border-cut frames (exact truth; about 3 s).
 deck_test(detector_border_cut LIBS deck::detector deck::io deck::synth)
+# The planar pattern fit alone, started from the truth (synthesized frames; under a second).
+deck_test(pattern_fit LIBS deck::detector deck::synth)
+target_include_directories(pattern_fit_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
 # The detector at x0.5 .. x3 (synthesized frames resized; reaches the internal box reduction).
 deck_test(detector_resolution LIBS deck::detector deck::io deck::synth)
 target_include_directories(detector_resolution_test PRIVATE ${PROJECT_SOURCE_DIR}/libdeck/src)
