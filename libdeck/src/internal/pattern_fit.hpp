@@ -30,7 +30,7 @@ struct PatternFitParams {
   double prior_weight = 0.25;
   /// Fit the centre lines of the cross's arms too (dark bars along the square's diagonals, each
   /// found by both of its edges). Off: measured on bench_border_cut seeds 3, 5, 7 and 11 it moved
-  /// the match rate by -0.002..+0.003 and made one false positive on the 98 empty shared frames
+  /// the match rate by -0.002..+0.005 and made one false positive on the 98 empty shared frames
   /// (session 4, issue 13); kept for the corner/arm seeding that should follow.
   bool cross_arms = false;
 };
