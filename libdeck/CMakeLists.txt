@@ -172,6 +172,7 @@ if(DECK_WITH_MAVLINK)
     SOURCES
       src/flight/timesync.cpp
       src/flight/paper_controller.cpp
+      src/flight/ours_controller.cpp
       src/flight/target_geometry.cpp
       src/flight/companion.cpp
       src/flight/transport.cpp

@@ -147,5 +147,11 @@ if(TARGET deck_flight)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sim_mavlink_udp.sh $<TARGET_FILE:deckbench>
                      $<TARGET_FILE:deck_companion> ${CMAKE_CURRENT_BINARY_DIR}/e2e/mavlink_udp)
     set_tests_properties(deckbench_sim_mavlink_udp PROPERTIES LABELS "e2e;sim" TIMEOUT 900)
+    # Our controller through MAVLink (--controller ours), two seeds: direct, in-process MAVLink
+    # and the companion process agree (the 100-seed figures are in docs/flight-stack.md).
+    add_test(NAME deckbench_sim_mavlink_ours
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sim_mavlink_ours.sh $<TARGET_FILE:deckbench>
+                     $<TARGET_FILE:deck_companion> ${CMAKE_CURRENT_BINARY_DIR}/e2e/mavlink_ours)
+    set_tests_properties(deckbench_sim_mavlink_ours PROPERTIES LABELS "e2e;sim" TIMEOUT 900)
   endif()
 endif()

@@ -147,7 +147,7 @@ class CountingLink final : public deck::flight::ByteSink {
 // Counts the frames the controller ran on (the companion skips it without telemetry or in hold).
 class CountingController final : public deck::flight::Controller {
  public:
-  explicit CountingController(deck::flight::PaperController* c) : c_(c) {}
+  explicit CountingController(deck::flight::Controller* c) : c_(c) {}
   void OnLasers(const deck::LaserReading& r) noexcept override { c_->OnLasers(r); }
   deck::flight::ControllerOutput OnFrame(const deck::flight::OnboardInputs& in) noexcept override {
     ++frames_;
@@ -155,10 +155,13 @@ class CountingController final : public deck::flight::Controller {
   }
   void Reset() noexcept override { c_->Reset(); }
   const char* name() const noexcept override { return c_->name(); }
+  const deck::sim::PipelineOutput* last_pipeline_output() const noexcept override {
+    return c_->last_pipeline_output();
+  }
   std::uint64_t frames() const { return frames_; }
 
  private:
-  deck::flight::PaperController* c_;
+  deck::flight::Controller* c_;
   std::uint64_t frames_ = 0;
 };
 
@@ -177,7 +180,7 @@ std::uint64_t RxErrors(const deck::flight::MavlinkRxCounters& rx) {
 // deck/flight/transport.hpp): the frame stream carries the simulator's clock, frames and ticks;
 // MAVLink crosses the UDP link. Returns the exit code.
 int RunLockstep(deck::flight::Companion* companion, CountingController* counting,
-                const deck::flight::PaperController* paper, deck::flight::MavlinkLink* link,
+                const deck::flight::Controller* controller, deck::flight::MavlinkLink* link,
                 const CountingLink* sent, deck::flight::FrameStreamClient* client, double timeout_s,
                 const LockstepFault& fault, bool verbose) {
   const int timeout_ms = static_cast<int>(timeout_s * 1e3);
@@ -254,8 +257,8 @@ int RunLockstep(deck::flight::Companion* companion, CountingController* counting
       companion->OnFrame(f.view, h.exposure_ns, h.now_ns);
       rel.mavlink_sent_at_finish = sent->sent();
       rel.done_ns = h.now_ns;
-      if (counting->frames() != before) {
-        const deck::sim::PipelineStatus& st = paper->last_pipeline_output().status;
+      if (counting->frames() != before && controller->last_pipeline_output()) {
+        const deck::sim::PipelineStatus& st = controller->last_pipeline_output()->status;
         rel.ran = 1;
         rel.mission_state = static_cast<std::uint8_t>(st.state);
         rel.abort_reason = static_cast<std::uint8_t>(st.abort_reason);
@@ -286,7 +289,8 @@ int main(int argc, char** argv) {
   std::vector<double> intrinsics;
   double fps = 30.0, duration_s = 0.0, target_kmh = 15.0, target_course_deg = 0.0,
          deck_radius = 0.525, frame_budget_ms = 50.0, camera_timeout_ms = 250.0,
-         telemetry_timeout_ms = 300.0, max_h = 8.5, max_v = 2.0, max_yaw_deg_s = -1.0;
+         telemetry_timeout_ms = 300.0, max_h = 8.5, max_v = 2.0, max_yaw_deg_s = -1.0,
+         legs_below_body_m = 0.15, command_latency_ms = 60.0;
   int width = 640, height = 360;
   bool verbose = false, lockstep = false;
   double engage_after_s = -1.0, lockstep_timeout_s = 10.0;
@@ -325,9 +329,20 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "frame width, px")->capture_default_str();
   app.add_option("--height", height, "frame height, px")->capture_default_str();
   app.add_option("--controller", controller,
-                 "the controller: paper (DeckTracker -> IBVS + gimbal "
-                 "law -> mission)")
-      ->check(CLI::IsMember({"paper"}));
+                 "the controller: paper (DeckTracker -> IBVS + gimbal law -> mission) or ours "
+                 "(DeckTracker -> deck motion estimator -> rendezvous guidance, soft descent, "
+                 "go-around; docs/control.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paper", "ours"}));
+  app.add_option("--legs-below-body", legs_below_body_m,
+                 "ours: how far the landing legs reach below the body origin, m")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 2.0));
+  app.add_option("--command-latency-ms", command_latency_ms,
+                 "ours: the autopilot's latency from set-point to response, ms (its estimate is "
+                 "predicted over it)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--target-speed-kmh", target_kmh, "ground vehicle speed, known a priori")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 200.0));
@@ -422,8 +437,21 @@ int main(int argc, char** argv) {
   pp.ibvs.limits.max_horizontal_m_s = std::min(pp.ibvs.limits.max_horizontal_m_s, max_h);
   pp.mission.max_horizontal_m_s = std::min(pp.mission.max_horizontal_m_s, max_h);
   pp.mission.max_vertical_m_s = std::min(pp.mission.max_vertical_m_s, max_v);
-  std::unique_ptr<deck::flight::PaperController> ctl =
-      deck::flight::PaperController::Create(pp, cp.camera, &why);
+  std::unique_ptr<deck::flight::Controller> ctl;
+  if (controller == "ours") {
+    // Ours with the in-process simulator's tuning (deck::sim::OursParamsFor) for this vehicle.
+    deck::sim::PipelineSetup setup;
+    setup.K = cp.camera;
+    setup.deck.ring_outer_radius_m = deck_radius;
+    setup.t_body_cam_m = cp.t_body_cam_m;
+    setup.gimbal_search_pitch_rad = pp.hover_pitch_rad;
+    ctl = deck::flight::OursController::Create(
+        deck::flight::OursController::DefaultParams(target_kmh, legs_below_body_m,
+                                                    1e-3 * command_latency_ms),
+        setup, &why);
+  } else {
+    ctl = deck::flight::PaperController::Create(pp, cp.camera, &why);
+  }
   if (!ctl) {
     std::fprintf(stderr, "deck_companion: controller: %s\n", why.c_str());
     return kUsage;

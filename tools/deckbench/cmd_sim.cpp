@@ -857,10 +857,10 @@ int RunSim(SimOptions o) {
     std::fprintf(stderr, "deckbench sim: --controller must be paper or ours\n");
     return kExitUsage;
   }
-  if ((o.mavlink || o.compare_mavlink) && (o.controller != "paper" || o.compare_controllers)) {
+  if ((o.mavlink || o.compare_mavlink) && o.compare_controllers) {
     std::fprintf(stderr,
-                 "deckbench sim: --mavlink and --compare-mavlink fly the companion's paper "
-                 "controller: not with --controller ours or --compare-controllers\n");
+                 "deckbench sim: --mavlink and --compare-mavlink fly one --controller (paper or "
+                 "ours): not with --compare-controllers\n");
     return kExitUsage;
   }
   if (o.trigger != "auto" && o.trigger != "laser" && o.trigger != "vision") {

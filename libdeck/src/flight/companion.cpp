@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <Eigen/Geometry>
+
 #include "deck/core/status.hpp"
 #include "flight/mav.hpp"
 #include "flight/target_geometry.hpp"
@@ -28,6 +30,11 @@ bool Pos(double x) { return std::isfinite(x) && x > 0; }
 
 // Velocity + yaw rate: ignore position (1, 2, 4), acceleration (64, 128, 256) and yaw (1024).
 constexpr std::uint16_t kVelocityYawRateMask = 1 | 2 | 4 | 64 | 128 | 256 | 1024;
+// Velocity + acceleration feed-forward + yaw rate: ignore position (1, 2, 4) and yaw (1024).
+constexpr std::uint16_t kVelocityAccelYawRateMask = 1 | 2 | 4 | 1024;
+// Limit of an acceleration feed-forward sent, m/s^2 per axis (3 g: beyond any multirotor's
+// authority; the autopilot limits the tilt itself).
+constexpr double kMaxAccelFf = 30.0;
 
 }  // namespace
 
@@ -121,6 +128,8 @@ bool CompanionParams::IsValid(std::string* why) const {
   if (!std::isfinite(target_course_rad))
     return Fail(why, "CompanionParams.target_course_rad must be finite");
   if (!timesync.IsValid(&w)) return Fail(why, "CompanionParams.timesync: " + w);
+  if (!(std::isfinite(telemetry_rate_hz) && telemetry_rate_hz >= 0 && telemetry_rate_hz <= 500))
+    return Fail(why, "CompanionParams.telemetry_rate_hz must be in [0, 500]");
   return true;
 }
 
@@ -130,6 +139,7 @@ struct Companion::Impl {
   struct Attitude {
     std::int64_t t_ns = -1;
     double roll = 0, pitch = 0, yaw = 0;
+    std::array<double, 3> rates{0, 0, 0};  // body rates, rad/s
   };
   struct Position {
     std::int64_t t_ns = -1;
@@ -138,6 +148,8 @@ struct Companion::Impl {
   struct GimbalSample {
     std::int64_t t_ns = -1;
     double pitch = 0.0;
+    // The gimbal's attitude: earth frame, yaw relative to the vehicle's heading (w, x, y, z).
+    std::array<double, 4> q{1.0, 0.0, 0.0, 0.0};
   };
   template <typename T>
   struct History {
@@ -207,8 +219,11 @@ struct Companion::Impl {
   int overrun_run = 0;
   bool deck_acquired = false;
   std::array<double, 3> cmd_v_body{0, 0, 0};
+  std::array<double, 3> cmd_a_body{0, 0, 0};
   double cmd_yaw_rate = 0.0;
   bool hold_confirmed = false;
+  int interval_acks = 0, interval_rounds = 0;  // MAV_CMD_SET_MESSAGE_INTERVAL
+  std::int64_t t_next_interval = 0;
 
   // ---- helpers ----
   std::uint32_t EngagedMode() const {
@@ -274,6 +289,20 @@ struct Companion::Impl {
                   static_cast<float>(custom));
     }
   }
+  // The telemetry the controller runs on, at telemetry_rate_hz (MAV_CMD_SET_MESSAGE_INTERVAL):
+  // repeated every second until the autopilot accepted all three, at most 5 times.
+  void RequestTelemetryRates(std::int64_t now) {
+    if (!(p.telemetry_rate_hz > 0) || interval_acks >= 3 || interval_rounds >= 5 ||
+        now < t_next_interval)
+      return;
+    const float us = static_cast<float>(1e6 / p.telemetry_rate_hz);
+    interval_acks = 0;
+    for (std::uint32_t id : {MAVLINK_MSG_ID_ATTITUDE, MAVLINK_MSG_ID_LOCAL_POSITION_NED,
+                             MAVLINK_MSG_ID_GIMBAL_DEVICE_ATTITUDE_STATUS})
+      SendCommand(MAV_CMD_SET_MESSAGE_INTERVAL, static_cast<float>(id), us);
+    ++interval_rounds;
+    t_next_interval = now + kNsPerS;
+  }
   void SendTimesyncRequest(std::int64_t now) {
     mavlink_timesync_t ts{};
     ts.tc1 = 0;
@@ -291,16 +320,38 @@ struct Companion::Impl {
     const double c = std::cos(yaw), s = std::sin(yaw);
     const std::array<double, 3> v{c * bv.v_body_m_s[0] - s * bv.v_body_m_s[1],
                                   s * bv.v_body_m_s[0] + c * bv.v_body_m_s[1], bv.v_body_m_s[2]};
+    // The acceleration feed-forward (zero commands and controllers without one: none).
+    std::array<double, 3> ab{0, 0, 0};
+    bool accel = false;
+    if (!zero) {
+      for (int i = 0; i < 3; ++i) {
+        double a = cmd_a_body[static_cast<size_t>(i)];
+        if (!std::isfinite(a)) {
+          a = 0.0;
+          ++counters.tx.guarded;
+        } else if (std::abs(a) > kMaxAccelFf) {
+          a = std::clamp(a, -kMaxAccelFf, kMaxAccelFf);
+          ++counters.tx.guarded;
+        }
+        ab[static_cast<size_t>(i)] = a;
+        accel = accel || a != 0.0;
+      }
+    }
     mavlink_set_position_target_local_ned_t sp{};
     sp.time_boot_ms = static_cast<std::uint32_t>(
         std::max<std::int64_t>(0, timesync.RemoteFromLocal(now)) / 1'000'000);
     sp.target_system = p.system_id;
     sp.target_component = p.autopilot_component_id;
     sp.coordinate_frame = MAV_FRAME_LOCAL_NED;
-    sp.type_mask = kVelocityYawRateMask;
+    sp.type_mask = accel ? kVelocityAccelYawRateMask : kVelocityYawRateMask;
     sp.vx = static_cast<float>(v[0]);
     sp.vy = static_cast<float>(v[1]);
     sp.vz = static_cast<float>(v[2]);
+    if (accel) {
+      sp.afx = static_cast<float>(c * ab[0] - s * ab[1]);
+      sp.afy = static_cast<float>(s * ab[0] + c * ab[1]);
+      sp.afz = static_cast<float>(ab[2]);
+    }
     sp.yaw_rate = static_cast<float>(bv.yaw_rate_rad_s);
     writer.Send(mavlink_msg_set_position_target_local_ned_encode_status, sp, &counters.tx);
     ++counters.setpoints_tx;
@@ -438,7 +489,12 @@ struct Companion::Impl {
           return;
         }
         ++rx.used;
-        attitudes.Push(Attitude{LocalFromAutopilotMs(a.time_boot_ms, now), a.roll, a.pitch, a.yaw});
+        const bool rates_ok = std::isfinite(a.rollspeed) && std::isfinite(a.pitchspeed) &&
+                              std::isfinite(a.yawspeed) && std::abs(a.rollspeed) < 50.f &&
+                              std::abs(a.pitchspeed) < 50.f && std::abs(a.yawspeed) < 50.f;
+        Attitude at{LocalFromAutopilotMs(a.time_boot_ms, now), a.roll, a.pitch, a.yaw};
+        if (rates_ok) at.rates = {a.rollspeed, a.pitchspeed, a.yawspeed};
+        attitudes.Push(at);
         t_telemetry_rx = now;
         return;
       }
@@ -499,7 +555,8 @@ struct Companion::Impl {
         ++rx.used;
         // z-y-x Euler pitch of the gimbal relative to the horizon.
         gimbal_pitch = std::asin(std::clamp(2.0 * (w * y - z * x) / (n * n), -1.0, 1.0));
-        gimbals.Push(GimbalSample{LocalFromAutopilotMs(g.time_boot_ms, now), gimbal_pitch});
+        gimbals.Push(GimbalSample{
+            LocalFromAutopilotMs(g.time_boot_ms, now), gimbal_pitch, {w / n, x / n, y / n, z / n}});
         have_gimbal = true;
         return;
       }
@@ -538,10 +595,12 @@ struct Companion::Impl {
           return;
         }
         ++rx.used;
-        if (a.result == MAV_RESULT_ACCEPTED || a.result == MAV_RESULT_IN_PROGRESS)
+        if (a.result == MAV_RESULT_ACCEPTED || a.result == MAV_RESULT_IN_PROGRESS) {
           ++counters.commands_acked;
-        else
+          if (a.command == MAV_CMD_SET_MESSAGE_INTERVAL) ++interval_acks;
+        } else {
           ++counters.commands_denied;
+        }
         return;
       }
       default:
@@ -578,6 +637,7 @@ struct Companion::Impl {
       else
         return;
     }
+    RequestTelemetryRates(now);
     const bool active = state == CompanionState::kStandby || state == CompanionState::kEngaging ||
                         state == CompanionState::kEngaged;
     if (active) {
@@ -674,7 +734,30 @@ struct Companion::Impl {
     in.v_local_now_m_s = pos_now.v;
     in.yaw_now_rad = attitudes.Latest().yaw;
     // The gimbal at the exposure (its status stamped on the autopilot's clock).
-    in.gimbal = GimbalAngles{0.0, gimbals.count ? gimbals.At(exposure).pitch : gimbal_pitch, 0.0};
+    const GimbalSample gs = gimbals.count ? gimbals.At(exposure) : GimbalSample{};
+    in.gimbal = GimbalAngles{0.0, gimbals.count ? gs.pitch : gimbal_pitch, 0.0};
+    // The joints relative to the airframe (what the encoders read), from the gimbal's attitude
+    // and the vehicle's at the exposure.
+    if (gimbals.count) {
+      const Eigen::Quaterniond q_g(gs.q[0], gs.q[1], gs.q[2], gs.q[3]);
+      const Eigen::Matrix3d R_w_body = (Eigen::AngleAxisd(att.yaw, Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(att.pitch, Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(att.roll, Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+      const Eigen::Matrix3d R_w_gimbal =
+          Eigen::AngleAxisd(att.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+          q_g.toRotationMatrix();
+      const Eigen::Matrix3d J = R_w_body.transpose() * R_w_gimbal;  // Rz(y) Ry(p) Rx(r)
+      in.gimbal_joints =
+          GimbalAngles{std::atan2(J(2, 1), J(2, 2)), std::asin(std::clamp(-J(2, 0), -1.0, 1.0)),
+                       std::atan2(J(1, 0), J(0, 0))};
+      in.gimbal_joints_valid = true;
+    }
+    const Attitude& att_now = attitudes.Latest();
+    in.roll_now_rad = att_now.roll;
+    in.pitch_now_rad = att_now.pitch;
+    in.omega_body_now_rad_s = att_now.rates;
+    in.t_odometry_s = static_cast<double>(pos_now.t_ns) * 1e-9;  // the velocity's time
     in.laser_range_m = laser_latest;
     in.v_target_local_m_s = {p.target_speed_m_s * std::cos(p.target_course_rad),
                              p.target_speed_m_s * std::sin(p.target_course_rad), 0.0};
@@ -710,6 +793,7 @@ struct Companion::Impl {
     if (p.mode != CompanionMode::kVisualServoing) return;
     if (pending.command_valid) {
       cmd_v_body = pending.v_body_m_s;
+      cmd_a_body = pending.a_ff_body_m_s2;
       cmd_yaw_rate = pending.yaw_rate_rad_s;
       t_command = done;
       // A new command goes out at once, also while the stream runs before the mode switch

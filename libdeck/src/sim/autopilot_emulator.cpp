@@ -66,6 +66,7 @@ bool AutopilotEmulatorParams::IsValid(std::string* why) const {
 struct AutopilotEmulator::Impl {
   Impl(const AutopilotEmulatorParams& params, VehicleModel* m, flight::ByteSink* s)
       : p(params),
+        defaults(params),
         model(m),
         writer(params.system_id, params.component_id),
         gimbal_writer(params.system_id, MAV_COMP_ID_GIMBAL),
@@ -86,6 +87,7 @@ struct AutopilotEmulator::Impl {
   }
 
   AutopilotEmulatorParams p;
+  AutopilotEmulatorParams defaults;  // p as constructed (the default stream rates)
   VehicleModel* model;
   MavReader reader;
   MavWriter writer, gimbal_writer;
@@ -104,18 +106,52 @@ struct AutopilotEmulator::Impl {
   VelocitySetpoint sp_external;  // control frame, from the last set-point
   bool sp_body = false;          // the last set-point was BODY_NED (already control frame)
   Eigen::Vector3d sp_local = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sp_accel_local = Eigen::Vector3d::Zero();  // acceleration feed-forward
   double sp_yaw_rate = 0.0;
   VelocitySetpoint applied;
   Eigen::Vector3d hold_point = Eigen::Vector3d::Zero();
   double gimbal_pitch = 0, gimbal_target = 0;
   bool gimbal_external = false;
   double gimbal_external_pitch = 0;
+  bool gimbal_joints_external = false;  // the attitude from the joints on the vehicle's
+  Eigen::Matrix3d gimbal_joints_R = Eigen::Matrix3d::Identity();  // Rz(y) Ry(p) Rx(r)
   std::array<double, 3> lasers{};
   std::array<double, 3> target_local{};
   std::int64_t target_time_ns = -1, target_rx_ns = -1;
   char last_text[51] = {};
 
   std::int64_t ApTime(std::int64_t now) const { return now - boot; }
+  // MAV_CMD_SET_MESSAGE_INTERVAL for the streamed telemetry. False: not a stream or a bad rate.
+  bool SetInterval(float msg_id, float interval_us) {
+    if (!(std::isfinite(msg_id) && std::isfinite(interval_us))) return false;
+    double* rate = nullptr;
+    double base = 0.0;
+    Timer* timer = nullptr;
+    switch (static_cast<int>(msg_id)) {
+      case MAVLINK_MSG_ID_ATTITUDE:
+        rate = &p.attitude_rate_hz, base = defaults.attitude_rate_hz, timer = &t_attitude;
+        break;
+      case MAVLINK_MSG_ID_LOCAL_POSITION_NED:
+        rate = &p.local_position_rate_hz, base = defaults.local_position_rate_hz,
+        timer = &t_position;
+        break;
+      case MAVLINK_MSG_ID_GIMBAL_DEVICE_ATTITUDE_STATUS:
+        rate = &p.gimbal_status_rate_hz, base = defaults.gimbal_status_rate_hz, timer = &t_gimbal;
+        break;
+      case MAVLINK_MSG_ID_DISTANCE_SENSOR:
+        rate = &p.distance_sensor_rate_hz, base = defaults.distance_sensor_rate_hz,
+        timer = &t_distance;
+        break;
+      default:
+        return false;
+    }
+    const double hz = interval_us == 0.0f ? base : 1e6 / static_cast<double>(interval_us);
+    if (!(interval_us >= 0.0f && Rate(hz))) return false;
+    *rate = hz;
+    timer->period = Ns(1.0 / hz);
+    ++counters.interval_changes;
+    return true;
+  }
   std::uint32_t ApMs(std::int64_t now) const {
     return static_cast<std::uint32_t>(std::max<std::int64_t>(0, ApTime(now)) / 1'000'000);
   }
@@ -261,14 +297,18 @@ struct AutopilotEmulator::Impl {
           ++rx.foreign;
           return;
         }
-        // Velocity (+ yaw rate) only: position and acceleration ignored, velocity used.
+        // Velocity (+ yaw rate), optionally with an acceleration feed-forward: position ignored,
+        // velocity used, acceleration all ignored or all used (not as a force).
+        const bool accel_used = (s.type_mask & 0x1c0) == 0 && (s.type_mask & 512) == 0;
         const bool vel_mask = (s.type_mask & 0x7) == 0x7 && (s.type_mask & 0x38) == 0 &&
-                              (s.type_mask & 0x1c0) == 0x1c0;
+                              ((s.type_mask & 0x1c0) == 0x1c0 || accel_used);
         const bool frame_ok =
             s.coordinate_frame == MAV_FRAME_LOCAL_NED || s.coordinate_frame == MAV_FRAME_BODY_NED;
         const bool yaw_rate_used = (s.type_mask & 2048) == 0;
-        const bool finite = std::isfinite(s.vx) && std::isfinite(s.vy) && std::isfinite(s.vz) &&
-                            (!yaw_rate_used || std::isfinite(s.yaw_rate));
+        const bool finite =
+            std::isfinite(s.vx) && std::isfinite(s.vy) && std::isfinite(s.vz) &&
+            (!yaw_rate_used || std::isfinite(s.yaw_rate)) &&
+            (!accel_used || (std::isfinite(s.afx) && std::isfinite(s.afy) && std::isfinite(s.afz)));
         if (!vel_mask || !frame_ok || !finite) {
           ++counters.setpoints_rejected;
           ++rx.invalid_fields;
@@ -278,6 +318,8 @@ struct AutopilotEmulator::Impl {
         ++counters.setpoints;
         sp_body = s.coordinate_frame == MAV_FRAME_BODY_NED;
         sp_local = Eigen::Vector3d(s.vx, s.vy, s.vz);
+        sp_accel_local =
+            accel_used ? Eigen::Vector3d(s.afx, s.afy, s.afz) : Eigen::Vector3d::Zero();
         sp_yaw_rate = yaw_rate_used ? s.yaw_rate : 0.0;
         last_sp_ns = now;
         sp_times[sp_head] = now;
@@ -355,6 +397,13 @@ struct AutopilotEmulator::Impl {
               gimbal_primary_compid = static_cast<std::uint8_t>(c.param2);
             }
             Ack(c.command, MAV_RESULT_ACCEPTED, m);
+            return;
+          }
+          case MAV_CMD_SET_MESSAGE_INTERVAL: {
+            // param1: the message id; param2: the interval, us (0: the default rate; -1, stop,
+            // is not supported for these streams).
+            Ack(c.command,
+                SetInterval(c.param1, c.param2) ? MAV_RESULT_ACCEPTED : MAV_RESULT_DENIED, m);
             return;
           }
           case MAV_CMD_REQUEST_MESSAGE: {
@@ -525,8 +574,18 @@ struct AutopilotEmulator::Impl {
       g.time_boot_ms = ms;
       g.flags = GIMBAL_DEVICE_FLAGS_ROLL_LOCK | GIMBAL_DEVICE_FLAGS_PITCH_LOCK |
                 GIMBAL_DEVICE_FLAGS_YAW_IN_VEHICLE_FRAME;
-      const Eigen::Quaterniond q(Eigen::AngleAxisd(
-          gimbal_external ? gimbal_external_pitch : gimbal_pitch, Eigen::Vector3d::UnitY()));
+      Eigen::Quaterniond q(Eigen::AngleAxisd(gimbal_external ? gimbal_external_pitch : gimbal_pitch,
+                                             Eigen::Vector3d::UnitY()));
+      if (gimbal_joints_external) {
+        // The camera's attitude (the vehicle's composed with the joints), earth frame with the
+        // yaw relative to the vehicle's heading (GIMBAL_DEVICE_FLAGS_YAW_IN_VEHICLE_FRAME).
+        const Eigen::Matrix3d R_w_body = s.q_w_body.toRotationMatrix();
+        const double yaw = std::atan2(R_w_body(1, 0), R_w_body(0, 0));
+        q = Eigen::Quaterniond(
+            Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_w_body *
+            gimbal_joints_R);
+        q.normalize();
+      }
       g.q[0] = static_cast<float>(q.w());
       g.q[1] = static_cast<float>(q.x());
       g.q[2] = static_cast<float>(q.y());
@@ -577,6 +636,7 @@ struct AutopilotEmulator::Impl {
           last_sp_ns >= 0 && (Px4() || now - last_sp_ns <= Ns(p.guided_velocity_timeout_s));
       if (fresh) {
         out.v_control_m_s = sp_body ? sp_local : Eigen::Vector3d(R_c_w * sp_local);
+        out.a_ff_control_m_s2 = sp_body ? sp_accel_local : Eigen::Vector3d(R_c_w * sp_accel_local);
         out.yaw_rate_rad_s = sp_yaw_rate;
       }
       return out;  // ArduPilot: zero velocity once the target is stale
@@ -645,6 +705,13 @@ void AutopilotEmulator::SetLaserRanges(const std::array<double, 3>& r) noexcept 
 void AutopilotEmulator::SetExternalGimbalPitch(double pitch_rad) noexcept {
   impl_->gimbal_external = true;
   impl_->gimbal_external_pitch = pitch_rad;
+}
+void AutopilotEmulator::SetExternalGimbalJoints(const GimbalAngles& joints) noexcept {
+  impl_->gimbal_joints_external = true;
+  impl_->gimbal_joints_R = (Eigen::AngleAxisd(joints.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(joints.pitch_rad, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(joints.roll_rad, Eigen::Vector3d::UnitX()))
+                               .toRotationMatrix();
 }
 void AutopilotEmulator::SetOnGround(bool g) noexcept { impl_->on_ground = g; }
 void AutopilotEmulator::Step(double dt_s, const VehicleEnvironment& env,

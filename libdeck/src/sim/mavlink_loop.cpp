@@ -75,7 +75,7 @@ class EstimateModel final : public VehicleModel {
 // Counts the controller's frames (the companion skips it when it has no telemetry or holds).
 class CountingController final : public flight::Controller {
  public:
-  explicit CountingController(std::unique_ptr<flight::PaperController> c) : c_(std::move(c)) {}
+  explicit CountingController(std::unique_ptr<flight::Controller> c) : c_(std::move(c)) {}
   void OnLasers(const LaserReading& r) noexcept override { c_->OnLasers(r); }
   flight::ControllerOutput OnFrame(const flight::OnboardInputs& in) noexcept override {
     ++frames_;
@@ -83,11 +83,13 @@ class CountingController final : public flight::Controller {
   }
   void Reset() noexcept override { c_->Reset(); }
   const char* name() const noexcept override { return c_->name(); }
+  const PipelineOutput* last_pipeline_output() const noexcept override {
+    return c_->last_pipeline_output();
+  }
   std::uint64_t frames() const { return frames_; }
-  const flight::PaperController& paper() const { return *c_; }
 
  private:
-  std::unique_ptr<flight::PaperController> c_;
+  std::unique_ptr<flight::Controller> c_;
   std::uint64_t frames_ = 0;
 };
 
@@ -144,14 +146,21 @@ struct Loop {
       rs.max_vertical_m_s = P.uav.limits.max_vertical_m_s;
       rs.max_yaw_rate_rad_s = P.uav.limits.max_yaw_rate_rad_s;
       rs.engage_after_s = 0.5;  // as below
+      rs.controller = ToString(P.controller);
+      rs.legs_below_body_m = P.uav.legs_below_body_m;
+      rs.command_latency_s = OursParamsFor(P).command_latency_s;
       remote = std::make_unique<internal::RemoteCompanion>();
       remote->Start(rs);  // a failure is reported by the run (companion_error)
       return;
     }
     std::string why;
-    auto paper = flight::PaperController::Create(P.pipeline, setup, &why);
-    DECK_ENSURE(paper != nullptr, "MavlinkLoop: the paper controller rejected the params");
-    controller = std::make_unique<CountingController>(std::move(paper));
+    std::unique_ptr<flight::Controller> ctl;
+    if (P.controller == Controller::kOurs)
+      ctl = flight::OursController::Create(OursParamsFor(P), setup, &why);
+    else
+      ctl = flight::PaperController::Create(P.pipeline, setup, &why);
+    DECK_ENSURE(ctl != nullptr, "MavlinkLoop: the controller rejected the params");
+    controller = std::make_unique<CountingController>(std::move(ctl));
     flight::CompanionParams cp = flight::CompanionParams::For(
         L.ardupilot ? flight::AutopilotProfile::kArduPilot : flight::AutopilotProfile::kPx4,
         flight::CompanionMode::kVisualServoing);
@@ -274,6 +283,7 @@ class LoopVehicle final : public VehicleModel {
     // The gimbal device reports its attitude as it is (its own IMU), from the next step on.
     if (std::isfinite(env.gimbal_pitch_rad))
       l_->autopilot->SetExternalGimbalPitch(env.gimbal_pitch_rad);
+    if (env.gimbal_joints_valid) l_->autopilot->SetExternalGimbalJoints(env.gimbal_joints_rad);
   }
   const VehicleState& state() const override { return l_->real->state(); }
   std::string_view name() const override { return l_->real->name(); }
@@ -337,7 +347,7 @@ class LoopPipeline final : public OnboardPipeline {
     PipelineOutput out;
     out.setpoint_valid = false;  // the vehicle gets its set-points from the autopilot
     if (l.controller->frames() != before) {
-      const PipelineOutput& po = l.controller->paper().last_pipeline_output();
+      const PipelineOutput& po = *l.controller->last_pipeline_output();
       out.track = po.track;
       out.servo_ok = po.servo_ok;
       out.servo = po.servo;
@@ -362,7 +372,8 @@ class LoopPipeline final : public OnboardPipeline {
     const VelocitySetpoint& sp = l.autopilot->setpoint();
     bool any = false;
     if (first_ || sp.v_control_m_s != last_sp_.v_control_m_s ||
-        sp.yaw_rate_rad_s != last_sp_.yaw_rate_rad_s || sp.motors_off != last_sp_.motors_off) {
+        sp.yaw_rate_rad_s != last_sp_.yaw_rate_rad_s || sp.motors_off != last_sp_.motors_off ||
+        sp.a_ff_control_m_s2 != last_sp_.a_ff_control_m_s2) {
       out->setpoint = sp;
       out->setpoint_valid = true;
       last_sp_ = sp;
@@ -398,7 +409,11 @@ class LoopPipeline final : public OnboardPipeline {
     return any;
   }
 
-  std::string_view name() const override { return "paper via mavlink"; }
+  std::string_view name() const override {
+    return l_->controller && std::string_view(l_->controller->name()) == "ours"
+               ? "ours via mavlink"
+               : "paper via mavlink";
+  }
 
   PipelineReport Report() const override {
     const Loop& l = *l_;
@@ -496,7 +511,14 @@ bool MakeMavlinkPlugins(const ScenarioParams& params, const MavlinkLoopParams& l
     if (why) *why = "--mavlink runs in lockstep: the processing delay must be modelled";
     return false;
   }
-  {
+  if (params.controller == Controller::kOurs) {
+    auto probe =
+        flight::OursController::Create(OursParamsFor(params), MakePipelineSetup(params), &w);
+    if (!probe) {
+      if (why) *why = "ours controller: " + w;
+      return false;
+    }
+  } else {
     auto probe = flight::PaperController::Create(params.pipeline, MakePipelineSetup(params), &w);
     if (!probe) {
       if (why) *why = "paper controller: " + w;

@@ -128,7 +128,13 @@ bool RemoteCompanion::Start(const RemoteCompanionSetup& s) {
                                    "--max-yaw-rate",
                                    Num(s.max_yaw_rate_rad_s * 180.0 / M_PI),
                                    "--engage-after",
-                                   Num(s.engage_after_s)};
+                                   Num(s.engage_after_s),
+                                   "--controller",
+                                   s.controller,
+                                   "--legs-below-body",
+                                   Num(s.legs_below_body_m),
+                                   "--command-latency-ms",
+                                   Num(1e3 * s.command_latency_s)};
   if (s.verbose) args.push_back("-v");
   args.insert(args.end(), s.extra_args.begin(), s.extra_args.end());
   std::vector<char*> argv;

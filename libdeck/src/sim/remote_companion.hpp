@@ -29,6 +29,9 @@ struct RemoteCompanionSetup {
   double camera_offset_m[3] = {0.10, 0.0, 0.10};
   double max_horizontal_m_s = 8.5, max_vertical_m_s = 2.0, max_yaw_rate_rad_s = 1.0;
   double engage_after_s = 0.5;
+  std::string controller = "paper";  ///< --controller
+  double legs_below_body_m = 0.15;   ///< --legs-below-body
+  double command_latency_s = 0.06;   ///< --command-latency-ms / 1e3
 };
 
 /// Where the companion's datagrams go: the link model towards the autopilot, with the time

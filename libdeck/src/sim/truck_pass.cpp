@@ -656,6 +656,8 @@ RunResult RunTruckPass(const ScenarioParams& P, std::uint64_t seed, const RunObs
     }
     gimbal.Step(dt, roll, pitch, x.yaw_rad);
     env.gimbal_pitch_rad = gimbal.stabilised_pitch_rad();
+    env.gimbal_joints_valid = true;
+    env.gimbal_joints_rad = gimbal.joints();
     {
       const Eigen::Vector3d q = R_w_truck.transpose() * (p - t_w_truck);
       const bool over = std::abs(q[0]) <= 0.5 * L && std::abs(q[1]) <= 0.5 * W;

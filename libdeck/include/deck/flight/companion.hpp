@@ -110,6 +110,11 @@ struct CompanionParams {
   double heartbeat_rate_hz = 1.0;
   double setpoint_rate_hz = 25.0;  ///< >= 20: streamed between frames too
   double timesync_rate_hz = 5.0;
+  /// ATTITUDE, LOCAL_POSITION_NED and GIMBAL_DEVICE_ATTITUDE_STATUS are asked for at this rate
+  /// (MAV_CMD_SET_MESSAGE_INTERVAL, once the autopilot is seen; 0: keep the autopilot's). The
+  /// controllers take the vehicle's state as current when a frame arrives: PX4's 30 Hz
+  /// LOCAL_POSITION_NED (onboard mode) is up to 33 ms old then (docs/flight-stack.md).
+  double telemetry_rate_hz = 100.0;
   double engage_after_s = 1.0;  ///< streaming before the mode request (PX4: > 2 Hz first)
   double mode_retry_s = 0.5;    ///< repeat a mode request until the heartbeat shows it
   // --- safety timeouts ---

@@ -33,6 +33,7 @@
 #include "deck/servo/frames.hpp"
 #include "deck/servo/gimbal.hpp"
 #include "deck/servo/ibvs.hpp"
+#include "deck/sim/ours_pipeline.hpp"
 #include "deck/sim/pipeline.hpp"
 #include "deck/track/deck_tracker.hpp"
 
@@ -59,6 +60,17 @@ struct OnboardInputs {
                                         std::numeric_limits<double>::quiet_NaN(),
                                         std::numeric_limits<double>::quiet_NaN()};
   double yaw_now_rad = std::numeric_limits<double>::quiet_NaN();
+  /// The latest attitude's roll and pitch, rad, and body rates (ATTITUDE rollspeed, pitchspeed,
+  /// yawspeed), rad/s, with the time of the latest odometry (companion clock, s). NaN: unknown
+  /// (controllers that need them treat the vehicle as level).
+  double roll_now_rad = std::numeric_limits<double>::quiet_NaN();
+  double pitch_now_rad = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 3> omega_body_now_rad_s{0.0, 0.0, 0.0};
+  double t_odometry_s = std::numeric_limits<double>::quiet_NaN();
+  /// The gimbal's joint angles relative to the airframe at the exposure (what an encoder
+  /// reads), from the gimbal's attitude and the vehicle's: valid when both were known.
+  bool gimbal_joints_valid = false;
+  GimbalAngles gimbal_joints;
   /// The latest laser ranges (left, nadir, right), m, NaN when missing (for controllers that
   /// do not keep their own: PaperController uses the last OnLasers sample, as the companion
   /// flushes its lasers into OnLasers before each frame).
@@ -80,6 +92,9 @@ struct ControllerOutput {
   bool command_valid = false;
   std::array<double, 3> v_body_m_s{0.0, 0.0, 0.0};
   double yaw_rate_rad_s = 0.0;
+  /// Acceleration feed-forward with the velocity, same frame, m/s^2 (SET_POSITION_TARGET_LOCAL_NED
+  /// afx/afy/afz); all zero: none (the set-point then carries velocity and yaw rate only).
+  std::array<double, 3> a_ff_body_m_s2{0.0, 0.0, 0.0};
   bool motors_off = false;  ///< touchdown: cut the motors
   /// Gimbal pitch set-point, rad (positive up), when the controller wants to move it.
   bool gimbal_valid = false;
@@ -102,6 +117,9 @@ class Controller {
   virtual ControllerOutput OnFrame(const OnboardInputs& in) noexcept = 0;
   virtual void Reset() noexcept = 0;
   virtual const char* name() const noexcept = 0;
+  /// The simulator pipeline's full output for the last frame, for controllers that adapt one
+  /// (traces and the simulator's scoring); nullptr otherwise.
+  virtual const sim::PipelineOutput* last_pipeline_output() const noexcept { return nullptr; }
 };
 
 /// How the paper pipeline drives the gimbal (deck::sim::GimbalMode).
@@ -153,7 +171,7 @@ class PaperController final : public Controller {
   void Reset() noexcept override;
   const char* name() const noexcept override { return "paper"; }
   /// The pipeline's full output for the last frame (track, servo, mission).
-  const sim::PipelineOutput& last_pipeline_output() const { return last_; }
+  const sim::PipelineOutput* last_pipeline_output() const noexcept override { return &last_; }
   const TrackedDeck& last_track() const { return last_.track; }
 
  private:
@@ -161,6 +179,38 @@ class PaperController final : public Controller {
   sim::PipelineParams params_;
   sim::PipelineSetup setup_;
   std::unique_ptr<sim::PaperPipeline> pipeline_;
+  sim::PipelineOutput last_;
+};
+
+/// deck::sim::OursPipeline (the deck motion estimator, rendezvous guidance, soft descent and
+/// go-around of issue 15) behind the Controller interface, the same adapter as PaperController:
+/// the local NED frame stands for the simulator's world frame, the latest odometry (`*_now`,
+/// with the attitude's roll, pitch and body rates) for the simulator's odometry, the gimbal's
+/// joint angles (from its attitude and the vehicle's) for the encoders, t_now_s for the decision
+/// time. The acceleration feed-forward of its velocity boost goes out as a_ff_body_m_s2.
+class OursController final : public Controller {
+ public:
+  /// From the simulator's params and set-up (deckbench sim --mavlink flies exactly the
+  /// in-process run's controller); nullptr and `why` when invalid.
+  static std::unique_ptr<OursController> Create(const sim::OursPipelineParams& params,
+                                                const sim::PipelineSetup& setup, std::string* why);
+  /// The simulator's tuned defaults (deck::sim::OursParamsFor(ScenarioParams::ForSpeed)) for a
+  /// vehicle at `target_speed_kmh` flown by a UAV whose legs reach `legs_below_body_m` below
+  /// the body origin, with `command_latency_s` of the autopilot's velocity loop.
+  static sim::OursPipelineParams DefaultParams(double target_speed_kmh, double legs_below_body_m,
+                                               double command_latency_s);
+  ~OursController() override;
+  void OnLasers(const LaserReading& reading) noexcept override;
+  ControllerOutput OnFrame(const OnboardInputs& in) noexcept override;
+  void Reset() noexcept override;
+  const char* name() const noexcept override { return "ours"; }
+  const sim::PipelineOutput* last_pipeline_output() const noexcept override { return &last_; }
+
+ private:
+  OursController(const sim::OursPipelineParams& p, const sim::PipelineSetup& s);
+  sim::OursPipelineParams params_;
+  sim::PipelineSetup setup_;
+  std::unique_ptr<sim::OursPipeline> pipeline_;
   sim::PipelineOutput last_;
 };
 

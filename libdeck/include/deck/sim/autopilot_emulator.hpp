@@ -7,10 +7,12 @@
 /// Sends: HEARTBEAT (1 Hz), ATTITUDE, LOCAL_POSITION_NED, DISTANCE_SENSOR (one per laser),
 /// GIMBAL_DEVICE_ATTITUDE_STATUS (from the gimbal's component, 154), GIMBAL_MANAGER_STATUS,
 /// TIMESYNC (answers; PX4 also asks), COMMAND_ACK, STATUSTEXT. Accepts:
-/// SET_POSITION_TARGET_LOCAL_NED (velocity + yaw rate, MAV_FRAME_LOCAL_NED or BODY_NED),
+/// SET_POSITION_TARGET_LOCAL_NED (velocity + yaw rate, optionally with the acceleration
+/// feed-forward afx/afy/afz; MAV_FRAME_LOCAL_NED or BODY_NED),
 /// COMMAND_LONG (DO_SET_MODE, COMPONENT_ARM_DISARM, DO_GIMBAL_MANAGER_PITCHYAW /
-/// _CONFIGURE, REQUEST_MESSAGE), SET_MODE, GIMBAL_MANAGER_SET_PITCHYAW, LANDING_TARGET,
-/// HEARTBEAT, STATUSTEXT. Everything else is counted and ignored.
+/// _CONFIGURE, REQUEST_MESSAGE, SET_MESSAGE_INTERVAL for ATTITUDE, LOCAL_POSITION_NED,
+/// DISTANCE_SENSOR and GIMBAL_DEVICE_ATTITUDE_STATUS), SET_MODE, GIMBAL_MANAGER_SET_PITCHYAW,
+/// LANDING_TARGET, HEARTBEAT, STATUSTEXT. Everything else is counted and ignored.
 ///
 /// Rules it enforces, as the autopilots do:
 /// - PX4 OFFBOARD is refused unless set-points have been streaming (at least
@@ -39,6 +41,7 @@
 #include <string>
 
 #include "deck/flight/mavlink_io.hpp"
+#include "deck/servo/frames.hpp"
 #include "deck/sim/vehicle_model.hpp"
 
 namespace deck::sim {
@@ -93,6 +96,7 @@ struct AutopilotEmulatorCounters {
   std::uint64_t statustexts_rx = 0;
   std::uint64_t heartbeats_rx = 0;
   std::uint64_t timesync_replies = 0;
+  std::uint64_t interval_changes = 0;  ///< MAV_CMD_SET_MESSAGE_INTERVAL accepted
 };
 
 /// Not thread-safe. No allocation after construction.
@@ -112,6 +116,11 @@ class AutopilotEmulator {
   /// A gimbal outside the emulator (the simulator's): GIMBAL_DEVICE_ATTITUDE_STATUS reports
   /// this pitch relative to the horizon, rad, from now on, instead of the emulated gimbal's.
   void SetExternalGimbalPitch(double pitch_rad) noexcept;
+  /// A gimbal outside the emulator whose joint angles relative to the airframe are known (the
+  /// simulator's): GIMBAL_DEVICE_ATTITUDE_STATUS reports the camera's full attitude from now on
+  /// (the vehicle's attitude composed with these joints, earth frame, yaw relative to the
+  /// vehicle), so that a pitch-only gimbal's roll with the airframe is seen too.
+  void SetExternalGimbalJoints(const GimbalAngles& joints) noexcept;
   /// Touchdown seen by the simulator: the vehicle rests (land detector), then disarms when told.
   void SetOnGround(bool on_ground) noexcept;
   /// Advances the vehicle by dt_s with the mode's set-point and sends what is due at now_ns.

@@ -30,6 +30,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "deck/servo/frames.hpp"
+
 namespace deck::sim {
 
 /// The autopilot's input: a velocity and yaw-rate set-point in the levelled body (control)
@@ -53,6 +55,10 @@ struct VehicleEnvironment {
   /// The camera gimbal's pitch to the horizon at this step, rad (NaN: unknown). Vehicle models
   /// ignore it; a vehicle side that reports the gimbal (an autopilot emulator) uses it.
   double gimbal_pitch_rad = std::numeric_limits<double>::quiet_NaN();
+  /// The gimbal's joint angles relative to the airframe at this step (valid: known), rad: a
+  /// vehicle side that reports the gimbal's full attitude composes them with the vehicle's.
+  bool gimbal_joints_valid = false;
+  GimbalAngles gimbal_joints_rad;
 };
 
 /// The vehicle's true state (the simulator derives odometry and sensor poses from it).
