@@ -218,4 +218,59 @@ TEST(AutopilotEmulator, TelemetryRatesAndClock) {
   EXPECT_NEAR(last_ms, 12000.0, 25.0);  // 50 Hz samples
 }
 
+TEST(AutopilotEmulator, SetMessageIntervalChangesTheStream) {
+  Rig r(EmulatedAutopilot::kPx4);
+  r.Step(0.2);
+  auto interval = [&](std::uint32_t id, float us) {
+    mavlink_command_long_t c{};
+    c.target_system = 1;
+    c.target_component = 1;
+    c.command = MAV_CMD_SET_MESSAGE_INTERVAL;
+    c.param1 = static_cast<float>(id);
+    c.param2 = us;
+    r.gcs.Send(mavlink_msg_command_long_encode_status, c, &r.tx);
+    r.Deliver();
+  };
+  interval(MAVLINK_MSG_ID_LOCAL_POSITION_NED, 10000.0f);  // 100 Hz
+  interval(MAVLINK_MSG_ID_HEARTBEAT, 10000.0f);           // not a stream it lets change
+  interval(MAVLINK_MSG_ID_ATTITUDE, -1.0f);               // stopping is not supported
+  EXPECT_EQ(r.ap->counters().interval_changes, 1u);
+  r.out.bytes.clear();
+  r.Step(1.0);
+  MavReader reader;
+  deck::flight::MavlinkRxCounters rx;
+  int pos = 0, att = 0;
+  for (std::uint8_t b : r.out.bytes) {
+    if (!reader.Push(b, &rx)) continue;
+    if (reader.msg().msgid == MAVLINK_MSG_ID_LOCAL_POSITION_NED) ++pos;
+    if (reader.msg().msgid == MAVLINK_MSG_ID_ATTITUDE) ++att;
+  }
+  EXPECT_NEAR(pos, 100, 2);
+  EXPECT_NEAR(att, 50, 2);  // unchanged
+}
+
+TEST(AutopilotEmulator, AccelerationFeedForwardReachesTheVehicle) {
+  Rig r(EmulatedAutopilot::kArduPilot);
+  r.Step(0.2);
+  r.Mode(deck::flight::internal::ardu::kGuided);
+  mavlink_set_position_target_local_ned_t s{};
+  s.target_system = 1;
+  s.coordinate_frame = MAV_FRAME_LOCAL_NED;
+  s.type_mask = 1 | 2 | 4 | 1024;  // velocity + acceleration + yaw rate
+  s.vx = 1.0f;
+  s.afx = 2.0f;
+  s.afy = -0.5f;
+  r.gcs.Send(mavlink_msg_set_position_target_local_ned_encode_status, s, &r.tx);
+  r.Deliver();
+  EXPECT_EQ(r.ap->counters().setpoints, 1u);
+  r.Step(0.01);
+  EXPECT_NEAR(r.ap->setpoint().v_control_m_s.x(), 1.0, 1e-6);
+  EXPECT_NEAR(r.ap->setpoint().a_ff_control_m_s2.x(), 2.0, 1e-6);
+  EXPECT_NEAR(r.ap->setpoint().a_ff_control_m_s2.y(), -0.5, 1e-6);
+  s.type_mask = 1 | 2 | 4 | 512 | 1024;  // acceleration as a force: not emulated
+  r.gcs.Send(mavlink_msg_set_position_target_local_ned_encode_status, s, &r.tx);
+  r.Deliver();
+  EXPECT_EQ(r.ap->counters().setpoints_rejected, 1u);
+}
+
 }  // namespace
