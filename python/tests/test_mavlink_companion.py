@@ -191,6 +191,12 @@ def test_visual_servoing_stream(tmp_path: Path, autopilot: str) -> None:
     assert sps[0][0] < first_mode - 0.5
     assert ap["mode_changes"] >= 1
     assert ap["mode_changes_denied"] == 0 and ap["setpoints_rejected"] == 0
+    # The telemetry the controllers run on, asked for at 100 Hz (SET_MESSAGE_INTERVAL, 10 ms).
+    intervals = {int(m.param1): m.param2 for _, m in relay.of("COMMAND_LONG")
+                 if m.command == mav.MAV_CMD_SET_MESSAGE_INTERVAL}
+    assert intervals == {mav.MAVLINK_MSG_ID_ATTITUDE: 10000.0,
+                         mav.MAVLINK_MSG_ID_LOCAL_POSITION_NED: 10000.0,
+                         mav.MAVLINK_MSG_ID_GIMBAL_DEVICE_ATTITUDE_STATUS: 10000.0}, intervals
     # The emulator outlives the companion by about 2.5 s (more than the companion's start-up on a
     # loaded machine): PX4 fails safe from OFFBOARD to AUTO.LOITER once the set-points stop
     # (COM_OF_LOSS_T = 1 s); ArduPilot stays in GUIDED, its target zeroed.

@@ -1222,7 +1222,7 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                 "run paper and ours on the same seeds at --speed-kmh or each --sweep speed "
                 "(same vehicle, wind, events): side-by-side table, JSON compare_controllers");
   cmd->add_flag("--mavlink", opt->mavlink,
-                "fly through MAVLink 2 in lockstep: the companion core (the same paper pipeline) "
+                "fly through MAVLink 2 in lockstep: the companion core (the same --controller) "
                 "sends set-points to the autopilot emulator of the simulated vehicle, which sends "
                 "telemetry back (docs/flight-stack.md); the JSON adds the link's latency");
   cmd->add_flag("--compare-mavlink", opt->compare_mavlink,

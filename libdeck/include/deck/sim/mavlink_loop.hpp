@@ -1,6 +1,7 @@
 /// \file
 /// \brief The truck pass flown through MAVLink, in lockstep: the companion core
-/// (deck::flight::Companion with the PaperController, i.e. the sim's own PaperPipeline) is the
+/// (deck::flight::Companion with the PaperController, i.e. the sim's own PaperPipeline, or with
+/// ScenarioParams::controller = kOurs the OursController over the sim's OursPipeline) is the
 /// pipeline under test, and deck::sim::AutopilotEmulator is the autopilot of the simulated
 /// vehicle. Every command and every telemetry item crosses a MAVLink 2 byte stream (mavgen's C
 /// packing on both ends) with a modelled one-way link latency; nothing else passes between
@@ -9,10 +10,12 @@
 ///
 /// What crosses the link, per direction:
 ///   companion -> autopilot: HEARTBEAT, TIMESYNC, SET_POSITION_TARGET_LOCAL_NED (velocity +
-///     yaw rate, streamed at 25 Hz and on each frame), SET_MODE / COMMAND_LONG (OFFBOARD,
-///     disarm at touchdown, hold), GIMBAL_MANAGER_SET_PITCHYAW, STATUSTEXT;
-///   autopilot -> companion: HEARTBEAT, ATTITUDE (50 Hz), LOCAL_POSITION_NED (30 Hz),
-///     DISTANCE_SENSOR x3 (100 Hz), GIMBAL_DEVICE_ATTITUDE_STATUS (30 Hz), TIMESYNC, ACKs.
+///     yaw rate, with ours also the acceleration feed-forward; streamed at 25 Hz and on each
+///     frame), COMMAND_LONG (SET_MESSAGE_INTERVAL, OFFBOARD, disarm at touchdown, hold),
+///     GIMBAL_MANAGER_SET_PITCHYAW, STATUSTEXT;
+///   autopilot -> companion: HEARTBEAT, ATTITUDE, LOCAL_POSITION_NED (100 Hz as the companion
+///     asks; 50 and 30 Hz before), DISTANCE_SENSOR x3 (100 Hz), GIMBAL_DEVICE_ATTITUDE_STATUS
+///     (100 Hz as asked), TIMESYNC, ACKs.
 /// Camera frames reach the companion directly (as from a camera on the companion computer),
 /// at the simulator's frame-available time, and its outputs leave at the modelled decision
 /// time (PipelineParams::processing_delay_s), as in the in-process run.
@@ -20,8 +23,8 @@
 /// The autopilot's estimate: LOCAL_POSITION_NED and ATTITUDE report the true state plus the
 /// simulator's odometry error (the difference between the odometry the simulator drew for the
 /// last frame and the truth then), so both runs see the same noise. GIMBAL_DEVICE_ATTITUDE_
-/// STATUS reports the camera's pitch to the horizon as last measured (encoder + IMU pitch of
-/// the last frame). The autopilot's velocity set-point (OFFBOARD, or its own hold) goes to the
+/// STATUS reports the gimbal's attitude: the simulated gimbal's joints composed with that
+/// attitude estimate. The autopilot's velocity set-point (OFFBOARD, or its own hold) goes to the
 /// vehicle through the simulator's command latency, like the in-process pipeline's.
 ///
 /// \code
