@@ -206,7 +206,7 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer,
   if (im.empty() || im.width < 2 || im.height < 2 || !outer.IsValid()) return DeckVerification();
   // Pixel-level margins (edge blur) are px_scale px: in units of the outer radius, margin / bmin.
   const double bmin = std::min(outer.a, outer.b) / std::max(1e-3, px_scale);
-  return VerifyIn(im, AffineFrame(outer), bmin);
+  return VerifyBoth(im, AffineFrame(outer), bmin);
 }
 
 DeckVerification DeckVerifier::VerifyProjective(const ImageView& im, const Homography& H_img_ring,
@@ -216,12 +216,21 @@ DeckVerification DeckVerifier::VerifyProjective(const ImageView& im, const Homog
   if (!f.valid) return DeckVerification();
   const double bmin = f.MinScale() / std::max(1e-3, px_scale);
   if (!(bmin > 0) || !std::isfinite(bmin)) return DeckVerification();
-  return VerifyIn(im, f, bmin);
+  return VerifyBoth(im, f, bmin);
 }
 
 template <class Frame>
-DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
-                                        double bmin) const noexcept {
+DeckVerification DeckVerifier::VerifyBoth(const ImageView& im, const Frame& f,
+                                          double bmin) const noexcept {
+  const DeckVerification v = VerifyIn(im, f, bmin, true);
+  if (v.accepted || v.hidden_rays == 0) return v;
+  const DeckVerification all = VerifyIn(im, f, bmin, false);
+  return all.accepted ? all : v;
+}
+
+template <class Frame>
+DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, double bmin,
+                                        bool judge_hidden) const noexcept {
   DeckVerification out;
   const double ratio = pattern_.ring_inner_ratio;
   const double sur = pattern_.surround_ratio - 1.0;
@@ -307,8 +316,11 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
   // Only a clear pattern on the rays that pass (median ring contrast at least
   // min_occlusion_contrast W) is judged around hidden sectors: a black ring on white paint, not a
   // faint texture.
-  if (params_.max_occluded_fraction > 0 &&
-      out.ring_contrast >= params_.min_occlusion_contrast * white_ref) {
+  // A fainter pattern (down to half that: a thin ring blurred at a small scale) is judged so
+  // only when its cross then passes the full min_cross_score.
+  const bool faint = out.ring_contrast < params_.min_occlusion_contrast * white_ref;
+  if (judge_hidden && params_.max_occluded_fraction > 0 &&
+      out.ring_contrast >= 0.5 * params_.min_occlusion_contrast * white_ref) {
     for (int k = 0; k < nr; ++k) {
       if (state[k] != kFail) continue;
       const bool ring_dark = ring_v[k] < dark_lim;
@@ -413,7 +425,8 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
     // The cross region is (mostly) outside the image: judge on the ring alone, strictly.
     out.cross_score = 0.0;
     out.confidence = 0.5 * out.ring_score + 0.25;
-    out.accepted = out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring);
+    out.accepted = out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring) &&
+                   !(faint && hidden > 0);
     return out;
   }
   const int win = std::max(1, na / 64);
@@ -481,9 +494,9 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
   out.cross_angle_rad = 2 * kPi * j1 / na;
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
   out.confidence = 0.5 * (out.ring_score + out.cross_score);
-  out.accepted =
-      out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
-      out.cross_score >= (hidden > 0 ? params_.min_cross_score_hidden : params_.min_cross_score);
+  out.accepted = out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
+                 out.cross_score >= (hidden > 0 && !faint ? params_.min_cross_score_hidden
+                                                          : params_.min_cross_score);
   return out;
 }
 

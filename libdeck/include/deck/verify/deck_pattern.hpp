@@ -98,7 +98,9 @@ struct VerifyParams {
   double min_cross_score_hidden = 0.35;
   /// Hidden sectors are only left out when the passing rays' median ring contrast is at least
   /// this fraction of the deck's white level W (a black ring on white paint, not a faint
-  /// texture; a thin ring blurred at a small scale keeps about a third of W), [0, 1].
+  /// texture; a thin ring blurred at a small scale keeps a fifth to a third of W); down to half
+  /// of it only when the cross then passes the full min_cross_score, [0, 1]. A candidate
+  /// rejected when judged around hidden sectors is judged again on every ray.
   double min_occlusion_contrast = 0.25;
   /// Smallest fraction of the visible rays left to judge after the hidden ones (outline hidden,
   /// or only the inner disc hidden) are left out, (0, 1]; fewer: every ray is judged.
@@ -152,8 +154,14 @@ class DeckVerifier {
   const VerifyParams& params() const { return params_; }
 
  private:
+  /// Judged around hidden sectors first when `judge_hidden`; a candidate rejected so is judged
+  /// again on every ray (leaving sectors out never makes a deck harder to accept).
   template <class Frame>
-  DeckVerification VerifyIn(const ImageView& image, const Frame& frame, double bmin) const noexcept;
+  DeckVerification VerifyBoth(const ImageView& image, const Frame& frame,
+                              double bmin) const noexcept;
+  template <class Frame>
+  DeckVerification VerifyIn(const ImageView& image, const Frame& frame, double bmin,
+                            bool judge_hidden) const noexcept;
   DeckPattern pattern_;
   VerifyParams params_;
 };
