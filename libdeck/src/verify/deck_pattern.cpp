@@ -88,6 +88,8 @@ constexpr signed char kHiddenOutline = kCandOutline + kKept, kHiddenInner = kCan
                       kHiddenGlare = kCandGlare + kKept;
 inline bool IsCandidate(signed char s) { return s >= kCandOutline && s <= kCandGlare; }
 inline bool IsHidden(signed char s) { return s >= kHiddenOutline; }
+// Cross-test sample under an occluder (outside the image: -1).
+constexpr float kUnderOccluder = -2.f;
 // Grey level from which a white is taken as saturated by glare.
 constexpr float kGlareLevel = 245.f;
 
@@ -397,7 +399,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
         }
     }
     for (int j = 0; j < na; ++j) {
-      if (under[j]) prof[q][j] = -1.f;
+      if (under[j]) prof[q][j] = kUnderOccluder;
       if (prof[q][j] >= 0) sorted[nvalid++] = prof[q][j];
     }
     if (glare_sector && nvalid > 0) {
@@ -407,7 +409,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
           kGlareLevel, Median(sorted, nvalid) + 0.25f * static_cast<float>(out.ring_contrast));
       nvalid = 0;
       for (int j = 0; j < na; ++j) {
-        if (prof[q][j] >= lim) prof[q][j] = -1.f;
+        if (prof[q][j] >= lim) prof[q][j] = kUnderOccluder;
         if (prof[q][j] >= 0) sorted[nvalid++] = prof[q][j];
       }
     }
@@ -415,7 +417,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
     // With a dark occluder on the ring, a circle that is nearly all dark is under it (the
     // cross's arms darken at most about half of a circle).
     if (dark_sector && nvalid > 0 && ndark > 0.8 * nvalid) {
-      for (int j = 0; j < na; ++j) prof[q][j] = -1.f;
+      for (int j = 0; j < na; ++j) prof[q][j] = kUnderOccluder;
       nvalid = 0;
     }
     bg[q] = std::max(nvalid > 0 ? Median(sorted, nvalid) : 0.f, inner_white);
@@ -431,17 +433,20 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
   }
   const int win = std::max(1, na / 64);
   // Darkness of the half-line at angle index j: per radius the darkest sample within +-win,
-  // averaged over the radii where it is visible; < -1e8 when not visible.
+  // averaged over the radii where it is visible; < -1e8 when not visible. A window touching an
+  // occluder is not judged at that radius: an arm running into the occluder was taken with it.
   auto half = [&](int j) -> float {
     float sum = 0;
     int cnt = 0;
     for (int q = 0; q < kRadii; ++q) {
       float best = -1e9f;
+      bool touches = false;
       for (int d = -win; d <= win; ++d) {
         const float v = prof[q][((j + d) % na + na) % na];
         if (v >= 0) best = std::max(best, bg[q] - v);
+        touches = touches || v == kUnderOccluder;
       }
-      if (best > -1e8f) {
+      if (best > -1e8f && !touches) {
         sum += best;
         ++cnt;
       }
