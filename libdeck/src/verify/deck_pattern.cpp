@@ -95,9 +95,12 @@ constexpr float kGlareLevel = 245.f;
 
 // Keeps the runs of consecutive candidate rays (circular) at least `min_rays` long that show the
 // occluder on the ring's outline (an outline or glare ray; a run of inner-disc rays alone is what
-// an ellipse fitted too small looks like), the `max_sectors` longest of them; every other
-// candidate becomes kFail.
-void KeepHiddenSectors(signed char* state, int n, int min_rays, int max_sectors) {
+// an ellipse fitted too small looks like), the `max_sectors` longest of them; then, while sectors
+// are left, the longest runs of inner-disc rays whose inner level `in` is within `tol` of the
+// occluder's own level on the kept outline rays (the same object reaching across the inner disc,
+// as a leg to the centre does); every other candidate becomes kFail.
+void KeepHiddenSectors(signed char* state, const float* in, int n, int min_rays, int max_sectors,
+                       float tol) {
   int start[kMaxRays], len[kMaxRays], runs = 0;
   bool outline[kMaxRays];
   // Start scanning after a ray that is not a candidate (none: the whole circle is one run).
@@ -126,10 +129,34 @@ void KeepHiddenSectors(signed char* state, int n, int min_rays, int max_sectors)
       outline[runs - 1] = outline[runs - 1] || state[k] != kCandInner;
     }
   }
-  for (int s = 0; s < max_sectors; ++s) {
+  int kept = 0;
+  double occ_sum = 0;
+  int occ_n = 0;
+  for (; kept < max_sectors; ++kept) {
     int best = -1;
     for (int r = 0; r < runs; ++r)
       if (outline[r] && len[r] >= min_rays && (best < 0 || len[r] > len[best])) best = r;
+    if (best < 0) break;
+    for (int i = 0; i < len[best]; ++i) {
+      const int k = (start[best] + i) % n;
+      if (state[k] == kCandOutline) {
+        occ_sum += in[k];
+        ++occ_n;
+      }
+      state[k] = static_cast<signed char>(state[k] + kKept);
+    }
+    len[best] = 0;
+  }
+  const float occ_level = occ_n > 0 ? static_cast<float>(occ_sum / occ_n) : -1e9f;
+  for (; kept > 0 && occ_n > 0 && kept < max_sectors; ++kept) {
+    int best = -1;
+    for (int r = 0; r < runs; ++r) {
+      if (outline[r] || len[r] < min_rays) continue;
+      double sum = 0;
+      for (int i = 0; i < len[r]; ++i) sum += in[(start[r] + i) % n];
+      if (std::fabs(sum / len[r] - occ_level) > tol) continue;
+      if (best < 0 || len[r] > len[best]) best = r;
+    }
     if (best < 0) break;
     for (int i = 0; i < len[best]; ++i) {
       signed char& st = state[(start[best] + i) % n];
@@ -313,7 +340,10 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
   const float dark_lim = dark_ref + 0.3f * (white_ref - dark_ref);
   const float flat_spread = 0.2f * (white_ref - dark_ref);
   const float flat_top = white_ref - 0.3f * (white_ref - dark_ref);
-  int hidden = 0, hidden_outline = 0;
+  // hidden: rays with a hidden part; outer_pass: those of them with only the inner disc hidden
+  // whose outer edge shows the ring against a surround as white as the deck's (above flat_top,
+  // contrast at least half the median ring contrast): judged on that edge, not left out.
+  int hidden = 0, hidden_outline = 0, outer_pass = 0;
   bool dark_sector = false, glare_sector = false;
   // Only a clear pattern on the rays that pass (median ring contrast at least
   // min_occlusion_contrast W) is judged around hidden sectors: a black ring on white paint, not a
@@ -340,25 +370,32 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
       else if (ring_v[k] >= white_ref && std::max(in_v[k], out_v[k]) >= kGlareLevel)
         state[k] = kCandGlare;
     }
-    KeepHiddenSectors(state, nr, params_.min_occluded_sector_rays, params_.max_occluded_sectors);
+    KeepHiddenSectors(state, in_v, nr, params_.min_occluded_sector_rays,
+                      params_.max_occluded_sectors, flat_spread);
     for (int k = 0; k < nr; ++k) {
       if (!IsHidden(state[k])) continue;
       ++hidden;
       if (state[k] != kHiddenInner) ++hidden_outline;
       (state[k] == kHiddenGlare ? glare_sector : dark_sector) = true;
+      const float c = out_v[k] - ring_v[k];
+      if (state[k] == kHiddenInner && out_v[k] >= flat_top &&
+          c >= std::max(0.5f * static_cast<float>(out.ring_contrast),
+                        std::max(static_cast<float>(params_.min_contrast),
+                                 static_cast<float>(params_.min_relative_contrast) * out_v[k])))
+        ++outer_pass;
     }
     // Too much hidden to judge around (or too little left to judge): every ray is judged.
     if (hidden_outline > params_.max_occluded_fraction * visible ||
-        visible - hidden < params_.min_judged_fraction * visible) {
+        visible - (hidden - outer_pass) < params_.min_judged_fraction * visible) {
       for (int k = 0; k < nr; ++k)
         if (IsHidden(state[k])) state[k] = kFail;
-      hidden = hidden_outline = 0;
+      hidden = hidden_outline = outer_pass = 0;
       dark_sector = glare_sector = false;
     }
   }
   out.occluded_rays = hidden_outline;
   out.hidden_rays = hidden;
-  out.ring_score = static_cast<double>(pass) / (visible - hidden);
+  out.ring_score = static_cast<double>(pass + outer_pass) / (visible - (hidden - outer_pass));
   // Judged around hidden sectors, the rest must be clean.
   const double min_ring = hidden > 0 ? params_.min_ring_fraction_hidden : 0.0;
   // White of the disc inside the ring (rays not hidden): floor of the cross test's background
