@@ -252,7 +252,9 @@ template <class Frame>
 DeckVerification DeckVerifier::VerifyBoth(const ImageView& im, const Frame& f,
                                           double bmin) const noexcept {
   const DeckVerification v = VerifyIn(im, f, bmin, true);
-  if (v.accepted || v.hidden_rays == 0) return v;
+  // Judged again only when the cross, with the occluder masked, passes the full score: the
+  // occluder itself must not be taken for the cross's arms.
+  if (v.accepted || v.hidden_rays == 0 || v.cross_score < params_.min_cross_score) return v;
   const DeckVerification all = VerifyIn(im, f, bmin, false);
   return all.accepted ? all : v;
 }
