@@ -298,7 +298,8 @@ struct EllipseDetector::Impl {
             dup = true;
             break;
           }
-        if (!dup) seen.push_back(e);
+        // A single arc's fit that fails validation does not block a pair's fit near it.
+        if (!dup && g.count > 1) seen.push_back(e);
       }
       fit_ms += MsSince(tf);
       if (!ok || dup) continue;
@@ -306,6 +307,7 @@ struct EllipseDetector::Impl {
       auto tv = std::chrono::steady_clock::now();
       const int pol = g.count > 0 ? arcs.arcs()[g.arc[0]].polarity : params.polarity;
       ScoredEllipse r = Validate(e, pol, vp.sample_spacing_px, nullptr);
+      if (g.count == 1 && Passes(r)) seen.push_back(e);
       if (Passes(r)) {
         for (int it = 0; it < vp.refine_iterations; ++it) {
           support_pts.clear();
