@@ -251,17 +251,19 @@ DeckVerification DeckVerifier::VerifyProjective(const ImageView& im, const Homog
 template <class Frame>
 DeckVerification DeckVerifier::VerifyBoth(const ImageView& im, const Frame& f,
                                           double bmin) const noexcept {
-  const DeckVerification v = VerifyIn(im, f, bmin, true);
-  // Judged again only when the cross, with the occluder masked, passes the full score: the
-  // occluder itself must not be taken for the cross's arms.
-  if (v.accepted || v.hidden_rays == 0 || v.cross_score < params_.min_cross_score) return v;
+  bool faint = false;
+  const DeckVerification v = VerifyIn(im, f, bmin, true, &faint);
+  // A faint pattern is judged again only when the cross, with the occluder masked, passes the
+  // full score: the occluder itself must not be taken for the cross's arms.
+  if (v.accepted || !faint || v.hidden_rays == 0 || v.cross_score < params_.min_cross_score)
+    return v;
   const DeckVerification all = VerifyIn(im, f, bmin, false);
   return all.accepted ? all : v;
 }
 
 template <class Frame>
 DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, double bmin,
-                                        bool judge_hidden) const noexcept {
+                                        bool judge_hidden, bool* faint_out) const noexcept {
   DeckVerification out;
   const double ratio = pattern_.ring_inner_ratio;
   const double sur = pattern_.surround_ratio - 1.0;
@@ -353,6 +355,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
   // A fainter pattern (down to half that: a thin ring blurred at a small scale) is judged so
   // only when its cross then passes the full min_cross_score.
   const bool faint = out.ring_contrast < params_.min_occlusion_contrast * white_ref;
+  if (faint_out) *faint_out = faint;
   if (judge_hidden && params_.max_occluded_fraction > 0 &&
       out.ring_contrast >= 0.5 * params_.min_occlusion_contrast * white_ref) {
     for (int k = 0; k < nr; ++k) {
@@ -373,7 +376,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
         state[k] = kCandGlare;
     }
     KeepHiddenSectors(state, in_v, nr, params_.min_occluded_sector_rays,
-                      params_.max_occluded_sectors, flat_spread);
+                      params_.max_occluded_sectors, faint ? -1.f : flat_spread);
     for (int k = 0; k < nr; ++k) {
       if (!IsHidden(state[k])) continue;
       ++hidden;
@@ -386,6 +389,9 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
                                  static_cast<float>(params_.min_relative_contrast) * out_v[k])))
         ++outer_pass;
     }
+    // The outer edge alone counts for at most as many rays as the occluder hides of the outline
+    // (an object over the ring darkens about as much of the inner disc as of the outline).
+    outer_pass = std::min(outer_pass, hidden_outline);
     // Too much hidden to judge around (or too little left to judge): every ray is judged.
     if (hidden_outline > params_.max_occluded_fraction * visible ||
         visible - (hidden - outer_pass) < params_.min_judged_fraction * visible) {
@@ -466,14 +472,25 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
     // The cross region is (mostly) outside the image: judge on the ring alone, strictly.
     out.cross_score = 0.0;
     out.confidence = 0.5 * out.ring_score + 0.25;
-    out.accepted = out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring) &&
-                   !(faint && hidden > 0);
+    // On the ring alone, the rays judged on the outer edge only (inner disc hidden) are evidence
+    // enough only for a ring of strong contrast (twice min_occlusion_contrast W: black paint on
+    // white); otherwise enough rays must show the ring with both its sides.
+    const int both = visible - hidden;
+    const bool clear = out.ring_contrast >= 2 * params_.min_occlusion_contrast * white_ref;
+    out.accepted =
+        out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring) &&
+        !(faint && hidden > 0) &&
+        (outer_pass == 0 || clear ||
+         (both >= params_.min_judged_fraction * visible && both > 0 &&
+          static_cast<double>(pass) / both >= std::max(params_.min_ring_only_fraction, min_ring)));
     return out;
   }
   const int win = std::max(1, na / 64);
   // Darkness of the half-line at angle index j: per radius the darkest sample within +-win,
   // averaged over the radii where it is visible; < -1e8 when not visible. A window touching an
   // occluder is not judged at that radius: an arm running into the occluder was taken with it.
+  // (Only on rings of at least 12 px semi-minor: on smaller ones the masks are too coarse.)
+  const bool judge_touching = bmin >= 12.0;
   auto half = [&](int j) -> float {
     float sum = 0;
     int cnt = 0;
@@ -483,7 +500,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
       for (int d = -win; d <= win; ++d) {
         const float v = prof[q][((j + d) % na + na) % na];
         if (v >= 0) best = std::max(best, bg[q] - v);
-        touches = touches || v == kUnderOccluder;
+        touches = touches || (v == kUnderOccluder && judge_touching);
       }
       if (best > -1e8f && !touches) {
         sum += best;
