@@ -857,10 +857,10 @@ int RunSim(SimOptions o) {
     std::fprintf(stderr, "deckbench sim: --controller must be paper or ours\n");
     return kExitUsage;
   }
-  if ((o.mavlink || o.compare_mavlink) && (o.controller != "paper" || o.compare_controllers)) {
+  if ((o.mavlink || o.compare_mavlink) && o.compare_controllers) {
     std::fprintf(stderr,
-                 "deckbench sim: --mavlink and --compare-mavlink fly the companion's paper "
-                 "controller: not with --controller ours or --compare-controllers\n");
+                 "deckbench sim: --mavlink and --compare-mavlink fly one --controller (paper or "
+                 "ours): not with --compare-controllers\n");
     return kExitUsage;
   }
   if (o.trigger != "auto" && o.trigger != "laser" && o.trigger != "vision") {
@@ -1222,7 +1222,7 @@ void AddSimCommand(CLI::App& app, int* exit_code) {
                 "run paper and ours on the same seeds at --speed-kmh or each --sweep speed "
                 "(same vehicle, wind, events): side-by-side table, JSON compare_controllers");
   cmd->add_flag("--mavlink", opt->mavlink,
-                "fly through MAVLink 2 in lockstep: the companion core (the same paper pipeline) "
+                "fly through MAVLink 2 in lockstep: the companion core (the same --controller) "
                 "sends set-points to the autopilot emulator of the simulated vehicle, which sends "
                 "telemetry back (docs/flight-stack.md); the JSON adds the link's latency");
   cmd->add_flag("--compare-mavlink", opt->compare_mavlink,
