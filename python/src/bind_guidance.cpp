@@ -148,6 +148,9 @@ void BindGuidance(py::module_& m) {
                 .field("contact_estimate_margin_m", &MP::contact_estimate_margin_m, "m")
                 .field("min_altitude_m", &MP::min_altitude_m, "m")
                 .field("abort_climb_m_s", &MP::abort_climb_m_s, "m/s")
+                .field("hold_gain_1_s", &MP::hold_gain_1_s,
+                       "position hold while waiting, 1/s (0: off, a zero-velocity hover)")
+                .field("hold_max_speed_m_s", &MP::hold_max_speed_m_s, "m/s")
                 .field("search_pitch_rad", &MP::search_pitch_rad, "rad")
                 .field("look_down_height_m", &MP::look_down_height_m, "m")
                 .field("look_down_error_m", &MP::look_down_error_m, "m")
@@ -166,6 +169,7 @@ void BindGuidance(py::module_& m) {
                 .field("nadir_range_m", &MI::nadir_range_m, "NaN: none")
                 .field("laser_triggered", &MI::laser_triggered, "")
                 .field("v_prior_w_m_s", &MI::v_prior_w_m_s, "NaN: none")
+                .field("p_uav_w_m", &MI::p_uav_w_m, "odometry, world, m (for the hold); NaN: none")
                 .done();
   (void)mi;
   using MO = RendezvousMissionOutput;

@@ -119,6 +119,10 @@ ScenarioParams ScenarioParams::Default() {
   g.descent_speed_m_s = 2.0;
   g.integral_gain_1_s2 = 1.0;
   o.mission.max_blind_s = 2.0;
+  // Not on by default: the position hold while waiting (o.mission.hold_gain_1_s = 1.0) with
+  // the nominal road speed as the estimator's prior (o.prior_velocity_sigma_m_s = 0.5) lands
+  // 100% in 5 m/s wind at 15 km/h (90% without), but it regresses calm runs (docs/control.md,
+  // "Position hold while waiting").
   return p;
 }
 

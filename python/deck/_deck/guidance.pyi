@@ -838,14 +838,14 @@ class RendezvousMissionParams:
     The estimator-driven landing mission.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('guidance', 'laser_start', 'deck_behind_at_trigger_m', 'laser_start_accel_m_s2', 'min_track_s', 'align_hold_s', 'go_around_cone_factor', 'go_around_check_height_m', 'lost_goaround_s', 'max_blind_s', 'lost_search_s', 'max_attempts', 'max_mission_s', 'contact_range_m', 'contact_confirm', 'contact_estimate_margin_m', 'min_altitude_m', 'abort_climb_m_s', 'search_pitch_rad', 'look_down_height_m', 'look_down_error_m', 'min_pitch_rad', 'max_pitch_rad', 't_body_cam_m')
+    _fields: typing.ClassVar[tuple] = ('guidance', 'laser_start', 'deck_behind_at_trigger_m', 'laser_start_accel_m_s2', 'min_track_s', 'align_hold_s', 'go_around_cone_factor', 'go_around_check_height_m', 'lost_goaround_s', 'max_blind_s', 'lost_search_s', 'max_attempts', 'max_mission_s', 'contact_range_m', 'contact_confirm', 'contact_estimate_margin_m', 'min_altitude_m', 'abort_climb_m_s', 'hold_gain_1_s', 'hold_max_speed_m_s', 'search_pitch_rad', 'look_down_height_m', 'look_down_error_m', 'min_pitch_rad', 'max_pitch_rad', 't_body_cam_m')
     def __copy__(self) -> RendezvousMissionParams:
         ...
     def __deepcopy__(self, memo: typing.Any) -> RendezvousMissionParams:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, guidance: RendezvousParams = ..., laser_start: bool = ..., deck_behind_at_trigger_m: float = ..., laser_start_accel_m_s2: float = ..., min_track_s: float = ..., align_hold_s: float = ..., go_around_cone_factor: float = ..., go_around_check_height_m: float = ..., lost_goaround_s: float = ..., max_blind_s: float = ..., lost_search_s: float = ..., max_attempts: int = ..., max_mission_s: float = ..., contact_range_m: float = ..., contact_confirm: int = ..., contact_estimate_margin_m: float = ..., min_altitude_m: float = ..., abort_climb_m_s: float = ..., search_pitch_rad: float = ..., look_down_height_m: float = ..., look_down_error_m: float = ..., min_pitch_rad: float = ..., max_pitch_rad: float = ..., t_body_cam_m: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ...) -> None:
+    def __init__(self, guidance: RendezvousParams = ..., laser_start: bool = ..., deck_behind_at_trigger_m: float = ..., laser_start_accel_m_s2: float = ..., min_track_s: float = ..., align_hold_s: float = ..., go_around_cone_factor: float = ..., go_around_check_height_m: float = ..., lost_goaround_s: float = ..., max_blind_s: float = ..., lost_search_s: float = ..., max_attempts: int = ..., max_mission_s: float = ..., contact_range_m: float = ..., contact_confirm: int = ..., contact_estimate_margin_m: float = ..., min_altitude_m: float = ..., abort_climb_m_s: float = ..., hold_gain_1_s: float = ..., hold_max_speed_m_s: float = ..., search_pitch_rad: float = ..., look_down_height_m: float = ..., look_down_error_m: float = ..., min_pitch_rad: float = ..., max_pitch_rad: float = ..., t_body_cam_m: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -932,6 +932,22 @@ class RendezvousMissionParams:
         """
     @guidance.setter
     def guidance(self, arg0: RendezvousParams) -> None:
+        ...
+    @property
+    def hold_gain_1_s(self) -> float:
+        """
+        position hold while waiting, 1/s (0: off, a zero-velocity hover)
+        """
+    @hold_gain_1_s.setter
+    def hold_gain_1_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_max_speed_m_s(self) -> float:
+        """
+        m/s
+        """
+    @hold_max_speed_m_s.setter
+    def hold_max_speed_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def laser_start(self) -> bool:
@@ -1056,7 +1072,7 @@ class RendezvousMissionInput:
     One step of the mission's input.
     """
     __hash__: typing.ClassVar[None] = None
-    _fields: typing.ClassVar[tuple] = ('t_s', 'estimate', 'v_uav_w_m_s', 'yaw_rad', 'altitude_m', 'nadir_range_m', 'laser_triggered', 'v_prior_w_m_s')
+    _fields: typing.ClassVar[tuple] = ('t_s', 'estimate', 'v_uav_w_m_s', 'yaw_rad', 'altitude_m', 'nadir_range_m', 'laser_triggered', 'v_prior_w_m_s', 'p_uav_w_m')
     laser_triggered: bool
     def __copy__(self) -> RendezvousMissionInput:
         ...
@@ -1064,7 +1080,7 @@ class RendezvousMissionInput:
         ...
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __init__(self, t_s: float = ..., estimate: deck._deck.estimate.DeckEstimate = ..., v_uav_w_m_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., yaw_rad: float = ..., altitude_m: float = ..., nadir_range_m: float = ..., laser_triggered: typing.Any = ..., v_prior_w_m_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ...) -> None:
+    def __init__(self, t_s: float = ..., estimate: deck._deck.estimate.DeckEstimate = ..., v_uav_w_m_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., yaw_rad: float = ..., altitude_m: float = ..., nadir_range_m: float = ..., laser_triggered: typing.Any = ..., v_prior_w_m_s: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ..., p_uav_w_m: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] = ...) -> None:
         """
         Fields by position (declaration order) or keyword; the others keep their documented defaults.
         """
@@ -1099,6 +1115,14 @@ class RendezvousMissionInput:
         """
     @nadir_range_m.setter
     def nadir_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p_uav_w_m(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        odometry, world, m (for the hold); NaN: none
+        """
+    @p_uav_w_m.setter
+    def p_uav_w_m(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     @property
     def t_s(self) -> float:
