@@ -89,6 +89,24 @@ def test_guidance_and_mission_land_on_a_scripted_estimate():
     assert m.last.to_dict()["state"] == "LANDED"  # to_dict gives enums by name (#12)
 
 
+def test_mission_holds_its_search_point_when_asked():
+    def search_command(gain: float) -> np.ndarray:
+        mp = guidance.RendezvousMissionParams(hold_gain_1_s=gain, hold_max_speed_m_s=1.5)
+        assert mp.is_valid(), mp.why_invalid()
+        m = guidance.RendezvousMission(mp)
+        out = None
+        for k, x in enumerate((0.0, 0.2, 0.6, 3.0)):  # drifting along +x, no deck in view
+            out = m.step(guidance.RendezvousMissionInput(t_s=k / 30.0, v_uav_w_m_s=np.zeros(3),
+                                                         p_uav_w_m=np.array([x, 0.0, 10.0])))
+            assert out.state == guidance.LandingState.SEARCH
+        return np.asarray(out.v_body_m_s)
+
+    np.testing.assert_allclose(search_command(0.0), 0.0)  # off: a zero-velocity hover
+    v = search_command(1.0)  # 3 m from the hold point, capped at 1.5 m/s back towards it
+    assert v[0] == pytest.approx(-1.5) and abs(v[1]) < 1e-12
+    assert not guidance.RendezvousMissionParams(hold_gain_1_s=-1.0).is_valid()
+
+
 def test_level_servo_points_towards_the_deck():
     e, R_w_cam, R_w_body = _view([2.0, 0.0, 2.5], gimbal_pitch=-0.7)
     c = guidance.compute_level_servo(
