@@ -96,21 +96,6 @@ TEST(DeckVerifier, JudgesAroundASectorHiddenByALeg) {
   }
 }
 
-TEST(DeckVerifier, JudgesAroundALegReachingAcrossTheInnerDisc) {
-  // A wide leg over the outline that runs on past the centre: on the far side it hides only the
-  // inner disc, a run of rays of its own. Kept as hidden (the occluder's own level), those rays
-  // are judged on the ring's outer edge.
-  test::DeckDrawing d;
-  const auto H = test::MakeHomography(320, 180, 90, 0.9, 0.3, 0.2);
-  const Ellipse outer = test::OuterEllipse(H);
-  const cv::Mat im = WithBar(test::RenderDeck(d, H), cv::Point2d(320 - 40, 180 - 13),
-                             cv::Point2d(320 + 400, 180 + 130), 70, 40);
-  const DeckVerification r = DeckVerifier().Verify(test::View(im), outer);
-  EXPECT_TRUE(r.accepted) << "ring " << r.ring_score << " cross " << r.cross_score << " hidden "
-                          << r.hidden_rays << " occluded " << r.occluded_rays;
-  EXPECT_GT(r.hidden_rays, r.occluded_rays);
-}
-
 TEST(DeckVerifier, DoesNotLeaveOutADarkPatchInsideTheRingAlone) {
   // A dark patch over the inner disc next to the ring, the outline seen all round: what an
   // ellipse fitted too small looks like. Its rays are judged (and fail), not left out.

@@ -53,29 +53,6 @@ TEST(EllipseDetector, FindsEveryDrawnEllipseIncludingBorderCutAndOccluded) {
   }
 }
 
-TEST(EllipseDetector, FindsAnEllipseCutInTwoByABar) {
-  // A dark bar across the ellipse, off its centre, cuts the outline into two arcs: each alone
-  // fits poorly, the pair fits (a single arc's failed fit must not block the pair's).
-  struct Bar {
-    int width, level;
-    double offset, angle;
-  };
-  for (const Bar& b : {Bar{100, 30, -10, 1.6}, Bar{100, 30, 10, 1.6}, Bar{100, 70, 10, 1.6},
-                       Bar{40, 50, 10, 0.2}, Bar{60, 100, -10, 0.2}}) {
-    cv::Mat im(360, 640, CV_8UC1, cv::Scalar(200));
-    const Ellipse e{320, 180, 90, 70, 0.4};
-    Draw(&im, e, 40);
-    const double c = std::cos(b.angle), s = std::sin(b.angle);
-    const cv::Point2d q(320 - b.offset * s, 180 + b.offset * c);
-    cv::line(im, q - 300 * cv::Point2d(c, s), q + 300 * cv::Point2d(c, s), cv::Scalar(b.level),
-             b.width);
-    EllipseDetector det;
-    const auto& r = det.Detect(test::View(im), RectI{0, 0, im.cols, im.rows});
-    EXPECT_NE(Find(r, e), nullptr) << "bar width " << b.width << " level " << b.level << " offset "
-                                   << b.offset << " angle " << b.angle;
-  }
-}
-
 TEST(EllipseDetector, PolarityFilterAndBlankFrames) {
   cv::Mat im(240, 320, CV_8UC1, cv::Scalar(60));
   const Ellipse e{160, 120, 60, 40, 0.5};

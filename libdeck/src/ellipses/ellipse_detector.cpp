@@ -298,8 +298,7 @@ struct EllipseDetector::Impl {
             dup = true;
             break;
           }
-        // A single arc's fit that fails validation does not block a pair's fit near it.
-        if (!dup && g.count > 1) seen.push_back(e);
+        if (!dup) seen.push_back(e);
       }
       fit_ms += MsSince(tf);
       if (!ok || dup) continue;
@@ -307,7 +306,6 @@ struct EllipseDetector::Impl {
       auto tv = std::chrono::steady_clock::now();
       const int pol = g.count > 0 ? arcs.arcs()[g.arc[0]].polarity : params.polarity;
       ScoredEllipse r = Validate(e, pol, vp.sample_spacing_px, nullptr);
-      if (g.count == 1 && Passes(r)) seen.push_back(e);
       if (Passes(r)) {
         for (int it = 0; it < vp.refine_iterations; ++it) {
           support_pts.clear();

@@ -88,19 +88,14 @@ constexpr signed char kHiddenOutline = kCandOutline + kKept, kHiddenInner = kCan
                       kHiddenGlare = kCandGlare + kKept;
 inline bool IsCandidate(signed char s) { return s >= kCandOutline && s <= kCandGlare; }
 inline bool IsHidden(signed char s) { return s >= kHiddenOutline; }
-// Cross-test sample under an occluder (outside the image: -1).
-constexpr float kUnderOccluder = -2.f;
 // Grey level from which a white is taken as saturated by glare.
 constexpr float kGlareLevel = 245.f;
 
 // Keeps the runs of consecutive candidate rays (circular) at least `min_rays` long that show the
 // occluder on the ring's outline (an outline or glare ray; a run of inner-disc rays alone is what
-// an ellipse fitted too small looks like), the `max_sectors` longest of them; then, while sectors
-// are left, the longest runs of inner-disc rays whose inner level `in` is within `tol` of the
-// occluder's own level on the kept outline rays (the same object reaching across the inner disc,
-// as a leg to the centre does); every other candidate becomes kFail.
-void KeepHiddenSectors(signed char* state, const float* in, int n, int min_rays, int max_sectors,
-                       float tol) {
+// an ellipse fitted too small looks like), the `max_sectors` longest of them; every other
+// candidate becomes kFail.
+void KeepHiddenSectors(signed char* state, int n, int min_rays, int max_sectors) {
   int start[kMaxRays], len[kMaxRays], runs = 0;
   bool outline[kMaxRays];
   // Start scanning after a ray that is not a candidate (none: the whole circle is one run).
@@ -129,34 +124,10 @@ void KeepHiddenSectors(signed char* state, const float* in, int n, int min_rays,
       outline[runs - 1] = outline[runs - 1] || state[k] != kCandInner;
     }
   }
-  int kept = 0;
-  double occ_sum = 0;
-  int occ_n = 0;
-  for (; kept < max_sectors; ++kept) {
+  for (int s = 0; s < max_sectors; ++s) {
     int best = -1;
     for (int r = 0; r < runs; ++r)
       if (outline[r] && len[r] >= min_rays && (best < 0 || len[r] > len[best])) best = r;
-    if (best < 0) break;
-    for (int i = 0; i < len[best]; ++i) {
-      const int k = (start[best] + i) % n;
-      if (state[k] == kCandOutline) {
-        occ_sum += in[k];
-        ++occ_n;
-      }
-      state[k] = static_cast<signed char>(state[k] + kKept);
-    }
-    len[best] = 0;
-  }
-  const float occ_level = occ_n > 0 ? static_cast<float>(occ_sum / occ_n) : -1e9f;
-  for (; kept > 0 && occ_n > 0 && kept < max_sectors; ++kept) {
-    int best = -1;
-    for (int r = 0; r < runs; ++r) {
-      if (outline[r] || len[r] < min_rays) continue;
-      double sum = 0;
-      for (int i = 0; i < len[r]; ++i) sum += in[(start[r] + i) % n];
-      if (std::fabs(sum / len[r] - occ_level) > tol) continue;
-      if (best < 0 || len[r] > len[best]) best = r;
-    }
     if (best < 0) break;
     for (int i = 0; i < len[best]; ++i) {
       signed char& st = state[(start[best] + i) % n];
@@ -235,7 +206,7 @@ DeckVerification DeckVerifier::Verify(const ImageView& im, const Ellipse& outer,
   if (im.empty() || im.width < 2 || im.height < 2 || !outer.IsValid()) return DeckVerification();
   // Pixel-level margins (edge blur) are px_scale px: in units of the outer radius, margin / bmin.
   const double bmin = std::min(outer.a, outer.b) / std::max(1e-3, px_scale);
-  return VerifyBoth(im, AffineFrame(outer), bmin);
+  return VerifyIn(im, AffineFrame(outer), bmin);
 }
 
 DeckVerification DeckVerifier::VerifyProjective(const ImageView& im, const Homography& H_img_ring,
@@ -245,25 +216,12 @@ DeckVerification DeckVerifier::VerifyProjective(const ImageView& im, const Homog
   if (!f.valid) return DeckVerification();
   const double bmin = f.MinScale() / std::max(1e-3, px_scale);
   if (!(bmin > 0) || !std::isfinite(bmin)) return DeckVerification();
-  return VerifyBoth(im, f, bmin);
+  return VerifyIn(im, f, bmin);
 }
 
 template <class Frame>
-DeckVerification DeckVerifier::VerifyBoth(const ImageView& im, const Frame& f,
-                                          double bmin) const noexcept {
-  bool faint = false;
-  const DeckVerification v = VerifyIn(im, f, bmin, true, &faint);
-  // A faint pattern is judged again only when the cross, with the occluder masked, passes the
-  // full score: the occluder itself must not be taken for the cross's arms.
-  if (v.accepted || !faint || v.hidden_rays == 0 || v.cross_score < params_.min_cross_score)
-    return v;
-  const DeckVerification all = VerifyIn(im, f, bmin, false);
-  return all.accepted ? all : v;
-}
-
-template <class Frame>
-DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, double bmin,
-                                        bool judge_hidden, bool* faint_out) const noexcept {
+DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f,
+                                        double bmin) const noexcept {
   DeckVerification out;
   const double ratio = pattern_.ring_inner_ratio;
   const double sur = pattern_.surround_ratio - 1.0;
@@ -344,20 +302,13 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
   const float dark_lim = dark_ref + 0.3f * (white_ref - dark_ref);
   const float flat_spread = 0.2f * (white_ref - dark_ref);
   const float flat_top = white_ref - 0.3f * (white_ref - dark_ref);
-  // hidden: rays with a hidden part; outer_pass: those of them with only the inner disc hidden
-  // whose outer edge shows the ring against a surround as white as the deck's (above flat_top,
-  // contrast at least half the median ring contrast): judged on that edge, not left out.
-  int hidden = 0, hidden_outline = 0, outer_pass = 0;
+  int hidden = 0, hidden_outline = 0;
   bool dark_sector = false, glare_sector = false;
   // Only a clear pattern on the rays that pass (median ring contrast at least
   // min_occlusion_contrast W) is judged around hidden sectors: a black ring on white paint, not a
   // faint texture.
-  // A fainter pattern (down to half that: a thin ring blurred at a small scale) is judged so
-  // only when its cross then passes the full min_cross_score.
-  const bool faint = out.ring_contrast < params_.min_occlusion_contrast * white_ref;
-  if (faint_out) *faint_out = faint;
-  if (judge_hidden && params_.max_occluded_fraction > 0 &&
-      out.ring_contrast >= 0.5 * params_.min_occlusion_contrast * white_ref) {
+  if (params_.max_occluded_fraction > 0 &&
+      out.ring_contrast >= params_.min_occlusion_contrast * white_ref) {
     for (int k = 0; k < nr; ++k) {
       if (state[k] != kFail) continue;
       const bool ring_dark = ring_v[k] < dark_lim;
@@ -375,35 +326,25 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
       else if (ring_v[k] >= white_ref && std::max(in_v[k], out_v[k]) >= kGlareLevel)
         state[k] = kCandGlare;
     }
-    KeepHiddenSectors(state, in_v, nr, params_.min_occluded_sector_rays,
-                      params_.max_occluded_sectors, faint ? -1.f : flat_spread);
+    KeepHiddenSectors(state, nr, params_.min_occluded_sector_rays, params_.max_occluded_sectors);
     for (int k = 0; k < nr; ++k) {
       if (!IsHidden(state[k])) continue;
       ++hidden;
       if (state[k] != kHiddenInner) ++hidden_outline;
       (state[k] == kHiddenGlare ? glare_sector : dark_sector) = true;
-      const float c = out_v[k] - ring_v[k];
-      if (state[k] == kHiddenInner && out_v[k] >= flat_top &&
-          c >= std::max(0.5f * static_cast<float>(out.ring_contrast),
-                        std::max(static_cast<float>(params_.min_contrast),
-                                 static_cast<float>(params_.min_relative_contrast) * out_v[k])))
-        ++outer_pass;
     }
-    // The outer edge alone counts for at most as many rays as the occluder hides of the outline
-    // (an object over the ring darkens about as much of the inner disc as of the outline).
-    outer_pass = std::min(outer_pass, hidden_outline);
     // Too much hidden to judge around (or too little left to judge): every ray is judged.
     if (hidden_outline > params_.max_occluded_fraction * visible ||
-        visible - (hidden - outer_pass) < params_.min_judged_fraction * visible) {
+        visible - hidden < params_.min_judged_fraction * visible) {
       for (int k = 0; k < nr; ++k)
         if (IsHidden(state[k])) state[k] = kFail;
-      hidden = hidden_outline = outer_pass = 0;
+      hidden = hidden_outline = 0;
       dark_sector = glare_sector = false;
     }
   }
   out.occluded_rays = hidden_outline;
   out.hidden_rays = hidden;
-  out.ring_score = static_cast<double>(pass + outer_pass) / (visible - (hidden - outer_pass));
+  out.ring_score = static_cast<double>(pass) / (visible - hidden);
   // Judged around hidden sectors, the rest must be clean.
   const double min_ring = hidden > 0 ? params_.min_ring_fraction_hidden : 0.0;
   // White of the disc inside the ring (rays not hidden): floor of the cross test's background
@@ -444,7 +385,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
         }
     }
     for (int j = 0; j < na; ++j) {
-      if (under[j]) prof[q][j] = kUnderOccluder;
+      if (under[j]) prof[q][j] = -1.f;
       if (prof[q][j] >= 0) sorted[nvalid++] = prof[q][j];
     }
     if (glare_sector && nvalid > 0) {
@@ -454,7 +395,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
           kGlareLevel, Median(sorted, nvalid) + 0.25f * static_cast<float>(out.ring_contrast));
       nvalid = 0;
       for (int j = 0; j < na; ++j) {
-        if (prof[q][j] >= lim) prof[q][j] = kUnderOccluder;
+        if (prof[q][j] >= lim) prof[q][j] = -1.f;
         if (prof[q][j] >= 0) sorted[nvalid++] = prof[q][j];
       }
     }
@@ -462,7 +403,7 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
     // With a dark occluder on the ring, a circle that is nearly all dark is under it (the
     // cross's arms darken at most about half of a circle).
     if (dark_sector && nvalid > 0 && ndark > 0.8 * nvalid) {
-      for (int j = 0; j < na; ++j) prof[q][j] = kUnderOccluder;
+      for (int j = 0; j < na; ++j) prof[q][j] = -1.f;
       nvalid = 0;
     }
     bg[q] = std::max(nvalid > 0 ? Median(sorted, nvalid) : 0.f, inner_white);
@@ -472,37 +413,22 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
     // The cross region is (mostly) outside the image: judge on the ring alone, strictly.
     out.cross_score = 0.0;
     out.confidence = 0.5 * out.ring_score + 0.25;
-    // On the ring alone, the rays judged on the outer edge only (inner disc hidden) are evidence
-    // enough only for a ring of strong contrast (twice min_occlusion_contrast W: black paint on
-    // white); otherwise enough rays must show the ring with both its sides.
-    const int both = visible - hidden;
-    const bool clear = out.ring_contrast >= 2 * params_.min_occlusion_contrast * white_ref;
-    out.accepted =
-        out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring) &&
-        !(faint && hidden > 0) &&
-        (outer_pass == 0 || clear ||
-         (both >= params_.min_judged_fraction * visible && both > 0 &&
-          static_cast<double>(pass) / both >= std::max(params_.min_ring_only_fraction, min_ring)));
+    out.accepted = out.ring_score >= std::max(params_.min_ring_only_fraction, min_ring);
     return out;
   }
   const int win = std::max(1, na / 64);
   // Darkness of the half-line at angle index j: per radius the darkest sample within +-win,
-  // averaged over the radii where it is visible; < -1e8 when not visible. A window touching an
-  // occluder is not judged at that radius: an arm running into the occluder was taken with it.
-  // (Only on rings of at least 12 px semi-minor: on smaller ones the masks are too coarse.)
-  const bool judge_touching = bmin >= 12.0;
+  // averaged over the radii where it is visible; < -1e8 when not visible.
   auto half = [&](int j) -> float {
     float sum = 0;
     int cnt = 0;
     for (int q = 0; q < kRadii; ++q) {
       float best = -1e9f;
-      bool touches = false;
       for (int d = -win; d <= win; ++d) {
         const float v = prof[q][((j + d) % na + na) % na];
         if (v >= 0) best = std::max(best, bg[q] - v);
-        touches = touches || (v == kUnderOccluder && judge_touching);
       }
-      if (best > -1e8f && !touches) {
+      if (best > -1e8f) {
         sum += best;
         ++cnt;
       }
@@ -555,9 +481,9 @@ DeckVerification DeckVerifier::VerifyIn(const ImageView& im, const Frame& f, dou
   out.cross_angle_rad = 2 * kPi * j1 / na;
   out.cross_score = std::max(0.0, std::min(1.0, cross / (0.5 * out.ring_contrast)));
   out.confidence = 0.5 * (out.ring_score + out.cross_score);
-  out.accepted = out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
-                 out.cross_score >= (hidden > 0 && !faint ? params_.min_cross_score_hidden
-                                                          : params_.min_cross_score);
+  out.accepted =
+      out.ring_score >= std::max(params_.min_ring_fraction, min_ring) &&
+      out.cross_score >= (hidden > 0 ? params_.min_cross_score_hidden : params_.min_cross_score);
   return out;
 }
 

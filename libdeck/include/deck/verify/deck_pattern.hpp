@@ -98,10 +98,7 @@ struct VerifyParams {
   double min_cross_score_hidden = 0.35;
   /// Hidden sectors are only left out when the passing rays' median ring contrast is at least
   /// this fraction of the deck's white level W (a black ring on white paint, not a faint
-  /// texture; a thin ring blurred at a small scale keeps a fifth to a third of W); down to half
-  /// of it only when the cross then passes the full min_cross_score, [0, 1]. A candidate
-  /// of it rejected when judged around hidden sectors, with a cross passing min_cross_score
-  /// there, is judged again on every ray.
+  /// texture; a thin ring blurred at a small scale keeps about a third of W), [0, 1].
   double min_occlusion_contrast = 0.25;
   /// Smallest fraction of the visible rays left to judge after the hidden ones (outline hidden,
   /// or only the inner disc hidden) are left out, (0, 1]; fewer: every ray is judged.
@@ -155,15 +152,8 @@ class DeckVerifier {
   const VerifyParams& params() const { return params_; }
 
  private:
-  /// Judged around hidden sectors first; a faint pattern (ring contrast under
-  /// min_occlusion_contrast W) rejected so whose cross (the occluder masked) passes
-  /// min_cross_score is judged again on every ray.
   template <class Frame>
-  DeckVerification VerifyBoth(const ImageView& image, const Frame& frame,
-                              double bmin) const noexcept;
-  template <class Frame>
-  DeckVerification VerifyIn(const ImageView& image, const Frame& frame, double bmin,
-                            bool judge_hidden, bool* faint = nullptr) const noexcept;
+  DeckVerification VerifyIn(const ImageView& image, const Frame& frame, double bmin) const noexcept;
   DeckPattern pattern_;
   VerifyParams params_;
 };
