@@ -6,6 +6,7 @@
 
 #include "deck/flight/controller.hpp"
 #include "deck/sim/truck_pass.hpp"
+#include "pipeline_output.hpp"
 
 namespace deck::flight {
 namespace {
@@ -92,23 +93,7 @@ ControllerOutput OursController::OnFrame(const OnboardInputs& in) noexcept {
   o.t_decision_s = in.t_now_s;
   last_ = pipeline_->OnFrame(f, o);
 
-  ControllerOutput out;
-  out.deck_valid = last_.status.deck_detected;
-  out.deck_px = last_.track.ellipse;
-  out.command_valid = last_.setpoint_valid;
-  for (int i = 0; i < 3; ++i) {
-    out.v_body_m_s[i] = last_.setpoint.v_control_m_s[i];
-    out.a_ff_body_m_s2[i] = last_.setpoint.a_ff_control_m_s2[i];
-  }
-  out.yaw_rate_rad_s = last_.setpoint.yaw_rate_rad_s;
-  out.motors_off = last_.setpoint.motors_off;
-  out.gimbal_valid = last_.gimbal.valid;
-  out.gimbal_pitch_rad = last_.gimbal.angles_rad.pitch_rad;
-  out.state = last_.status.state;
-  out.abort_reason = last_.status.abort_reason;
-  out.trigger = last_.status.trigger;
-  out.t_trigger_s = last_.status.t_trigger_s;
-  return out;
+  return ToControllerOutput(last_, last_.status.deck_detected);
 }
 
 }  // namespace deck::flight

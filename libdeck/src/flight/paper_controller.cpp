@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "deck/flight/controller.hpp"
+#include "pipeline_output.hpp"
 
 namespace deck::flight {
 namespace {
@@ -145,22 +146,9 @@ ControllerOutput PaperController::OnFrame(const OnboardInputs& in) noexcept {
   o.t_decision_s = in.t_now_s;
   last_ = pipeline_->OnFrame(f, o);
 
-  ControllerOutput out;
   const TrackStatus ts = last_.track.status;
-  out.deck_valid = ts == TrackStatus::kDetected ||
-                   (params_.servo_on_prediction && ts == TrackStatus::kPredicted);
-  out.deck_px = last_.track.ellipse;
-  out.command_valid = last_.setpoint_valid;
-  for (int i = 0; i < 3; ++i) out.v_body_m_s[i] = last_.setpoint.v_control_m_s[i];
-  out.yaw_rate_rad_s = last_.setpoint.yaw_rate_rad_s;
-  out.motors_off = last_.setpoint.motors_off;
-  out.gimbal_valid = last_.gimbal.valid;
-  out.gimbal_pitch_rad = last_.gimbal.angles_rad.pitch_rad;
-  out.state = last_.status.state;
-  out.abort_reason = last_.status.abort_reason;
-  out.trigger = last_.status.trigger;
-  out.t_trigger_s = last_.status.t_trigger_s;
-  return out;
+  return ToControllerOutput(last_, ts == TrackStatus::kDetected || (params_.servo_on_prediction &&
+                                                                    ts == TrackStatus::kPredicted));
 }
 
 }  // namespace deck::flight
